@@ -1,0 +1,35 @@
+# common/: the runtime every service shares. Nothing here pulls in PCL, FCL, OMPL or OpenCV.
+
+add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp)
+target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
+add_library(groundcell::core ALIAS gc_core)
+
+add_library(gc_config STATIC src/yaml_config.cpp)
+target_link_libraries(gc_config PUBLIC gc_core yaml-cpp)
+add_library(groundcell::config ALIAS gc_config)
+
+add_library(gc_qos STATIC src/qos.cpp)
+target_link_libraries(gc_qos PUBLIC gc_core PRIVATE ${TINYXML2_LIBRARY})
+target_compile_definitions(gc_qos PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(groundcell::qos ALIAS gc_qos)
+
+add_library(gc_bus STATIC src/memory_bus.cpp src/fastdds_bus.cpp)
+target_link_libraries(gc_bus PUBLIC gc_core gc_qos fastrtps Threads::Threads)
+add_library(groundcell::bus ALIAS gc_bus)
+
+add_library(gc_service STATIC src/service.cpp src/logging.cpp)
+target_link_libraries(gc_service PUBLIC gc_bus spdlog::spdlog PRIVATE CLI11::CLI11)
+add_library(groundcell::service ALIAS gc_service)
+
+# Cyclone side of the QoS profiles (interop peers, tests); kept out of every service.
+add_library(gc_cyclone_qos STATIC src/cyclone_qos.cpp)
+target_link_libraries(gc_cyclone_qos PUBLIC gc_qos CycloneDDS::ddsc)
+add_library(groundcell::cyclone_qos ALIAS gc_cyclone_qos)
+
+add_executable(common_test
+  test/ids_test.cc test/units_test.cc test/hashing_test.cc test/yaml_config_test.cc test/qos_test.cc
+  test/memory_bus_test.cc test/service_test.cc test/logging_test.cc test/record_json_test.cc)
+target_link_libraries(common_test PRIVATE gc_service gc_config GTest::gtest_main)
+target_compile_definitions(common_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(common_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

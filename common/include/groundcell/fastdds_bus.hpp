@@ -1,0 +1,50 @@
+// The bus over Fast DDS: one participant per process, profiles loaded by name from the QoS file.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "groundcell/bus.hpp"
+
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+class Publisher;
+class Subscriber;
+class Topic;
+}  // namespace eprosima::fastdds::dds
+
+namespace groundcell {
+
+struct FastDdsBusOptions {
+  int domain = 0;
+  std::string qos_file;                                   // empty: DefaultQosFile()
+  std::string participant_profile = "groundcell.participant";
+  std::string participant_name;                           // shown in discovery, e.g. the service name
+};
+
+class FastDdsBus : public Bus {
+ public:
+  /** Creates the participant; throws Error naming the profile file or domain on failure. */
+  explicit FastDdsBus(const FastDdsBusOptions& options);
+  ~FastDdsBus() override;
+
+  std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) override;
+  std::unique_ptr<RawReader> CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                          RawHandlers handlers) override;
+  std::string_view Kind() const override { return "fastdds"; }
+
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* TopicFor(const TopicSpec& topic, const idl::RecordTypeInfo& type);
+
+  std::mutex mu_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
+};
+
+}  // namespace groundcell

@@ -1,0 +1,122 @@
+// One service runner for every groundcell process. A service is a class constructed from a
+// ServiceContext; its main() is one line:
+//
+//   int main(int argc, char** argv) { return groundcell::RunService<Watchdog>(argc, argv); }
+//
+// The runner parses the common command line, sets up JSON-lines logging, creates the bus
+// (Fast DDS participant with profiles from the QoS file), publishes heartbeats, calls Tick(),
+// handles SIGTERM/SIGINT and shuts down gracefully (a final STOPPING heartbeat).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "groundcell/bus.hpp"
+#include "groundcell/logging.hpp"
+
+namespace groundcell {
+
+/** The command line every service accepts. */
+struct ServiceOptions {
+  std::string name;
+  int domain = 0;
+  std::string qos_file;
+  std::string log_dir;
+  std::string run_dir;
+  std::string cell;
+  int heartbeat_ms = 100;
+  std::map<std::string, std::string> params;  // --param key=value, service-specific
+};
+
+/** What a service gets: its options, the bus, a logger, and one mutex serialising its callbacks. */
+class ServiceContext {
+ public:
+  ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log);
+
+  const ServiceOptions& options() const { return options_; }
+  const std::string& name() const { return options_.name; }
+  Bus& bus() { return bus_; }
+  spdlog::logger& log() { return *log_; }
+  /** A service-specific parameter, or `fallback` when absent. */
+  std::string Param(const std::string& key, const std::string& fallback) const;
+
+  /** Subscribes with the handler run under the service mutex (one callback at a time). */
+  template <class T>
+  Subscription Subscribe(const Topic<T>& topic, std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
+                         std::function<void(uint64_t)> on_deadline_missed = {}) {
+    auto guarded = [this, f = std::move(on_data)](const T& s, const SampleInfo& i) {
+      std::lock_guard<std::recursive_mutex> lock(mu_);
+      if (!stopping_) f(s, i);
+    };
+    std::function<void(uint64_t)> guarded_deadline;
+    if (on_deadline_missed) {
+      guarded_deadline = [this, f = std::move(on_deadline_missed)](uint64_t inst) {
+        std::lock_guard<std::recursive_mutex> lock(mu_);
+        if (!stopping_) f(inst);
+      };
+    }
+    return bus_.Subscribe(topic, std::move(guarded), std::move(guarded_deadline));
+  }
+  /** Type-erased subscription (tools and the ledger, which handle every record type). */
+  Subscription SubscribeRaw(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                            std::function<void(const void*, const SampleInfo&)> on_data) {
+    RawHandlers h;
+    h.on_data = [this, f = std::move(on_data)](const void* s, const SampleInfo& i) {
+      std::lock_guard<std::recursive_mutex> lock(mu_);
+      if (!stopping_) f(s, i);
+    };
+    return bus_.CreateReader(topic, type, std::move(h));
+  }
+  template <class T>
+  Writer<T> Advertise(const Topic<T>& topic) {
+    return bus_.Advertise(topic);
+  }
+  std::recursive_mutex& mutex() { return mu_; }
+  /** After this, callbacks return at once; waits for a running one to finish. */
+  void BeginStop() {
+    std::lock_guard<std::recursive_mutex> lock(mu_);
+    stopping_ = true;
+  }
+
+ private:
+  ServiceOptions options_;
+  Bus& bus_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::recursive_mutex mu_;
+  bool stopping_ = false;
+};
+
+/** Base of every service. Subscriptions are made in the constructor. */
+class Service {
+ public:
+  virtual ~Service() = default;
+  /** Called every TickPeriod() under the service mutex; 0 = never. */
+  virtual std::chrono::milliseconds TickPeriod() const { return std::chrono::milliseconds(0); }
+  virtual void Tick() {}
+};
+
+using ServiceFactory = std::function<std::unique_ptr<Service>(ServiceContext&)>;
+
+/** Parses argv into options; throws Error on bad arguments. Exposed for tests. */
+ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view default_name);
+
+/** The runner itself. Returns the process exit code: 0 clean stop, 2 bad arguments, 1 failure. */
+int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage,
+                   const ServiceFactory& make);
+
+template <class S>
+int RunService(int argc, char** argv) {
+  return RunServiceMain(argc, argv, S::kName, S::kStage,
+                        [](ServiceContext& ctx) { return std::make_unique<S>(ctx); });
+}
+
+/** Heartbeat record of a running service (shared by the runner and tests). */
+groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uint64_t seq, HealthState health,
+                                    int64_t started_wall_ns, uint32_t period_ms);
+
+}  // namespace groundcell

@@ -1,0 +1,155 @@
+#include "groundcell/service.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+
+#include "groundcell/clock.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/run_paths.hpp"
+
+namespace groundcell {
+
+namespace {
+
+struct HelpShown {};
+
+}  // namespace
+
+ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log)
+    : options_(std::move(options)), bus_(bus), log_(std::move(log)) {}
+
+std::string ServiceContext::Param(const std::string& key, const std::string& fallback) const {
+  auto it = options_.params.find(key);
+  return it == options_.params.end() ? fallback : it->second;
+}
+
+ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view default_name) {
+  ServiceOptions o;
+  o.name = std::string(default_name);
+  o.domain = DefaultDomain();
+  std::vector<std::string> params;
+  CLI::App app{"groundcell service " + o.name};
+  app.add_option("--name", o.name, "service name (heartbeat key, log file name)");
+  app.add_option("--domain", o.domain, "DDS domain ID")->check(CLI::Range(0, 232));
+  app.add_option("--qos", o.qos_file, "Fast DDS QoS profile file")->check(CLI::ExistingFile);
+  app.add_option("--run-dir", o.run_dir, "run directory of the mesh");
+  app.add_option("--log-dir", o.log_dir, "directory of the JSON-lines log file");
+  app.add_option("--cell", o.cell, "cell file")->check(CLI::ExistingFile);
+  app.add_option("--heartbeat-ms", o.heartbeat_ms, "heartbeat period")->check(CLI::Range(10, 10000));
+  app.add_option("--param", params, "service parameter key=value (repeatable)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    throw HelpShown{};
+  } catch (const CLI::ParseError& e) {
+    throw Error(std::string(e.what()));
+  }
+  for (const std::string& p : params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw Error("--param expects key=value, got '" + p + "'");
+    o.params[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  if (o.name.empty() || o.name.size() > 32) throw Error("--name must be 1 to 32 characters");
+  if (o.qos_file.empty()) o.qos_file = DefaultQosFile();
+  if (o.run_dir.empty()) o.run_dir = DefaultRunDir(o.domain);
+  if (o.log_dir.empty()) o.log_dir = o.run_dir + "/logs";
+  return o;
+}
+
+groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uint64_t seq, HealthState health,
+                                    int64_t started_wall_ns, uint32_t period_ms) {
+  groundcell::Heartbeat hb;
+  hb.service_key(ServiceKeyOf(service).value());
+  hb.service(service);
+  hb.stage(stage);
+  hb.pid(static_cast<uint32_t>(::getpid()));
+  hb.seq(seq);
+  hb.health(health);
+  hb.started_wall_ns(started_wall_ns);
+  hb.sent_wall_ns(WallNowNs());
+  hb.period_ms(period_ms);
+  return hb;
+}
+
+int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make) {
+  ServiceOptions o;
+  try {
+    o = ParseServiceOptions(argc, argv, default_name);
+  } catch (const HelpShown&) {
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(default_name.size()), default_name.data(), e.what());
+    return 2;
+  }
+  // Block the stop signals before any DDS thread exists, so only sigtimedwait below sees them.
+  sigset_t stop_set;
+  sigemptyset(&stop_set);
+  sigaddset(&stop_set, SIGTERM);
+  sigaddset(&stop_set, SIGINT);
+  sigaddset(&stop_set, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
+
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    log = MakeJsonLogger(o.name, o.log_dir + "/" + o.name + ".log");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: cannot open log in %s: %s\n", o.name.c_str(), o.log_dir.c_str(), e.what());
+    return 1;
+  }
+  try {
+    FastDdsBus bus({o.domain, o.qos_file, "groundcell.participant", o.name});
+    ServiceContext ctx(o, bus, log);
+    Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
+    const int64_t started = WallNowNs();
+    std::unique_ptr<Service> service = make(ctx);
+    log->info("started pid={} domain={} qos={} heartbeat_ms={}", ::getpid(), o.domain, o.qos_file, o.heartbeat_ms);
+
+    const int64_t hb_period = static_cast<int64_t>(o.heartbeat_ms) * 1000000;
+    const int64_t tick_period = std::chrono::nanoseconds(service->TickPeriod()).count();
+    uint64_t seq = 0;
+    int64_t next_hb = MonotonicNowNs();
+    int64_t next_tick = tick_period > 0 ? MonotonicNowNs() + tick_period : INT64_MAX;
+    int stop_signal = 0;
+    while (stop_signal == 0) {
+      const int64_t now = MonotonicNowNs();
+      if (now >= next_hb) {
+        heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
+                                      static_cast<uint32_t>(o.heartbeat_ms)));
+        next_hb += hb_period;
+        if (next_hb < now) next_hb = now + hb_period;  // after a stall (SIGSTOP), do not burst
+      }
+      if (now >= next_tick) {
+        std::lock_guard<std::recursive_mutex> lock(ctx.mutex());
+        service->Tick();
+        next_tick += tick_period;
+        if (next_tick < now) next_tick = now + tick_period;
+      }
+      const int64_t wait = std::max<int64_t>(0, std::min(next_hb, next_tick) - MonotonicNowNs());
+      timespec ts{static_cast<time_t>(wait / 1000000000), static_cast<long>(wait % 1000000000)};
+      const int sig = sigtimedwait(&stop_set, nullptr, &ts);
+      if (sig > 0) stop_signal = sig;
+    }
+    log->info("stopping on signal {}", stop_signal);
+    heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_STOPPING, started,
+                                  static_cast<uint32_t>(o.heartbeat_ms)));
+    heartbeat.WaitForAcks(std::chrono::milliseconds(300));
+    ctx.BeginStop();
+    service.reset();
+    log->info("stopped");
+    return 0;
+  } catch (const std::exception& e) {
+    log->error("fatal: {}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace groundcell

@@ -1,0 +1,18 @@
+# The services of one cell's mesh, one OS process each, started and supervised by `groundcell up`.
+# Format: docs/formats/manifest.md. Gates join this list as their issues land.
+manifest: default-cell
+version: 1
+heartbeat_period: 100 ms
+services:
+  - name: watchdog
+    exec: gc-watchdog
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: ledger
+    exec: gc-ledger
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

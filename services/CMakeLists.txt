@@ -1,0 +1,3 @@
+# One folder per process. Each gate is <gate>_core (plain logic, no DDS) + a thin node + main.
+add_subdirectory(watchdog)
+add_subdirectory(ledger)

@@ -1,0 +1,3 @@
+#include "ledger_node.hpp"
+
+int main(int argc, char** argv) { return groundcell::RunService<groundcell::ledger::Ledger>(argc, argv); }

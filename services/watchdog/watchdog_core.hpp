@@ -1,0 +1,39 @@
+// Watchdog logic without DDS: heartbeats and deadline misses in, service-state changes out.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gcidl_fast/ops.h"
+
+namespace groundcell::watchdog {
+
+class WatchdogCore {
+ public:
+  /** A heartbeat arrived on `instance`; returns the state change it causes, if any. */
+  std::optional<groundcell::ServiceState> OnHeartbeat(const groundcell::Heartbeat& hb, uint64_t instance,
+                                                      int64_t now_wall_ns);
+  /** The heartbeat deadline of `instance` passed; an alive service becomes LOST. */
+  std::optional<groundcell::ServiceState> OnDeadlineMissed(uint64_t instance, int64_t now_wall_ns);
+  /** Current state of every service seen so far, by name. */
+  std::vector<groundcell::ServiceState> States() const;
+
+ private:
+  struct Entry {
+    std::string service;
+    uint64_t key = 0;
+    groundcell::HealthState health = groundcell::HEALTH_STATE_NONE;
+    uint32_t pid = 0;
+    uint64_t last_seq = 0;
+    int64_t last_heartbeat_wall_ns = 0;
+  };
+  groundcell::ServiceState Change(Entry& e, groundcell::HealthState to, int64_t now_wall_ns, const std::string& detail);
+
+  std::map<uint64_t, Entry> by_key_;
+  std::map<uint64_t, uint64_t> key_of_instance_;
+};
+
+}  // namespace groundcell::watchdog

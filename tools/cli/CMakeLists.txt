@@ -1,0 +1,4 @@
+add_executable(groundcell main.cpp mesh_commands.cpp echo_command.cpp)
+target_link_libraries(groundcell PRIVATE gc_launcher CLI11::CLI11)
+# the CLI starts these; build them with it
+add_dependencies(groundcell gc-watchdog gc-ledger)

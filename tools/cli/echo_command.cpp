@@ -1,0 +1,111 @@
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+
+#include "commands.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/qos.hpp"
+
+namespace groundcell::cli {
+
+int Echo(const EchoOptions& o) {
+  const TopicSpec* topic = FindTopic(o.topic);
+  if (topic == nullptr) {
+    std::fprintf(stderr, "groundcell echo: unknown topic '%s'; known topics:\n", o.topic.c_str());
+    for (const TopicSpec* t : AllTopics()) std::fprintf(stderr, "  %s\n", std::string(t->name).c_str());
+    return 2;
+  }
+  const idl::RecordTypeInfo* type = idl::FindRecordType(topic->type);
+  GC_DEMAND(type != nullptr);
+
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  std::mutex mu;
+  std::condition_variable cv;
+  int received = 0;
+  try {
+    FastDdsBus bus({o.domain, o.qos_file, "groundcell.participant", "echo"});
+    RawHandlers h;
+    h.on_data = [&](const void* sample, const SampleInfo&) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (o.count > 0 && received >= o.count) return;
+      const std::string line = CanonicalDump(type->to_json(sample, o.canonical));
+      std::fwrite(line.data(), 1, line.size(), stdout);
+      std::fputc('\n', stdout);
+      std::fflush(stdout);
+      ++received;
+      cv.notify_all();
+    };
+    Subscription sub = bus.CreateReader(*topic, *type, std::move(h));
+    const auto start = std::chrono::steady_clock::now();
+    for (;;) {
+      timespec ts{0, 50 * 1000 * 1000};
+      if (sigtimedwait(&set, nullptr, &ts) > 0) break;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (o.count > 0 && received >= o.count) break;
+      }
+      if (o.timeout_s > 0 &&
+          std::chrono::steady_clock::now() - start > std::chrono::duration<double>(o.timeout_s)) {
+        break;
+      }
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell echo: %s\n", e.what());
+    return 1;
+  }
+  if (o.count > 0 && received < o.count) {
+    std::fprintf(stderr, "groundcell echo: received %d of %d records on %s\n", received, o.count, o.topic.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int Topics(const std::string& qos_file, bool markdown) {
+  QosLibrary lib;
+  try {
+    lib = QosLibrary::LoadFastDdsXml(qos_file);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell topics: %s\n", e.what());
+    return 2;
+  }
+  if (markdown) {
+    std::printf("| topic | record | profile | reliability | durability | history | deadline | lifespan | "
+                "publishers | why |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  }
+  for (const TopicSpec* t : AllTopics()) {
+    const QosProfile* w = lib.Writer(std::string(t->profile));
+    if (w == nullptr) {
+      std::fprintf(stderr, "groundcell topics: %s: no profile '%s' for topic %s\n", qos_file.c_str(),
+                   std::string(t->profile).c_str(), std::string(t->name).c_str());
+      return 1;
+    }
+    const std::string rel = w->reliability == QosProfile::Reliability::kReliable ? "reliable" : "best effort";
+    const std::string dur = w->durability == QosProfile::Durability::kTransientLocal ? "transient local" : "volatile";
+    const std::string hist = w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth)
+                                                                           : std::string("keep all");
+    if (markdown) {
+      std::printf("| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", std::string(t->name).c_str(),
+                  std::string(t->type).c_str(), std::string(t->profile).c_str(), rel.c_str(), dur.c_str(),
+                  hist.c_str(), FormatDuration(w->deadline).c_str(), FormatDuration(w->lifespan).c_str(),
+                  std::string(t->publishers).c_str(), std::string(t->why).c_str());
+    } else {
+      std::printf("%-22s %-20s %-14s %s, %s, %s, deadline %s, lifespan %s\n", std::string(t->name).c_str(),
+                  std::string(t->type).c_str(), std::string(t->profile).c_str(), rel.c_str(), dur.c_str(),
+                  hist.c_str(), FormatDuration(w->deadline).c_str(), FormatDuration(w->lifespan).c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace groundcell::cli

@@ -1,0 +1,96 @@
+// groundcell: the command line of the mesh (up, down, status, echo, topics).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "commands.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/run_paths.hpp"
+
+namespace {
+
+using groundcell::cli::MeshLocation;
+
+void AddLocation(CLI::App* cmd, MeshLocation& where, int& domain_opt, std::string& run_dir_opt) {
+  cmd->add_option("--domain", domain_opt, "DDS domain ID (default GROUNDCELL_DOMAIN or 0)")->check(CLI::Range(0, 232));
+  cmd->add_option("--run-dir", run_dir_opt, "run directory (default GROUNDCELL_RUN_DIR or /tmp/groundcell-UID/domain-N)");
+  (void)where;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"groundcell: typed, evidence-linked task proposals from instructions and scene evidence"};
+  app.require_subcommand(1);
+  int domain = -1;
+  std::string run_dir;
+  std::string qos = groundcell::DefaultQosFile();
+
+  groundcell::cli::UpOptions up;
+  up.manifest = groundcell::SourceRoot() + "/deploy/cell.yaml";
+  CLI::App* up_cmd = app.add_subcommand("up", "start the mesh: one supervised process per service of the manifest");
+  AddLocation(up_cmd, up.where, domain, run_dir);
+  up_cmd->add_option("--manifest", up.manifest, "deployment manifest")->capture_default_str();
+  up_cmd->add_option("--cell", up.cell, "cell file passed to every service");
+  up_cmd->add_option("--qos", qos, "Fast DDS QoS profile file")->capture_default_str();
+  up_cmd->add_option("--timeout", up.timeout_s, "seconds to wait for every heartbeat")->check(CLI::Range(1.0, 600.0));
+
+  groundcell::cli::DownOptions down;
+  CLI::App* down_cmd = app.add_subcommand("down", "stop the mesh and clean up");
+  AddLocation(down_cmd, down.where, domain, run_dir);
+  down_cmd->add_option("--timeout", down.timeout_s, "seconds to wait for a clean stop")->check(CLI::Range(1.0, 600.0));
+
+  groundcell::cli::StatusOptions status;
+  CLI::App* status_cmd = app.add_subcommand("status", "each service with PID, uptime, heartbeat age and restarts");
+  AddLocation(status_cmd, status.where, domain, run_dir);
+  status_cmd->add_flag("--json", status.json, "print JSON");
+
+  groundcell::cli::EchoOptions echo;
+  CLI::App* echo_cmd = app.add_subcommand("echo", "print the records of a topic as JSON lines, field by field");
+  echo_cmd->add_option("topic", echo.topic, "topic name, e.g. gc/heartbeat")->required();
+  echo_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
+  echo_cmd->add_option("--count", echo.count, "stop after N records")->check(CLI::Range(1, 100000000));
+  echo_cmd->add_option("--timeout", echo.timeout_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
+  echo_cmd->add_flag("--canonical", echo.canonical, "leave wall-clock fields out (as hashed)");
+  echo_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
+  bool markdown = false;
+  CLI::App* topics_cmd = app.add_subcommand("topics", "list every topic with its record type and QoS");
+  topics_cmd->add_flag("--markdown", markdown, "print the table of docs/qos.md");
+  topics_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  MeshLocation where;
+  try {
+    where.domain = domain >= 0 ? domain : groundcell::DefaultDomain();
+    where.run_dir = run_dir.empty() ? groundcell::DefaultRunDir(where.domain) : run_dir;
+  } catch (const groundcell::Error& e) {
+    std::fprintf(stderr, "groundcell: %s\n", e.what());
+    return 2;
+  }
+  if (*up_cmd) {
+    up.where = where;
+    up.qos_file = qos;
+    return groundcell::cli::Up(up);
+  }
+  if (*down_cmd) {
+    down.where = where;
+    return groundcell::cli::Down(down);
+  }
+  if (*status_cmd) {
+    status.where = where;
+    return groundcell::cli::Status(status);
+  }
+  if (*echo_cmd) {
+    echo.domain = where.domain;
+    echo.qos_file = qos;
+    return groundcell::cli::Echo(echo);
+  }
+  if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
+  return 2;
+}

@@ -1,0 +1,43 @@
+// The supervisor's view of a running mesh, shared with `groundcell status` and `down` through
+// <run_dir>/mesh.json (written atomically).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace groundcell::launcher {
+
+struct ServiceRuntime {
+  std::string name;
+  std::string exec;
+  int pid = 0;                       // 0 while not running
+  int64_t started_wall_ns = 0;
+  int restarts = 0;
+  std::string state = "starting";    // starting | running | restarting | failed | stopped
+  std::string last_exit;             // "exit 1", "signal 9", ""
+  int64_t last_heartbeat_wall_ns = 0;
+  int heartbeat_pid = 0;             // pid in the last heartbeat
+};
+
+struct MeshState {
+  int supervisor_pid = 0;
+  int domain = 0;
+  std::string manifest;
+  std::string cell;
+  std::string run_dir;
+  int64_t started_wall_ns = 0;
+  int64_t updated_wall_ns = 0;
+  std::string phase = "starting";    // starting | up | failed | stopping | stopped
+  std::string message;
+  std::vector<ServiceRuntime> services;
+};
+
+std::string StateFile(const std::string& run_dir);
+void WriteMeshState(const MeshState& s);
+/** nullopt when there is no state file; throws Error when it is unreadable. */
+std::optional<MeshState> ReadMeshState(const std::string& run_dir);
+bool ProcessAlive(int pid);
+
+}  // namespace groundcell::launcher

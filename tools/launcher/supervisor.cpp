@@ -1,0 +1,284 @@
+#include "supervisor.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "groundcell/clock.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/logging.hpp"
+
+namespace groundcell::launcher {
+
+namespace {
+
+std::string DescribeExit(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+bool Failed(int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }
+
+/** argv and output path of one service, prepared before fork (no allocation after it). */
+struct Launch {
+  std::vector<std::string> args;
+  std::vector<char*> argv;
+  std::string out_path;
+};
+
+}  // namespace
+
+std::string ResolveExec(const std::string& exec, const std::string& bin_dir) {
+  const std::filesystem::path p = exec.find('/') == std::string::npos ? std::filesystem::path(bin_dir) / exec
+                                                                       : std::filesystem::path(exec);
+  if (::access(p.c_str(), X_OK) != 0 || !std::filesystem::is_regular_file(p)) {
+    throw Error("service binary '" + exec + "' not found or not executable (looked at " + p.string() + ")");
+  }
+  return p.string();
+}
+
+int CleanSharedMemory(const std::string& shm_dir) {
+  // Fast DDS keeps an "<name>_el" lock file beside each segment and port, flock()ed while the
+  // owner lives. A lock we can take, or a port with no lock file at all, belongs to no one.
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  auto remove = [&](const fs::path& p) {
+    if (fs::remove(p, ec)) ++removed;
+  };
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(shm_dir, ec)) entries.push_back(e.path());
+  for (const fs::path& p : entries) {
+    const std::string name = p.filename().string();
+    if (name.rfind("fastrtps_", 0) != 0) continue;
+    const bool lock = name.size() > 3 && name.compare(name.size() - 3, 3, "_el") == 0;
+    if (lock) {
+      const int fd = ::open(p.c_str(), O_RDWR);
+      if (fd < 0) continue;
+      const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+      ::close(fd);
+      if (!free) continue;
+      const std::string base = name.substr(0, name.size() - 3);
+      remove(p);
+      remove(fs::path(shm_dir) / base);
+      remove(fs::path(shm_dir) / ("sem." + base + "_mutex"));
+    } else if (name.rfind("fastrtps_port", 0) == 0 && !fs::exists(fs::path(shm_dir) / (name + "_el")) &&
+               !fs::exists(fs::path(shm_dir) / (name + "_sl"))) {
+      remove(p);
+      remove(fs::path(shm_dir) / ("sem." + name + "_mutex"));
+    }
+  }
+  return removed;
+}
+
+Supervisor::Supervisor(Manifest manifest, SupervisorOptions options)
+    : manifest_(std::move(manifest)), options_(std::move(options)) {}
+
+int Supervisor::Run() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGCHLD);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  const std::string log_dir = options_.run_dir + "/logs";
+  std::filesystem::create_directories(log_dir);
+  auto log = MakeJsonLogger("supervisor", log_dir + "/supervisor.log");
+  const pid_t self = ::getpid();
+
+  MeshState st;
+  st.supervisor_pid = self;
+  st.domain = options_.domain;
+  st.manifest = manifest_.file;
+  st.cell = options_.cell;
+  st.run_dir = options_.run_dir;
+  st.started_wall_ns = WallNowNs();
+
+  std::vector<Launch> launches(manifest_.services.size());
+  std::vector<int64_t> restart_at(manifest_.services.size(), 0);
+  for (size_t i = 0; i < manifest_.services.size(); ++i) {
+    const ServiceSpec& spec = manifest_.services[i];
+    ServiceRuntime r;
+    r.name = spec.name;
+    r.exec = ResolveExec(spec.exec, options_.bin_dir);
+    st.services.push_back(r);
+    Launch& l = launches[i];
+    l.args = {r.exec, "--name", spec.name, "--domain", std::to_string(options_.domain), "--qos", options_.qos_file,
+              "--run-dir", options_.run_dir, "--log-dir", log_dir, "--heartbeat-ms",
+              std::to_string(manifest_.heartbeat_ms)};
+    if (!options_.cell.empty()) {
+      l.args.push_back("--cell");
+      l.args.push_back(options_.cell);
+    }
+    for (const std::string& a : spec.args) l.args.push_back(a);
+    for (std::string& a : l.args) l.argv.push_back(a.data());
+    l.argv.push_back(nullptr);
+    l.out_path = log_dir + "/" + spec.name + ".out";
+  }
+
+  std::mutex hb_mu;
+  std::map<std::string, std::pair<int64_t, int>> last_hb;  // service -> (wall ns, pid)
+  auto bus = std::make_unique<FastDdsBus>(
+      FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor"});
+  Subscription hb_sub = bus->Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(hb_mu);
+    last_hb[hb.service().to_string()] = {WallNowNs(), static_cast<int>(hb.pid())};
+  });
+
+  auto spawn = [&](size_t i) {
+    ServiceRuntime& r = st.services[i];
+    Launch& l = launches[i];
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != self) ::_exit(127);
+      sigset_t none;
+      sigemptyset(&none);
+      ::sigprocmask(SIG_SETMASK, &none, nullptr);
+      const int out = ::open(l.out_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      const int nul = ::open("/dev/null", O_RDONLY);
+      if (out >= 0) {
+        ::dup2(out, 1);
+        ::dup2(out, 2);
+      }
+      if (nul >= 0) ::dup2(nul, 0);
+      ::execv(l.argv[0], l.argv.data());
+      ::_exit(127);
+    }
+    if (pid < 0) {
+      log->error("{}: fork failed", r.name);
+      r.state = "failed";
+      return;
+    }
+    r.pid = pid;
+    r.started_wall_ns = WallNowNs();
+    r.state = "starting";
+    log->info("{}: started pid {}", r.name, pid);
+  };
+
+  for (size_t i = 0; i < st.services.size(); ++i) spawn(i);
+
+  int64_t last_write = 0;
+  bool stop = false;
+  while (!stop) {
+    timespec ts{0, 100 * 1000 * 1000};
+    siginfo_t info;
+    const int sig = ::sigtimedwait(&set, &info, &ts);
+    if (sig == SIGTERM || sig == SIGINT || sig == SIGHUP) stop = true;
+    int status = 0;
+    pid_t pid;
+    while ((pid = ::waitpid(-1, &status, WNOHANG)) > 0) {
+      for (size_t i = 0; i < st.services.size(); ++i) {
+        ServiceRuntime& r = st.services[i];
+        if (r.pid != pid) continue;
+        const ServiceSpec& spec = manifest_.services[i];
+        r.pid = 0;
+        r.last_exit = DescribeExit(status);
+        const bool want = !stop && (spec.restart == RestartPolicy::kAlways ||
+                                    (spec.restart == RestartPolicy::kOnFailure && Failed(status)));
+        if (want && r.restarts < spec.max_restarts) {
+          r.state = "restarting";
+          restart_at[i] = MonotonicNowNs() + static_cast<int64_t>(spec.restart_backoff_s * 1e9);
+          log->warn("{}: pid {} ended ({}); restart {} of {}", r.name, pid, r.last_exit, r.restarts + 1,
+                    spec.max_restarts);
+        } else {
+          r.state = Failed(status) ? "failed" : "stopped";
+          log->warn("{}: pid {} ended ({}); not restarted", r.name, pid, r.last_exit);
+        }
+      }
+    }
+    const int64_t now = MonotonicNowNs();
+    for (size_t i = 0; i < st.services.size() && !stop; ++i) {
+      ServiceRuntime& r = st.services[i];
+      if (r.state == "restarting" && now >= restart_at[i]) {
+        ++r.restarts;
+        spawn(i);
+      }
+    }
+    bool all_up = true;
+    bool any_failed = false;
+    {
+      std::lock_guard<std::mutex> lock(hb_mu);
+      for (ServiceRuntime& r : st.services) {
+        auto it = last_hb.find(r.name);
+        if (it != last_hb.end()) {
+          r.last_heartbeat_wall_ns = it->second.first;
+          r.heartbeat_pid = it->second.second;
+          if (r.state == "starting" && r.heartbeat_pid == r.pid) r.state = "running";
+        }
+        all_up = all_up && r.state == "running";
+        any_failed = any_failed || r.state == "failed";
+      }
+    }
+    st.phase = any_failed ? "failed" : (all_up ? "up" : (st.phase == "starting" ? "starting" : "degraded"));
+    const int64_t wall = WallNowNs();
+    if (wall - last_write > 200 * 1000 * 1000 || stop) {
+      st.updated_wall_ns = wall;
+      WriteMeshState(st);
+      last_write = wall;
+    }
+  }
+
+  log->info("stopping {} services", st.services.size());
+  st.phase = "stopping";
+  WriteMeshState(st);
+  double timeout_s = 0;
+  for (size_t i = st.services.size(); i-- > 0;) {
+    timeout_s = std::max(timeout_s, manifest_.services[i].stop_timeout_s);
+    if (st.services[i].pid > 0) ::kill(st.services[i].pid, SIGTERM);
+  }
+  const int64_t deadline = MonotonicNowNs() + static_cast<int64_t>(timeout_s * 1e9);
+  auto running = [&] {
+    int n = 0;
+    for (const ServiceRuntime& r : st.services) n += r.pid > 0 ? 1 : 0;
+    return n;
+  };
+  auto reap = [&](int flags) {
+    int status = 0;
+    pid_t pid;
+    while ((pid = ::waitpid(-1, &status, flags)) > 0) {
+      for (ServiceRuntime& r : st.services) {
+        if (r.pid == pid) {
+          r.pid = 0;
+          r.last_exit = DescribeExit(status);
+          r.state = "stopped";
+          log->info("{}: stopped ({})", r.name, r.last_exit);
+        }
+      }
+      if (flags == 0 && running() == 0) break;
+    }
+  };
+  while (running() > 0 && MonotonicNowNs() < deadline) {
+    reap(WNOHANG);
+    if (running() > 0) ::usleep(20 * 1000);
+  }
+  for (ServiceRuntime& r : st.services) {
+    if (r.pid > 0) {
+      log->warn("{}: did not stop within {} s; killing pid {}", r.name, timeout_s, r.pid);
+      ::kill(r.pid, SIGKILL);
+    }
+  }
+  if (running() > 0) reap(0);
+  hb_sub.reset();
+  bus.reset();
+  CleanSharedMemory();
+  st.phase = "stopped";
+  st.updated_wall_ns = WallNowNs();
+  WriteMeshState(st);
+  log->info("all services stopped");
+  return 0;
+}
+
+}  // namespace groundcell::launcher
