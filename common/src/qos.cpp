@@ -6,6 +6,7 @@
 #include <string>
 
 #include "groundcell/error.hpp"
+#include "groundcell/topics.hpp"
 
 #ifndef GC_SOURCE_DIR
 #error "GC_SOURCE_DIR must be defined by the build"
@@ -240,6 +241,27 @@ std::string DefaultQosFile() {
   const char* env = std::getenv("GROUNDCELL_QOS_FILE");
   if (env != nullptr && *env != '\0') return env;
   return SourceRoot() + "/qos/fastdds/groundcell.xml";
+}
+
+std::string TopicQosTable(const QosLibrary& lib) {
+  std::string out =
+      "| topic | record | profile | reliability | durability | history | deadline | lifespan | publishers | why |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const TopicSpec* t : AllTopics()) {
+    const QosProfile* w = lib.Writer(std::string(t->profile));
+    const QosProfile* r = lib.Reader(std::string(t->profile));
+    if (w == nullptr || r == nullptr) {
+      throw Error(lib.path() + ": topic " + std::string(t->name) + " names profile '" + std::string(t->profile) +
+                  "', which has no data_writer and data_reader profile");
+    }
+    out += "| `" + std::string(t->name) + "` | " + std::string(t->type) + " | " + std::string(t->profile) + " | " +
+           (w->reliability == QosProfile::Reliability::kReliable ? "reliable" : "best effort") + " | " +
+           (w->durability == QosProfile::Durability::kTransientLocal ? "transient local" : "volatile") + " | " +
+           (w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth) : "keep all") +
+           " | " + FormatDuration(r->deadline) + " | " + FormatDuration(w->lifespan) + " | " +
+           std::string(t->publishers) + " | " + std::string(t->why) + " |\n";
+  }
+  return out;
 }
 
 std::string FormatDuration(const std::optional<std::chrono::nanoseconds>& d) {

@@ -72,40 +72,24 @@ int Echo(const EchoOptions& o) {
 }
 
 int Topics(const std::string& qos_file, bool markdown) {
-  QosLibrary lib;
   try {
-    lib = QosLibrary::LoadFastDdsXml(qos_file);
+    const QosLibrary lib = QosLibrary::LoadFastDdsXml(qos_file);
+    if (markdown) {
+      std::fputs(TopicQosTable(lib).c_str(), stdout);
+      return 0;
+    }
+    for (const TopicSpec* t : AllTopics()) {
+      const QosProfile* w = lib.Writer(std::string(t->profile));
+      if (w == nullptr) throw Error(qos_file + ": no profile '" + std::string(t->profile) + "'");
+      std::printf("%-22s %-20s %-14s deadline %s, lifespan %s\n", std::string(t->name).c_str(),
+                  std::string(t->type).c_str(), std::string(t->profile).c_str(), FormatDuration(w->deadline).c_str(),
+                  FormatDuration(w->lifespan).c_str());
+    }
+    return 0;
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell topics: %s\n", e.what());
     return 2;
   }
-  if (markdown) {
-    std::printf("| topic | record | profile | reliability | durability | history | deadline | lifespan | "
-                "publishers | why |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  }
-  for (const TopicSpec* t : AllTopics()) {
-    const QosProfile* w = lib.Writer(std::string(t->profile));
-    if (w == nullptr) {
-      std::fprintf(stderr, "groundcell topics: %s: no profile '%s' for topic %s\n", qos_file.c_str(),
-                   std::string(t->profile).c_str(), std::string(t->name).c_str());
-      return 1;
-    }
-    const std::string rel = w->reliability == QosProfile::Reliability::kReliable ? "reliable" : "best effort";
-    const std::string dur = w->durability == QosProfile::Durability::kTransientLocal ? "transient local" : "volatile";
-    const std::string hist = w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth)
-                                                                           : std::string("keep all");
-    if (markdown) {
-      std::printf("| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", std::string(t->name).c_str(),
-                  std::string(t->type).c_str(), std::string(t->profile).c_str(), rel.c_str(), dur.c_str(),
-                  hist.c_str(), FormatDuration(w->deadline).c_str(), FormatDuration(w->lifespan).c_str(),
-                  std::string(t->publishers).c_str(), std::string(t->why).c_str());
-    } else {
-      std::printf("%-22s %-20s %-14s %s, %s, %s, deadline %s, lifespan %s\n", std::string(t->name).c_str(),
-                  std::string(t->type).c_str(), std::string(t->profile).c_str(), rel.c_str(), dur.c_str(),
-                  hist.c_str(), FormatDuration(w->deadline).c_str(), FormatDuration(w->lifespan).c_str());
-    }
-  }
-  return 0;
 }
 
 }  // namespace groundcell::cli

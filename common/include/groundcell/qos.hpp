@@ -60,6 +60,12 @@ std::string DefaultQosFile();
 /** Root of the groundcell source tree (cells/, qos/, deploy/...); GROUNDCELL_HOME overrides. */
 std::string SourceRoot();
 
+/**
+ * The Markdown table of every topic (AllTopics()) with its record type, QoS and publishers, as
+ * docs/qos.md shows it. Throws Error when a topic names a profile the library does not have.
+ */
+std::string TopicQosTable(const QosLibrary& lib);
+
 /** "250 ms", "infinite": for tables and messages. */
 std::string FormatDuration(const std::optional<std::chrono::nanoseconds>& d);
 
