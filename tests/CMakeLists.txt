@@ -1,1 +1,23 @@
+# Cross-process tests: real processes, real DDS. Each test file uses its own DDS domain.
+add_library(gc_test_support STATIC support/process.cpp)
+target_include_directories(gc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gc_test_support PRIVATE GC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
+add_executable(cyclone_peer interop/cyclone_peer.cpp)
+target_link_libraries(cyclone_peer PRIVATE groundcell::idl_cyclone groundcell::cyclone_qos groundcell::core)
+
+add_executable(interop_test interop_test.cc)
+target_link_libraries(interop_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main)
+add_dependencies(interop_test cyclone_peer)
+gtest_discover_tests(interop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 120)
+
+add_executable(mesh_test mesh_test.cc)
+target_link_libraries(mesh_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(mesh_test groundcell gc-watchdog gc-ledger)
+gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)
+
+add_executable(cli_input_test cli_input_test.cc)
+target_link_libraries(cli_input_test PRIVATE gc_test_support GTest::gtest_main)
+target_compile_definitions(cli_input_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_input_test groundcell gc-watchdog gc-ledger)
+gtest_discover_tests(cli_input_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_input TIMEOUT 120)

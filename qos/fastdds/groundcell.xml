@@ -4,10 +4,11 @@
   it natively, common/src/qos.cpp reads it for the in-memory bus and for Cyclone DDS peers, and
   docs/qos.md is checked against it by a test. Services name profiles; they never set QoS in code.
 
-  The participant uses UDPv4 only, on one host and across hosts (network namespaces) alike:
-  shared memory is left out because the SHM port of a SIGKILLed service stalls its restarted
-  successor's discovery for about 3 s and leaves segments in /dev/shm. groundcell_shm.xml has
-  the same topic profiles with shared memory for single-host latency work.
+  This is the single-host profile: UDPv4 on loopback only, with unicast discovery to 127.0.0.1
+  (loopback has no multicast; this is also what Cyclone DDS peers use, qos/cyclonedds.xml).
+  Shared memory is left out on purpose: the SHM port of a SIGKILLed service stalls its restarted
+  successor's discovery for about 3 s and leaves segments in /dev/shm. groundcell_udpv4.xml has
+  the same topic profiles for meshes that span hosts (or network namespaces).
 
   Each topic (common/include/groundcell/topics.hpp) names one profile; the data_writer and the
   data_reader profile of that name are used for its writers and readers.
@@ -18,6 +19,8 @@
       <transport_descriptor>
         <transport_id>gc_udpv4</transport_id>
         <type>UDPv4</type>
+        <maxInitialPeersRange>40</maxInitialPeersRange>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="groundcell.participant">
@@ -26,9 +29,12 @@
         <userTransports><transport_id>gc_udpv4</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
           <discovery_config>
-            <leaseDuration><sec>1</sec><nanosec>0</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+            <leaseDuration><sec>3</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>

@@ -1,22 +1,29 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  groundcell QoS profiles with Fast DDS's built-in transports (shared memory + UDPv4), for
-  single-host latency work. The topic profiles are the same as in groundcell.xml, the default
-  (a test checks that they match). Caveat: a SIGKILLed service's SHM port delays its restarted
-  successor's discovery by about 3 s; `groundcell down` removes the segments it leaves behind.
+  groundcell QoS profiles for a mesh that spans hosts (or network namespaces): UDPv4 on every
+  interface with multicast discovery. The topic profiles are the same as in groundcell.xml, the
+  single-host default (a test checks that they match).
 
   Each topic (common/include/groundcell/topics.hpp) names one profile; the data_writer and the
   data_reader profile of that name are used for its writers and readers.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>gc_udpv4</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
     <participant profile_name="groundcell.participant">
       <rtps>
         <name>groundcell</name>
+        <userTransports><transport_id>gc_udpv4</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>1</sec><nanosec>0</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+            <leaseDuration><sec>3</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>
