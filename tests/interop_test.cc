@@ -3,6 +3,8 @@
 // read by the Cyclone peer, equal field for field to the deterministic expected sample.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -94,6 +96,7 @@ TEST(InteropTest, CycloneWriterToFastDdsReader) {
                                                      << AllTopics().size() << " topics from Cyclone";
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  ::kill(peer.pid(), SIGTERM);
   EXPECT_EQ(peer.Wait(std::chrono::seconds(20)), 0);
   std::lock_guard<std::mutex> lock(mu);
   for (const TopicSpec* t : AllTopics()) {
@@ -121,27 +124,24 @@ TEST(InteropTest, FastDdsWriterToCycloneReader) {
     const idl::RecordTypeInfo* type = idl::FindRecordType(t->type);
     writers.push_back({t, type, bus.CreateWriter(*t, *type)});
   }
-  // Write each topic once its Cyclone reader has matched (most topics are volatile).
+  // Write every matched topic each round until the peer has printed it: a volatile Cyclone reader
+  // that matches after the first write would otherwise miss it.
+  std::map<std::string, nlohmann::json> got;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  size_t written = 0;
-  while (written < writers.size() && std::chrono::steady_clock::now() < end) {
+  while (got.size() < writers.size() && std::chrono::steady_clock::now() < end) {
     for (W& w : writers) {
-      if (w.written || w.writer->MatchedReaders() == 0) continue;
+      if (got.count(std::string(w.topic->name)) != 0 || w.writer->MatchedReaders() == 0) continue;
       void* s = w.type->create();
       w.type->fill(s, kSeed);
       EXPECT_TRUE(w.writer->Write(s)) << w.topic->name;
       w.type->destroy(s);
       w.written = true;
-      ++written;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_EQ(written, writers.size()) << "Cyclone readers did not match every Fast DDS writer";
-  std::map<std::string, nlohmann::json> got;
-  std::string line;
-  while (got.size() < writers.size() && peer.ReadLine(line, std::chrono::seconds(20))) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    got.emplace(j.at("topic").get<std::string>(), j.at("record"));
+    std::string line;
+    while (peer.ReadLine(line, std::chrono::milliseconds(100))) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      got.emplace(j.at("topic").get<std::string>(), j.at("record"));
+    }
   }
   EXPECT_EQ(peer.Wait(std::chrono::seconds(20)), 0);
   ASSERT_EQ(got.size(), writers.size());

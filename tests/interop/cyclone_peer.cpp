@@ -1,11 +1,13 @@
 // The Cyclone DDS side of the vendor-neutrality test: a peer written against Cyclone's C API and
-// the idlc-generated C types. `write` publishes one deterministic sample on every topic of the
-// mesh (QoS from the same profiles as Fast DDS); `read` takes one sample from every topic and
-// prints it as a JSON line {"topic":..., "record":...}.
+// the idlc-generated C types. `write` publishes a deterministic sample on every topic of the mesh
+// (QoS from the same profiles as Fast DDS), again every 100 ms (a volatile reader that matched
+// late misses the first) until SIGTERM; `read` takes one sample from every topic and prints it
+// as a JSON line {"topic":..., "record":...}.
 //
 //   cyclone_peer write|read --domain D --seed S [--timeout SECONDS]
 #include <dds/dds.h>
 
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +24,9 @@
 #include "groundcell/topics.hpp"
 
 namespace {
+
+volatile sig_atomic_t g_stop = 0;
+void OnTerm(int) { g_stop = 1; }
 
 struct Endpoint {
   const groundcell::TopicSpec* topic;
@@ -89,12 +94,16 @@ int main(int argc, char** argv) {
     eps.push_back(ep);
   }
 
+  std::signal(SIGTERM, OnTerm);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   size_t done = 0;
-  while (done < eps.size() && std::chrono::steady_clock::now() < end) {
+  auto next_round = std::chrono::steady_clock::now();
+  while (!g_stop && (mode == "write" || done < eps.size()) && std::chrono::steady_clock::now() < end) {
+    const bool round = std::chrono::steady_clock::now() >= next_round;
+    if (round) next_round += std::chrono::milliseconds(100);
     for (Endpoint& ep : eps) {
-      if (ep.done) continue;
       if (mode == "write") {
+        if (!round) continue;
         dds_publication_matched_status_t st;
         dds_get_publication_matched_status(ep.entity, &st);
         if (st.current_count == 0) continue;
@@ -107,9 +116,10 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "cyclone_peer: write %s: %s\n", std::string(ep.topic->name).c_str(), dds_strretcode(rc));
           return 1;
         }
+        if (!ep.done) ++done;
         ep.done = true;
-        ++done;
       } else {
+        if (ep.done) continue;
         void* samples[1] = {nullptr};
         dds_sample_info_t info[1];
         const dds_return_t n = dds_take(ep.entity, samples, info, 1, 1);
