@@ -1,0 +1,316 @@
+#include "groundcell/qos.hpp"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include "groundcell/error.hpp"
+#include "groundcell/topics.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kSource = GC_SOURCE_DIR;
+const std::string kQosFile = kSource + "/qos/fastdds/groundcell.xml";
+const std::string kShmQosFile = kSource + "/qos/fastdds/groundcell_shm.xml";
+
+TEST(QosLibrary, HeartbeatProfile) {
+  const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
+  EXPECT_EQ(lib.path(), kQosFile);
+  for (const QosProfile* p : {lib.Writer("heartbeat"), lib.Reader("heartbeat")}) {
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(p->name, "heartbeat");
+    EXPECT_EQ(p->reliability, QosProfile::Reliability::kReliable);
+    EXPECT_EQ(p->durability, QosProfile::Durability::kTransientLocal);
+    EXPECT_EQ(p->history, QosProfile::History::kKeepLast);
+    EXPECT_EQ(p->depth, 1);
+    ASSERT_TRUE(p->deadline.has_value());
+    EXPECT_EQ(*p->deadline, std::chrono::nanoseconds(250ms));
+    EXPECT_FALSE(p->lifespan.has_value());
+    EXPECT_EQ(p->liveliness, QosProfile::Liveliness::kAutomatic);
+    ASSERT_TRUE(p->lease_duration.has_value());
+    EXPECT_EQ(*p->lease_duration, std::chrono::nanoseconds(2s));
+    EXPECT_EQ(p->max_samples, 128);
+    EXPECT_EQ(p->max_instances, 128);
+    EXPECT_EQ(p->max_samples_per_instance, 1);
+  }
+  ASSERT_TRUE(lib.Writer("heartbeat")->announcement_period.has_value());
+  EXPECT_EQ(*lib.Writer("heartbeat")->announcement_period, std::chrono::nanoseconds(1s));
+  EXPECT_FALSE(lib.Reader("heartbeat")->announcement_period.has_value());
+}
+
+TEST(QosLibrary, OtherProfiles) {
+  const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
+  const QosProfile* instr = lib.Writer("instruction");
+  ASSERT_NE(instr, nullptr);
+  EXPECT_EQ(instr->durability, QosProfile::Durability::kVolatile);
+  EXPECT_EQ(instr->depth, 2000);
+  ASSERT_TRUE(instr->lifespan.has_value());
+  EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(30s));
+  EXPECT_FALSE(instr->deadline.has_value());
+
+  const QosProfile* scene = lib.Reader("scene");
+  ASSERT_NE(scene, nullptr);
+  EXPECT_EQ(scene->durability, QosProfile::Durability::kTransientLocal);
+  EXPECT_EQ(scene->depth, 4);
+  EXPECT_EQ(*scene->deadline, std::chrono::nanoseconds(1s));
+  EXPECT_EQ(*scene->lifespan, std::chrono::nanoseconds(5s));
+
+  EXPECT_EQ(lib.Writer("no_such_profile"), nullptr);
+  EXPECT_EQ(lib.Reader("no_such_profile"), nullptr);
+  EXPECT_TRUE(lib.HasParticipantProfile("groundcell.participant"));
+  EXPECT_FALSE(lib.HasParticipantProfile("heartbeat"));
+}
+
+TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
+  const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
+  ASSERT_EQ(AllTopics().size(), 20u);
+  for (const TopicSpec* t : AllTopics()) {
+    EXPECT_NE(lib.Writer(std::string(t->profile)), nullptr) << t->name;
+    EXPECT_NE(lib.Reader(std::string(t->profile)), nullptr) << t->name;
+    EXPECT_EQ(FindTopic(t->name), t);
+  }
+  EXPECT_EQ(FindTopic("gc/nope"), nullptr);
+  EXPECT_EQ(lib.Names(), (std::vector<std::string>{"approval", "bench", "heartbeat", "instruction", "pipeline", "scene",
+                                                   "security", "service_state", "verdict"}));
+}
+
+TEST(QosLibrary, ShmFileHasIdenticalTopicProfiles) {
+  const QosLibrary udp = QosLibrary::LoadFastDdsXml(kQosFile);
+  const QosLibrary shm = QosLibrary::LoadFastDdsXml(kShmQosFile);
+  ASSERT_EQ(udp.Names(), shm.Names());
+  ASSERT_FALSE(udp.Names().empty());
+  for (const std::string& name : udp.Names()) {
+    ASSERT_NE(shm.Writer(name), nullptr) << name;
+    ASSERT_NE(shm.Reader(name), nullptr) << name;
+    EXPECT_TRUE(*udp.Writer(name) == *shm.Writer(name)) << "writer profile " << name << " differs";
+    EXPECT_TRUE(*udp.Reader(name) == *shm.Reader(name)) << "reader profile " << name << " differs";
+  }
+  EXPECT_TRUE(shm.HasParticipantProfile("groundcell.participant"));
+}
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+TEST(TopicQosTable, MatchesDocsQosMd) {
+  const std::string doc_path = kSource + "/docs/qos.md";
+  std::ifstream in(doc_path);
+  ASSERT_TRUE(in.good()) << doc_path
+                         << " does not exist; it must hold the output of `groundcell topics --markdown` between "
+                            "<!-- qos-table:begin --> and <!-- qos-table:end -->";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const std::string begin_marker = "<!-- qos-table:begin -->";
+  const std::string end_marker = "<!-- qos-table:end -->";
+  const auto b = doc.find(begin_marker);
+  ASSERT_NE(b, std::string::npos) << doc_path << " lacks the line " << begin_marker;
+  const auto e = doc.find(end_marker, b);
+  ASSERT_NE(e, std::string::npos) << doc_path << " lacks the line " << end_marker << " after " << begin_marker;
+  const std::string in_doc = doc.substr(b + begin_marker.size(), e - b - begin_marker.size());
+
+  const std::string table = TopicQosTable(QosLibrary::LoadFastDdsXml(kQosFile));
+  EXPECT_EQ(Trim(in_doc), Trim(table)) << doc_path
+                                       << " is out of date: regenerate its table with `groundcell topics --markdown`";
+}
+
+TEST(TopicQosTable, Content) {
+  const std::string table = TopicQosTable(QosLibrary::LoadFastDdsXml(kQosFile));
+  EXPECT_EQ(table.rfind("| topic | record | profile | reliability | durability | history | deadline | lifespan | "
+                        "publishers | why |\n|---|",
+                        0),
+            0u);
+  // header, separator and one row per topic
+  EXPECT_EQ(static_cast<size_t>(std::count(table.begin(), table.end(), '\n')), 2 + AllTopics().size());
+  EXPECT_NE(table.find("| `gc/heartbeat` | Heartbeat | heartbeat | reliable | transient local | keep last 1 | 250 ms | "
+                       "infinite | every service |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | volatile | keep last 2000 | "
+                       "infinite | 30 s | cli,suite_runner |"),
+            std::string::npos)
+      << table;
+}
+
+class QosXmlTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/gc_qos_test_XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = dir_ + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  static ConfigError Expect(const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const ConfigError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "expected a ConfigError";
+    return ConfigError("", 0, "", "none thrown");
+  }
+
+  /** A profile file with one writer and one reader profile "p" whose <qos> body is `qos`. */
+  std::string Profiles(const std::string& name, const std::string& qos, const std::string& topic = "") {
+    return Write(name,
+                 "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
+                 "<dds>\n"
+                 "  <profiles>\n"
+                 "    <data_writer profile_name=\"p\">\n"
+                 "      <topic>" + topic + "</topic>\n"
+                 "      <qos>\n" + qos +
+                 "      </qos>\n"
+                 "    </data_writer>\n"
+                 "    <data_reader profile_name=\"p\">\n"
+                 "      <qos><reliability><kind>RELIABLE</kind></reliability></qos>\n"
+                 "    </data_reader>\n"
+                 "  </profiles>\n"
+                 "</dds>\n");
+  }
+
+  std::string dir_;
+};
+
+TEST_F(QosXmlTest, MinimalFileLoads) {
+  const std::string f = Profiles("ok.xml",
+                                 "        <reliability><kind>BEST_EFFORT</kind></reliability>\n"
+                                 "        <deadline><period><sec>DURATION_INFINITY</sec></period></deadline>\n",
+                                 "<historyQos><kind>KEEP_ALL</kind></historyQos>");
+  const QosLibrary lib = QosLibrary::LoadFastDdsXml(f);
+  ASSERT_NE(lib.Writer("p"), nullptr);
+  EXPECT_EQ(lib.Writer("p")->reliability, QosProfile::Reliability::kBestEffort);
+  EXPECT_EQ(lib.Writer("p")->history, QosProfile::History::kKeepAll);
+  EXPECT_FALSE(lib.Writer("p")->deadline.has_value());
+  EXPECT_EQ(lib.Reader("p")->reliability, QosProfile::Reliability::kReliable);
+  EXPECT_EQ(lib.Names(), std::vector<std::string>{"p"});
+}
+
+TEST_F(QosXmlTest, MalformedXml) {
+  const std::string f = Write("bad.xml",
+                              "<?xml version=\"1.0\" ?>\n"
+                              "<dds>\n"
+                              "  <profiles>\n"
+                              "    <data_writer profile_name=\"p\">\n"
+                              "  </profiles>\n"
+                              "</dds>\n");
+  const ConfigError e = Expect([&] { QosLibrary::LoadFastDdsXml(f); });
+  EXPECT_EQ(e.file(), f);
+  EXPECT_GT(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("cannot load QoS profiles"), std::string::npos) << e.what();
+}
+
+TEST_F(QosXmlTest, MissingFile) {
+  EXPECT_THROW(QosLibrary::LoadFastDdsXml(dir_ + "/absent.xml"), ConfigError);
+}
+
+TEST_F(QosXmlTest, UnsupportedPolicy) {
+  const std::string f = Profiles("policy.xml",
+                                 "        <reliability><kind>RELIABLE</kind></reliability>\n"
+                                 "        <ownership><kind>EXCLUSIVE</kind></ownership>\n");
+  const ConfigError e = Expect([&] { QosLibrary::LoadFastDdsXml(f); });
+  EXPECT_EQ(e.file(), f);
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_EQ(e.key(), "ownership");
+  EXPECT_NE(std::string(e.what()).find("unsupported qos policy"), std::string::npos) << e.what();
+}
+
+TEST_F(QosXmlTest, BadValues) {
+  ConfigError e = Expect([&] {
+    QosLibrary::LoadFastDdsXml(Profiles("dur.xml", "        <durability><kind>PERSISTENT</kind></durability>\n"));
+  });
+  EXPECT_EQ(e.key(), "durability");
+  EXPECT_NE(std::string(e.what()).find("PERSISTENT"), std::string::npos) << e.what();
+
+  e = Expect([&] {
+    QosLibrary::LoadFastDdsXml(
+        Profiles("depth.xml", "", "<historyQos><kind>KEEP_LAST</kind><depth>ten</depth></historyQos>"));
+  });
+  EXPECT_EQ(e.key(), "depth");
+  EXPECT_NE(std::string(e.what()).find("expected an integer, found 'ten'"), std::string::npos) << e.what();
+
+  e = Expect([&] {
+    QosLibrary::LoadFastDdsXml(Profiles(
+        "limits.xml", "",
+        "<historyQos><kind>KEEP_LAST</kind><depth>5</depth></historyQos>"
+        "<resourceLimitsQos><max_samples_per_instance>2</max_samples_per_instance></resourceLimitsQos>"));
+  });
+  EXPECT_NE(std::string(e.what()).find("history depth exceeds max_samples_per_instance"), std::string::npos)
+      << e.what();
+
+  e = Expect([&] {
+    QosLibrary::LoadFastDdsXml(
+        Profiles("live.xml",
+                 "        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>"
+                 "<announcement_period><sec>1</sec></announcement_period></liveliness>\n"));
+  });
+  EXPECT_NE(std::string(e.what()).find("announcement_period must be below lease_duration"), std::string::npos)
+      << e.what();
+
+  e = Expect([&] {
+    QosLibrary::LoadFastDdsXml(
+        Profiles("durfield.xml", "        <deadline><period><seconds>1</seconds></period></deadline>\n"));
+  });
+  EXPECT_EQ(e.key(), "seconds");
+}
+
+TEST_F(QosXmlTest, DuplicateProfile) {
+  const std::string f = Write("dup.xml",
+                              "<dds>\n"
+                              "  <profiles>\n"
+                              "    <data_writer profile_name=\"p\"/>\n"
+                              "    <data_writer profile_name=\"p\"/>\n"
+                              "  </profiles>\n"
+                              "</dds>\n");
+  const ConfigError e = Expect([&] { QosLibrary::LoadFastDdsXml(f); });
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("duplicate profile 'p'"), std::string::npos) << e.what();
+}
+
+TEST_F(QosXmlTest, WrongRoot) {
+  const std::string f = Write("root.xml", "<profiles/>\n");
+  const ConfigError e = Expect([&] { QosLibrary::LoadFastDdsXml(f); });
+  EXPECT_NE(std::string(e.what()).find("root element must be <dds>"), std::string::npos) << e.what();
+}
+
+TEST_F(QosXmlTest, TopicQosTableNeedsEveryProfile) {
+  const QosLibrary lib = QosLibrary::LoadFastDdsXml(Profiles("few.xml", ""));
+  try {
+    TopicQosTable(lib);
+    FAIL() << "expected Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("topic gc/instruction names profile 'instruction'"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(FormatDuration, Values) {
+  EXPECT_EQ(FormatDuration(std::nullopt), "infinite");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(250ms)), "250 ms");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1s)), "1 s");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(30s)), "30 s");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1500ms)), "1500 ms");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1500us)), "1500 us");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(0)), "0 s");
+}
+
+}  // namespace
+}  // namespace groundcell
