@@ -1,0 +1,181 @@
+// Bad input to the groundcell CLI and the service binaries: a clear message naming what is wrong
+// and where, a non-zero exit, and nothing started or half-written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/process.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+
+class CliInputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/gc-cli-testXXXXXX";
+    dir_ = ::mkdtemp(tmpl);
+    env_ = {{"GROUNDCELL_DOMAIN", "52"}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  testing::CommandResult Cli(std::vector<std::string> args, std::map<std::string, std::string> env = {}) {
+    args.insert(args.begin(), testing::Bin("groundcell"));
+    for (const auto& [k, v] : env_) env.emplace(k, v);
+    return testing::Run(args, env, 30s);
+  }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string p = dir_ + "/" + name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  static std::string Manifest(const std::string& service_extra) {
+    return "manifest: t\nversion: 1\nheartbeat_period: 100 ms\nservices:\n  - name: watchdog\n    exec: gc-watchdog\n" +
+           service_extra;
+  }
+  void ExpectNothingStarted() {
+    EXPECT_FALSE(std::filesystem::exists(dir_ + "/run/mesh.json"));
+    EXPECT_EQ(Cli({"status"}).exit_code, 1);
+  }
+
+  std::string dir_;
+  std::map<std::string, std::string> env_;
+};
+
+TEST_F(CliInputTest, NoOrUnknownSubcommand) {
+  auto r = Cli({});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("subcommand"), std::string::npos) << r.err;
+  r = Cli({"fly"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("fly"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, MissingManifestFile) {
+  const auto r = Cli({"up", "--manifest", dir_ + "/nope.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.yaml: cannot read file"), std::string::npos) << r.err;
+  ExpectNothingStarted();
+}
+
+TEST_F(CliInputTest, ManifestUnknownKeyNamesFileLineAndKey) {
+  const std::string m = Write("m.yaml", Manifest("    colour: blue\n"));
+  const auto r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(m + ":7: 'services[0].colour': unknown key"), std::string::npos) << r.err;
+  ExpectNothingStarted();
+}
+
+TEST_F(CliInputTest, ManifestNumberWithoutUnit) {
+  const std::string m = Write("m.yaml", "manifest: t\nversion: 1\nheartbeat_period: 100\nservices:\n  - name: w\n    exec: gc-watchdog\n");
+  const auto r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(m + ":3: 'heartbeat_period': missing unit"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, ManifestWrongTypeAndSyntax) {
+  std::string m = Write("t.yaml", Manifest("    max_restarts: lots\n"));
+  auto r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'services[0].max_restarts': expected an integer, found 'lots'"), std::string::npos) << r.err;
+  m = Write("s.yaml", "manifest: [unclosed\n");
+  r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("YAML syntax error"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, ManifestUnknownBinary) {
+  const std::string m = Write("m.yaml", "manifest: t\nversion: 1\nheartbeat_period: 100 ms\nservices:\n  - name: x\n    exec: gc-no-such-service\n");
+  const auto r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'gc-no-such-service' not found"), std::string::npos) << r.err;
+  ExpectNothingStarted();
+}
+
+TEST_F(CliInputTest, MissingCellFileAndBadDomain) {
+  auto r = Cli({"up", "--cell", dir_ + "/cell.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cell.yaml: no such cell file"), std::string::npos) << r.err;
+  ExpectNothingStarted();
+  r = Cli({"status", "--domain", "999"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--domain"), std::string::npos) << r.err;
+  r = Cli({"status"}, {{"GROUNDCELL_DOMAIN", "abc"}});
+  // env_ wins for keys given twice; use a fresh environment for this one
+  r = testing::Run({testing::Bin("groundcell"), "status"}, {{"GROUNDCELL_DOMAIN", "abc"}}, 30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("GROUNDCELL_DOMAIN must be a DDS domain ID 0..232, not 'abc'"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, StatusAndDownWithoutMesh) {
+  auto r = Cli({"status"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no mesh is up on domain 52"), std::string::npos) << r.err;
+  r = Cli({"down"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no mesh is up on domain 52"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, CorruptStateFile) {
+  std::filesystem::create_directories(dir_ + "/run");
+  Write("run/mesh.json", "{ not json");
+  const auto r = Cli({"status"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("mesh.json: unreadable mesh state"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, EchoUnknownTopicListsKnownOnes) {
+  auto r = Cli({"echo", "gc/nope", "--timeout", "1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown topic 'gc/nope'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gc/heartbeat"), std::string::npos) << r.err;
+  r = Cli({"echo", "gc/heartbeat", "--count", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(CliInputTest, EchoCountNotReachedFails) {
+  const auto r = Cli({"echo", "gc/verdict", "--count", "1", "--timeout", "0.5"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("received 0 of 1 records on gc/verdict"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, MalformedQosFile) {
+  const std::string q = Write("q.xml", "<dds><profiles><data_writer profile_name=\"x\"><qos><bogus/></qos>"
+                                       "</data_writer></profiles></dds>");
+  auto r = Cli({"topics", "--qos", q});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(q + ":1: 'bogus': unsupported qos policy"), std::string::npos) << r.err;
+  const std::string broken = Write("b.xml", "<dds><profiles>");
+  r = Cli({"topics", "--qos", broken});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot load QoS profiles"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, ServiceBinaryRejectsBadArguments) {
+  const std::string wd = testing::Bin("gc-watchdog");
+  auto r = testing::Run({wd, "--bogus"}, env_, 30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  r = testing::Run({wd, "--param", "novalue"}, env_, 30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--param expects key=value, got 'novalue'"), std::string::npos) << r.err;
+  r = testing::Run({wd, "--heartbeat-ms", "5"}, env_, 30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("heartbeat-ms"), std::string::npos) << r.err;
+  r = testing::Run({wd, "--qos", dir_ + "/missing.xml"}, env_, 30s);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.xml"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, ServiceWithUnloadableProfilesExitsWithError) {
+  const std::string q = Write("broken.xml", "<dds><profiles><participant profile_name=\"groundcell.participant\">");
+  const auto r = testing::Run({testing::Bin("gc-watchdog"), "--qos", q, "--run-dir", dir_ + "/svc"}, env_, 30s);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("broken.xml: Fast DDS could not load the QoS profiles"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace groundcell

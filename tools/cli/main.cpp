@@ -60,6 +60,18 @@ int main(int argc, char** argv) {
   topics_cmd->add_flag("--markdown", markdown, "print the table of docs/qos.md");
   topics_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  if (argc >= 2 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::fprintf(stderr, "groundcell: unknown command '%s' (commands: %s)\n", argv[1], known.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
