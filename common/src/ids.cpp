@@ -49,7 +49,7 @@ uint64_t DeriveRecordId(std::string_view kind, uint64_t parent, std::string_view
 }
 
 ServiceKey ServiceKeyOf(std::string_view service) {
-  uint64_t h = 1469598103934665603ULL;
+  uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis (0xcbf29ce484222325)
   for (unsigned char c : service) h = (h ^ c) * 1099511628211ULL;
   return ServiceKey(h == 0 ? 1 : h);
 }

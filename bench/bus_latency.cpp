@@ -1,0 +1,288 @@
+// Benchmark (not a test): one-hop record latency through the groundcell bus against a raw Fast
+// DDS ping-pong of the same record, same QoS profile and same transport, in the same run.
+//
+// A ping travels to an echo process that writes it back as a pong; one-way latency = RTT / 2.
+// Rounds alternate raw and bus so machine drift hits both alike. Also reports each service's
+// start-up time (exec to first heartbeat) and resident memory.
+//
+//   gc-bench-bus [--samples N] [--rounds R] [--domain D]
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gcidl_fast/opsPubSubTypes.h"
+#include "groundcell/clock.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/qos.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+using groundcell::BenchRecord;
+
+namespace {
+
+/** Ping-pong endpoints, either through the Bus or through raw Fast DDS calls. */
+class PingPong {
+ public:
+  virtual ~PingPong() = default;
+  virtual void Send(const BenchRecord& r) = 0;
+  virtual int Matched() = 0;
+  std::function<void(const BenchRecord&)> on_receive;
+};
+
+class BusPingPong : public PingPong {
+ public:
+  BusPingPong(int domain, bool echo)
+      : bus_({domain, groundcell::DefaultQosFile(), "groundcell.participant", echo ? "bench-echo" : "bench"}) {
+    const auto& out = echo ? groundcell::topics::kBenchPong : groundcell::topics::kBenchPing;
+    const auto& in = echo ? groundcell::topics::kBenchPing : groundcell::topics::kBenchPong;
+    writer_ = bus_.Advertise(out);
+    sub_ = bus_.Subscribe(in, [this](const BenchRecord& r, const groundcell::SampleInfo&) { on_receive(r); });
+  }
+  void Send(const BenchRecord& r) override { writer_.Write(r); }
+  int Matched() override { return writer_.MatchedReaders(); }
+
+ private:
+  groundcell::FastDdsBus bus_;
+  groundcell::Writer<BenchRecord> writer_;
+  groundcell::Subscription sub_;
+};
+
+class RawPingPong : public PingPong, public fdds::DataReaderListener {
+ public:
+  RawPingPong(int domain, bool echo) {
+    auto* f = fdds::DomainParticipantFactory::get_instance();
+    f->load_XML_profiles_file(groundcell::DefaultQosFile());
+    fdds::DomainParticipantQos pq;
+    f->get_participant_qos_from_profile("groundcell.participant", pq);
+    participant_ = f->create_participant(domain, pq);
+    fdds::TypeSupport ts(new groundcell::BenchRecordPubSubType());
+    ts.register_type(participant_);
+    fdds::Topic* ping = participant_->create_topic("gc/bench/ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* pong = participant_->create_topic("gc/bench/pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    writer_ = publisher_->create_datawriter_with_profile(echo ? pong : ping, "bench");
+    reader_ = subscriber_->create_datareader_with_profile(echo ? ping : pong, "bench", this);
+  }
+  ~RawPingPong() override {
+    reader_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  void Send(const BenchRecord& r) override { writer_->write(const_cast<BenchRecord*>(&r)); }
+  int Matched() override {
+    fdds::PublicationMatchedStatus st;
+    writer_->get_publication_matched_status(st);
+    return st.current_count;
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&buffer_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) on_receive(buffer_);
+    }
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  fdds::DataWriter* writer_ = nullptr;
+  fdds::DataReader* reader_ = nullptr;
+  BenchRecord buffer_;
+};
+
+std::unique_ptr<PingPong> Make(const std::string& kind, int domain, bool echo) {
+  if (kind == "bus") return std::make_unique<BusPingPong>(domain, echo);
+  return std::make_unique<RawPingPong>(domain, echo);
+}
+
+int RunEcho(const std::string& kind, int domain) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  auto pp = Make(kind, domain, true);
+  PingPong* p = pp.get();
+  pp->on_receive = [p](const BenchRecord& r) { p->Send(r); };
+  int sig = 0;
+  sigwait(&set, &sig);
+  return 0;
+}
+
+struct Stats {
+  double p50, p95, p99, max;
+};
+
+Stats Summarize(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))]; };
+  return {at(0.50), at(0.95), at(0.99), us.back()};
+}
+
+/** One-way latencies (us) of `samples` ping-pongs of `payload` bytes. */
+std::vector<double> Measure(const std::string& kind, int domain, size_t payload, int samples) {
+  const pid_t echo = ::fork();
+  if (echo == 0) {
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string d = std::to_string(domain);
+    ::execl(self.c_str(), self.c_str(), "--echo", kind.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  auto pp = Make(kind, domain, false);
+  std::mutex mu;
+  std::condition_variable cv;
+  uint64_t got = 0;
+  pp->on_receive = [&](const BenchRecord& r) {
+    std::lock_guard<std::mutex> lock(mu);
+    got = r.seq();
+    cv.notify_one();
+  };
+  while (pp->Matched() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  BenchRecord rec;
+  rec.channel(1);
+  rec.payload().assign(payload, 0x5a);
+  std::vector<double> out;
+  const int warmup = 200;
+  for (int i = 1; i <= warmup + samples; ++i) {
+    rec.seq(static_cast<uint64_t>(i));
+    const int64_t t0 = groundcell::MonotonicNowNs();
+    rec.sent_wall_ns(t0);
+    pp->Send(rec);
+    std::unique_lock<std::mutex> lock(mu);
+    if (!cv.wait_for(lock, std::chrono::seconds(2), [&] { return got == static_cast<uint64_t>(i); })) {
+      std::fprintf(stderr, "bench: pong %d lost (%s)\n", i, kind.c_str());
+      continue;
+    }
+    const int64_t t1 = groundcell::MonotonicNowNs();
+    if (i > warmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
+  }
+  pp.reset();
+  ::kill(echo, SIGTERM);
+  int status = 0;
+  ::waitpid(echo, &status, 0);
+  return out;
+}
+
+long RssKb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+void ServiceFootprint(int domain) {
+  const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+  const std::string run = "/tmp/gc-bench-run-" + std::to_string(::getpid());
+  std::printf("\nservice start-up (exec to first heartbeat seen) and resident memory after 1 s:\n");
+  std::printf("%-14s %12s %10s\n", "service", "startup_ms", "rss_MiB");
+  for (const std::string name : {"watchdog", "ledger"}) {
+    groundcell::FastDdsBus bus({domain, groundcell::DefaultQosFile(), "groundcell.participant", "bench-observer"});
+    std::atomic<int64_t> first{0};
+    auto sub = bus.Subscribe(groundcell::topics::kHeartbeat, [&](const groundcell::Heartbeat& hb,
+                                                                  const groundcell::SampleInfo&) {
+      if (hb.service().to_string() == name && first.load() == 0) first = groundcell::MonotonicNowNs();
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // observer discovered first
+    const int64_t t0 = groundcell::MonotonicNowNs();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const std::string exe = bin + "/gc-" + name;
+      const std::string d = std::to_string(domain);
+      ::execl(exe.c_str(), exe.c_str(), "--domain", d.c_str(), "--run-dir", run.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    while (first.load() == 0 && groundcell::MonotonicNowNs() - t0 < 10'000'000'000LL) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const long rss = RssKb(pid);
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    std::printf("%-14s %12.1f %10.1f\n", name.c_str(), first.load() ? static_cast<double>(first.load() - t0) / 1e6 : -1.0,
+                static_cast<double>(rss) / 1024.0);
+  }
+  std::filesystem::remove_all(run);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
+  int samples = 2000;
+  int rounds = 3;
+  int domain = 61;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "--echo") {
+      for (int j = i + 2; j + 1 < argc; j += 2) {
+        if (std::string(argv[j]) == "--domain") domain = std::atoi(argv[j + 1]);
+      }
+      return RunEcho(argv[i + 1], domain);
+    }
+    if (k == "--samples") {
+      samples = std::atoi(argv[i + 1]);
+    } else if (k == "--rounds") {
+      rounds = std::atoi(argv[i + 1]);
+    } else if (k == "--domain") {
+      domain = std::atoi(argv[i + 1]);
+    } else {
+      std::fprintf(stderr, "usage: gc-bench-bus [--samples N] [--rounds R] [--domain D]\n");
+      return 2;
+    }
+  }
+  if (samples < 100 || rounds < 1 || domain < 0 || domain > 232) {
+    std::fprintf(stderr, "gc-bench-bus: need --samples >= 100, --rounds >= 1, --domain 0..232\n");
+    return 2;
+  }
+  std::printf("one-hop latency, bus vs raw Fast DDS ping-pong (QoS profile 'bench', %s), %d rounds x %d samples\n",
+              groundcell::DefaultQosFile().c_str(), rounds, samples);
+  std::printf("%-8s %-5s %9s %9s %9s %9s\n", "record", "path", "p50_us", "p95_us", "p99_us", "max_us");
+  // payload so that the serialized record is 256 B / 4 KiB: header is 4+8+8+4 bytes + 4 length
+  for (const size_t record : {size_t{256}, size_t{4096}}) {
+    const size_t payload = record - 28;
+    std::vector<double> raw, bus;
+    for (int r = 0; r < rounds; ++r) {
+      auto a = Measure("raw", domain, payload, samples);
+      raw.insert(raw.end(), a.begin(), a.end());
+      auto b = Measure("bus", domain, payload, samples);
+      bus.insert(bus.end(), b.begin(), b.end());
+    }
+    const Stats sr = Summarize(raw);
+    const Stats sb = Summarize(bus);
+    const char* label = record == 256 ? "256B" : "4KiB";
+    std::printf("%-8s %-5s %9.1f %9.1f %9.1f %9.1f\n", label, "raw", sr.p50, sr.p95, sr.p99, sr.max);
+    std::printf("%-8s %-5s %9.1f %9.1f %9.1f %9.1f\n", label, "bus", sb.p50, sb.p95, sb.p99, sb.max);
+    std::printf("%-8s ratio bus/raw: p50 %.2f  p95 %.2f  p99 %.2f  (target p50 <= 1.5)\n", label, sb.p50 / sr.p50,
+                sb.p95 / sr.p95, sb.p99 / sr.p99);
+  }
+  ServiceFootprint(domain);
+  return 0;
+}
