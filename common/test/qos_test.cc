@@ -20,7 +20,6 @@ using namespace std::chrono_literals;
 
 const std::string kSource = GC_SOURCE_DIR;
 const std::string kQosFile = kSource + "/qos/fastdds/groundcell.xml";
-const std::string kShmQosFile = kSource + "/qos/fastdds/groundcell_shm.xml";
 
 TEST(QosLibrary, HeartbeatProfile) {
   const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
@@ -83,18 +82,28 @@ TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
                                                    "security", "service_state", "verdict"}));
 }
 
-TEST(QosLibrary, ShmFileHasIdenticalTopicProfiles) {
-  const QosLibrary udp = QosLibrary::LoadFastDdsXml(kQosFile);
-  const QosLibrary shm = QosLibrary::LoadFastDdsXml(kShmQosFile);
-  ASSERT_EQ(udp.Names(), shm.Names());
-  ASSERT_FALSE(udp.Names().empty());
-  for (const std::string& name : udp.Names()) {
-    ASSERT_NE(shm.Writer(name), nullptr) << name;
-    ASSERT_NE(shm.Reader(name), nullptr) << name;
-    EXPECT_TRUE(*udp.Writer(name) == *shm.Writer(name)) << "writer profile " << name << " differs";
-    EXPECT_TRUE(*udp.Reader(name) == *shm.Reader(name)) << "reader profile " << name << " differs";
+// Every other profile file in qos/fastdds/ (groundcell_shm.xml, groundcell_udpv4.xml...) differs
+// from the default only in its participant and transports: its topic profiles are identical.
+TEST(QosLibrary, OtherProfileFilesHaveIdenticalTopicProfiles) {
+  const QosLibrary def = QosLibrary::LoadFastDdsXml(kQosFile);
+  ASSERT_FALSE(def.Names().empty());
+  std::vector<std::string> others;
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/qos/fastdds")) {
+    if (e.path().extension() == ".xml" && e.path() != std::filesystem::path(kQosFile)) others.push_back(e.path());
   }
-  EXPECT_TRUE(shm.HasParticipantProfile("groundcell.participant"));
+  ASSERT_FALSE(others.empty()) << "no alternative profile file beside " << kQosFile;
+  for (const std::string& file : others) {
+    SCOPED_TRACE(file);
+    const QosLibrary other = QosLibrary::LoadFastDdsXml(file);
+    ASSERT_EQ(def.Names(), other.Names());
+    for (const std::string& name : def.Names()) {
+      ASSERT_NE(other.Writer(name), nullptr) << name;
+      ASSERT_NE(other.Reader(name), nullptr) << name;
+      EXPECT_TRUE(*def.Writer(name) == *other.Writer(name)) << "writer profile " << name << " differs";
+      EXPECT_TRUE(*def.Reader(name) == *other.Reader(name)) << "reader profile " << name << " differs";
+    }
+    EXPECT_TRUE(other.HasParticipantProfile("groundcell.participant"));
+  }
 }
 
 std::string Trim(const std::string& s) {

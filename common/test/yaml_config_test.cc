@@ -202,17 +202,20 @@ TEST_F(YamlConfigTest, SyntaxErrorNamesItsLine) {
   const std::string f = Write("syntax.yaml",
                               "a: 1\n"
                               "b: 2\n"
-                              "c: [1, 2\n");
+                              "  c: 3\n"
+                              "d: 4\n");
   const ConfigError e = Expect([&] { LoadYamlFile(f); });
   EXPECT_EQ(e.file(), f);
-  EXPECT_EQ(e.line(), 4);
-  EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(std::string(e.what()).find(f + ":3: YAML syntax error"), std::string::npos) << e.what();
 
   const std::string g = Write("syntax2.yaml",
                               "a: 1\n"
-                              "b: \"unterminated\n");
+                              "b: [1, 2}\n"
+                              "c: 3\n");
   const ConfigError e2 = Expect([&] { LoadYamlFile(g); });
   EXPECT_EQ(e2.line(), 2);
+  EXPECT_NE(std::string(e2.what()).find("YAML syntax error"), std::string::npos) << e2.what();
 }
 
 TEST_F(YamlConfigTest, EmptyFile) {
