@@ -33,3 +33,8 @@ add_executable(common_test
 target_link_libraries(common_test PRIVATE gc_service gc_config GTest::gtest_main)
 target_compile_definitions(common_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(common_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+add_executable(cyclone_qos_test test/cyclone_qos_test.cc)
+target_link_libraries(cyclone_qos_test PRIVATE gc_cyclone_qos GTest::gtest_main)
+target_compile_definitions(cyclone_qos_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cyclone_qos_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
