@@ -18,7 +18,9 @@
 namespace groundcell {
 namespace {
 
-constexpr int kDomain = 41;
+// ctest runs each case as its own process, possibly at the same time: one domain per case.
+constexpr int kCycloneToFastDomain = 41;
+constexpr int kFastToCycloneDomain = 42;
 
 nlohmann::json Expected(const TopicSpec& t, uint64_t seed) {
   const idl::RecordTypeInfo* type = idl::FindRecordType(t.type);
@@ -71,7 +73,7 @@ TEST(InteropTest, EveryRecordTypeIsCovered) {
 
 TEST(InteropTest, CycloneWriterToFastDdsReader) {
   constexpr uint64_t kSeed = 11;
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "interop-fast-reader"});
+  FastDdsBus bus({kCycloneToFastDomain, DefaultQosFile(), "groundcell.participant", "interop-fast-reader"});
   std::mutex mu;
   std::map<std::string, nlohmann::json> got;
   std::vector<Subscription> subs;
@@ -84,7 +86,7 @@ TEST(InteropTest, CycloneWriterToFastDdsReader) {
     };
     subs.push_back(bus.CreateReader(*t, *type, std::move(h)));
   }
-  testing::Background peer({testing::Bin("cyclone_peer"), "write", "--domain", std::to_string(kDomain), "--seed",
+  testing::Background peer({testing::Bin("cyclone_peer"), "write", "--domain", std::to_string(kCycloneToFastDomain), "--seed",
                             std::to_string(kSeed), "--timeout", "30"});
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(40);
   for (;;) {
@@ -110,9 +112,9 @@ TEST(InteropTest, CycloneWriterToFastDdsReader) {
 
 TEST(InteropTest, FastDdsWriterToCycloneReader) {
   constexpr uint64_t kSeed = 12;
-  testing::Background peer({testing::Bin("cyclone_peer"), "read", "--domain", std::to_string(kDomain), "--seed",
+  testing::Background peer({testing::Bin("cyclone_peer"), "read", "--domain", std::to_string(kFastToCycloneDomain), "--seed",
                             std::to_string(kSeed), "--timeout", "30"});
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "interop-fast-writer"});
+  FastDdsBus bus({kFastToCycloneDomain, DefaultQosFile(), "groundcell.participant", "interop-fast-writer"});
   struct W {
     const TopicSpec* topic;
     const idl::RecordTypeInfo* type;

@@ -17,7 +17,8 @@ std::string HexU64(uint64_t v) {
 uint64_t ParseHexU64(std::string_view text) {
   std::string_view t = text;
   if (t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'X')) t.remove_prefix(2);
-  if (t.empty() || t.size() > 16) throw Error("not a 64-bit hex ID: '" + std::string(text) + "'");
+  // exactly 16 digits, as HexU64 writes them: a truncated ID must not parse as another one
+  if (t.size() != 16) throw Error("not a 64-bit hex ID (16 hex digits): '" + std::string(text) + "'");
   uint64_t v = 0;
   for (char c : t) {
     int d = 0;

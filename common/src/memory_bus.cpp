@@ -1,6 +1,7 @@
 #include "groundcell/memory_bus.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <deque>
 
 #include "groundcell/clock.hpp"
@@ -19,7 +20,11 @@ struct MemoryBus::TopicState {
   const idl::RecordTypeInfo* type = nullptr;
   std::vector<std::shared_ptr<Reader>> readers;
   // transient-local history, per instance, as the writer profile keeps it
-  std::map<uint64_t, std::deque<std::shared_ptr<void>>> history;
+  struct Kept {
+    std::shared_ptr<void> sample;
+    int64_t written_ns;  // monotonic, for the writer's lifespan
+  };
+  std::map<uint64_t, std::deque<Kept>> history;
   const QosProfile* writer_qos = nullptr;
   size_t published = 0;
   int writers = 0;
@@ -106,15 +111,19 @@ std::unique_ptr<RawReader> MemoryBus::CreateReader(const TopicSpec& topic, const
     if (r->qos == nullptr) throw Error(qos_.path() + ": no reader QoS profile '" + std::string(topic.profile) + "'");
     t.readers.push_back(r);
     if (r->qos->durability == QosProfile::Durability::kTransientLocal) {
+      const int64_t now = MonotonicNowNs();
+      const int64_t lifespan = t.writer_qos->lifespan ? t.writer_qos->lifespan->count() : INT64_MAX;
       for (auto& [inst, q] : t.history) {
-        for (auto& s : q) replay.push_back(s);
+        // under mu_: Deliver() and CheckDeadlines() (maybe on the deadline thread) use this map too
+        if (!q.empty()) r->deadline_start[inst] = now;
+        for (auto& k : q) {
+          if (now - k.written_ns < lifespan) replay.push_back(k.sample);  // expired samples are never delivered
+        }
       }
     }
   }
   for (auto& s : replay) {
-    const uint64_t inst = type.key_hash(s.get());
-    r->deadline_start[inst] = MonotonicNowNs();
-    if (r->handlers.on_data) r->handlers.on_data(s.get(), SampleInfo{WallNowNs(), inst});
+    if (r->handlers.on_data) r->handlers.on_data(s.get(), SampleInfo{WallNowNs(), type.key_hash(s.get())});
   }
   return std::make_unique<MemoryReader>(*this, r);
 }
@@ -130,7 +139,7 @@ void MemoryBus::Deliver(TopicState& t, const void* sample) {
       std::shared_ptr<void> copy(type->create(), [type](void* p) { type->destroy(p); });
       type->copy(sample, copy.get());
       auto& q = t.history[inst];
-      q.push_back(std::move(copy));
+      q.push_back({std::move(copy), MonotonicNowNs()});
       const int depth = t.writer_qos->history == QosProfile::History::kKeepLast ? t.writer_qos->depth : 1 << 30;
       while (static_cast<int>(q.size()) > depth) q.pop_front();
     }
@@ -177,6 +186,7 @@ void MemoryBus::CheckDeadlines(int64_t now_ns) {
 }
 
 void MemoryBus::StartDeadlineThread(int period_ms) {
+  GC_DEMAND(!deadline_thread_.joinable());
   deadline_thread_ = std::thread([this, period_ms] {
     for (;;) {
       {

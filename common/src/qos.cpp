@@ -80,6 +80,7 @@ QosProfile ReadProfile(const std::string& file, const XMLElement* p, bool writer
               }
             } else if (hn == "depth") {
               q.depth = static_cast<int>(Integer(file, h));
+              if (q.depth < 1) Bad(file, h, "history depth must be at least 1");
             } else {
               Bad(file, h, "unknown historyQos field");
             }
@@ -269,7 +270,8 @@ std::string FormatDuration(const std::optional<std::chrono::nanoseconds>& d) {
   const long long ns = d->count();
   if (ns % 1000000000LL == 0) return std::to_string(ns / 1000000000LL) + " s";
   if (ns % 1000000LL == 0) return std::to_string(ns / 1000000LL) + " ms";
-  return std::to_string(ns / 1000) + " us";
+  if (ns % 1000LL == 0) return std::to_string(ns / 1000) + " us";
+  return std::to_string(ns) + " ns";  // not "0 us" for 500 ns
 }
 
 }  // namespace groundcell

@@ -1,5 +1,6 @@
 #include "groundcell/yaml_config.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -210,6 +211,10 @@ std::optional<double> YamlMap::OptQuantity(std::string_view key, Dimension dim, 
   const Suffix* suffix = SuffixOf(key);
   double bare = 0;
   if (YAML::convert<double>::decode(n, bare)) {
+    // YAML's .inf and .nan: a NaN would slip through every range check after this
+    if (!std::isfinite(bare)) {
+      Fail(key, "expected " + std::string(DimensionName(dim)) + ", found '" + n.Scalar() + "' (not a finite number)");
+    }
     if (suffix != nullptr) {
       if (DimensionOf(suffix->unit) != dim) Fail(key, "the key's unit suffix does not name " + std::string(DimensionName(dim)));
       return *ToSi(bare * suffix->scale, suffix->unit, dim);

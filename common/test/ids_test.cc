@@ -39,6 +39,9 @@ TEST(ParseHexU64, RejectsBadText) {
   EXPECT_THROW(ParseHexU64(""), Error);
   EXPECT_THROW(ParseHexU64("0x"), Error);
   EXPECT_THROW(ParseHexU64("00000000000000000"), Error);  // 17 digits
+  EXPECT_THROW(ParseHexU64("000000000000001"), Error);    // 15 digits: a truncated ID
+  EXPECT_THROW(ParseHexU64("abc"), Error);
+  EXPECT_THROW(ParseHexU64("0xff"), Error);
   EXPECT_THROW(ParseHexU64("000000000000000g"), Error);
   EXPECT_THROW(ParseHexU64("0000 00000000000"), Error);
   EXPECT_THROW(ParseHexU64("-000000000000001"), Error);

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gc_records_fast.hpp"
@@ -181,6 +184,39 @@ TEST(MemoryBus, DataResetsTheDeadline) {
   EXPECT_EQ(missed, 1);
 }
 
+TEST(MemoryBus, DeadlineThread) {
+  MemoryBus bus(Profiles());
+  std::atomic<int> missed{0};
+  Subscription sub = bus.Subscribe(
+      topics::kHeartbeat, [](const groundcell::Heartbeat&, const SampleInfo&) {}, [&](uint64_t) { ++missed; });
+  Writer<groundcell::Heartbeat> w = bus.Advertise(topics::kHeartbeat);
+  const int64_t start = MonotonicNowNs();
+  w.Write(MakeBeat("watchdog", 1));
+  bus.StartDeadlineThread(10);
+  while (missed.load() == 0 && MonotonicNowNs() - start < 3000 * kMs) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const int64_t elapsed = MonotonicNowNs() - start;
+  EXPECT_EQ(missed.load(), 1);
+  EXPECT_GE(elapsed, 250 * kMs);
+}
+
+TEST(MemoryBus, LateReaderDeadlineStartsAtReplay) {
+  MemoryBus bus(Profiles());
+  Writer<groundcell::Heartbeat> w = bus.Advertise(topics::kHeartbeat);
+  w.Write(MakeBeat("watchdog", 1));
+  int data = 0;
+  int missed = 0;
+  Subscription late = bus.Subscribe(
+      topics::kHeartbeat, [&](const groundcell::Heartbeat&, const SampleInfo&) { ++data; }, [&](uint64_t) { ++missed; });
+  EXPECT_EQ(data, 1);  // heartbeat is transient-local
+  const int64_t now = MonotonicNowNs();
+  bus.CheckDeadlines(now + 100 * kMs);
+  EXPECT_EQ(missed, 0);
+  bus.CheckDeadlines(now + 300 * kMs);
+  EXPECT_EQ(missed, 1);
+}
+
 TEST(MemoryBus, NoDeadlineOnTopicsWithoutOne) {
   MemoryBus bus(Profiles());
   int missed = 0;
@@ -215,6 +251,39 @@ TEST(MemoryBus, PublishedCount) {
   EXPECT_EQ(bus.Published("gc/instruction"), 3u);
   EXPECT_EQ(bus.Published("gc/verdict"), 0u);
   EXPECT_EQ(bus.Published("gc/unknown"), 0u);
+}
+
+}  // namespace
+}  // namespace groundcell
+
+namespace groundcell {
+namespace {
+
+TEST(MemoryBusLifespanTest, ExpiredTransientLocalSamplesAreNotReplayed) {
+  // A profile file whose transient-local writer keeps samples for 50 ms only.
+  const std::string path = ::testing::TempDir() + "/lifespan_qos.xml";
+  {
+    std::ofstream out(path);
+    out << "<dds><profiles>"
+           "<data_writer profile_name=\"service_state\"><topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth>"
+           "</historyQos></topic><qos><durability><kind>TRANSIENT_LOCAL</kind></durability>"
+           "<lifespan><duration><sec>0</sec><nanosec>50000000</nanosec></duration></lifespan></qos></data_writer>"
+           "<data_reader profile_name=\"service_state\"><qos><durability><kind>TRANSIENT_LOCAL</kind></durability>"
+           "</qos></data_reader></profiles></dds>";
+  }
+  MemoryBus bus(QosLibrary::LoadFastDdsXml(path));
+  auto writer = bus.Advertise(topics::kServiceState);
+  groundcell::ServiceState s;
+  s.service_key(7);
+  s.service("fresh");
+  writer.Write(s);
+  int early = 0;
+  auto r1 = bus.Subscribe(topics::kServiceState, [&](const groundcell::ServiceState&, const SampleInfo&) { ++early; });
+  EXPECT_EQ(early, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  int late = 0;
+  auto r2 = bus.Subscribe(topics::kServiceState, [&](const groundcell::ServiceState&, const SampleInfo&) { ++late; });
+  EXPECT_EQ(late, 0);
 }
 
 }  // namespace

@@ -319,6 +319,8 @@ TEST(FormatDuration, Values) {
   EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1500ms)), "1500 ms");
   EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1500us)), "1500 us");
   EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(0)), "0 s");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(500)), "500 ns");
+  EXPECT_EQ(FormatDuration(std::chrono::nanoseconds(1500)), "1500 ns");
 }
 
 }  // namespace

@@ -169,6 +169,21 @@ TEST_F(YamlConfigTest, UnitSuffixAcceptsBareNumbers) {
   EXPECT_EQ(e.key(), "wrong_s");
 }
 
+TEST_F(YamlConfigTest, NonFiniteQuantityRejected) {
+  const std::string f = Write("nan.yaml",
+                              "reach_mm: .nan\n"
+                              "timeout_s: .inf\n"
+                              "gap: .nan\n");
+  YamlMap m(LoadYamlFile(f), f, "");
+  ConfigError e = Expect([&] { m.Quantity("reach_mm", Dimension::kLength); });
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+  e = Expect([&] { m.Quantity("timeout_s", Dimension::kTime); });
+  EXPECT_EQ(e.line(), 2);
+  e = Expect([&] { m.Quantity("gap", Dimension::kLength, UNIT_MILLIMETRE); });
+  EXPECT_EQ(e.line(), 3);
+}
+
 TEST_F(YamlConfigTest, BareUnitArgument) {
   const std::string f = Write("bare.yaml", "reach: 20\n");
   YamlMap m(LoadYamlFile(f), f, "");

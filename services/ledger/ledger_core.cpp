@@ -19,7 +19,11 @@ std::string LedgerLine(std::string_view topic, const idl::RecordTypeInfo& type, 
 
 LedgerCore::LedgerCore(const std::string& path) {
   const auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
+  if (!dir.empty()) {
+    std::error_code ec;  // not filesystem_error: the contract is groundcell::Error
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error(path + ": cannot create the ledger directory (" + ec.message() + ")");
+  }
   file_ = std::fopen(path.c_str(), "a");
   if (file_ == nullptr) throw Error(path + ": cannot open the ledger for appending");
 }

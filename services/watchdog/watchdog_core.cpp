@@ -71,7 +71,9 @@ std::vector<groundcell::ServiceState> WatchdogCore::States() const {
     s.last_heartbeat_wall_ns(e.last_heartbeat_wall_ns);
     out.push_back(s);
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.service() < b.service(); });
+  // fixed_string has no operator<: a.service() < b.service() would compare its const char* pointers
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.service().to_string() < b.service().to_string(); });
   return out;
 }
 

@@ -48,27 +48,38 @@ std::string ResolveExec(const std::string& exec, const std::string& bin_dir) {
 }
 
 int CleanSharedMemory(const std::string& shm_dir) {
-  // Fast DDS keeps an "<name>_el" lock file beside each segment and port, flock()ed while the
-  // owner lives. A lock we can take, or a port with no lock file at all, belongs to no one.
+  // Fast DDS keeps a lock file beside each segment and port, flock()ed while the owner lives:
+  // "<name>_el" (segments, ports opened exclusively) or "<name>_sl" (ports opened shared, each
+  // listener holding a shared lock). A lock we can take, or a port with no lock file at all,
+  // belongs to no one.
   namespace fs = std::filesystem;
   int removed = 0;
   std::error_code ec;
   auto remove = [&](const fs::path& p) {
     if (fs::remove(p, ec)) ++removed;
   };
+  auto held = [](const fs::path& p) {
+    const int fd = ::open(p.c_str(), O_RDWR);
+    if (fd < 0) return true;  // cannot tell: leave it alone
+    const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+    ::close(fd);
+    return locked;
+  };
+  auto ends_with = [](const std::string& s, std::string_view suffix) {
+    return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(shm_dir, ec)) entries.push_back(e.path());
   for (const fs::path& p : entries) {
     const std::string name = p.filename().string();
     if (name.rfind("fastrtps_", 0) != 0) continue;
-    const bool lock = name.size() > 3 && name.compare(name.size() - 3, 3, "_el") == 0;
-    if (lock) {
-      const int fd = ::open(p.c_str(), O_RDWR);
-      if (fd < 0) continue;
-      const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
-      ::close(fd);
-      if (!free) continue;
+    const bool exclusive_lock = ends_with(name, "_el");
+    if (exclusive_lock || ends_with(name, "_sl")) {
+      if (held(p)) continue;
       const std::string base = name.substr(0, name.size() - 3);
+      // the port may still be open in the other mode
+      const fs::path other = fs::path(shm_dir) / (base + (exclusive_lock ? "_sl" : "_el"));
+      if (fs::exists(other) && held(other)) continue;
       remove(p);
       remove(fs::path(shm_dir) / base);
       remove(fs::path(shm_dir) / ("sem." + base + "_mutex"));
