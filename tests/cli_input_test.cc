@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "support/process.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell {
 namespace {
@@ -15,23 +15,14 @@ using namespace std::chrono_literals;
 
 class CliInputTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc-cli-testXXXXXX";
-    dir_ = ::mkdtemp(tmpl);
-    env_ = {{"GROUNDCELL_DOMAIN", "52"}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void SetUp() override { env_ = {{"GROUNDCELL_DOMAIN", "52"}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}}; }
 
   testing::CommandResult Cli(std::vector<std::string> args, std::map<std::string, std::string> env = {}) {
     args.insert(args.begin(), testing::Bin("groundcell"));
     for (const auto& [k, v] : env_) env.emplace(k, v);
     return testing::Run(args, env, 30s);
   }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string p = dir_ + "/" + name;
-    std::ofstream(p) << text;
-    return p;
-  }
+  std::string Write(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
   static std::string Manifest(const std::string& service_extra) {
     return "manifest: t\nversion: 1\nheartbeat_period: 100 ms\nservices:\n  - name: watchdog\n    exec: gc-watchdog\n" +
            service_extra;
@@ -41,7 +32,8 @@ class CliInputTest : public ::testing::Test {
     EXPECT_EQ(Cli({"status"}).exit_code, 1);
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc-cli-test"};
+  const std::string dir_ = scratch_.path();
   std::map<std::string, std::string> env_;
 };
 

@@ -19,6 +19,7 @@
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
 #include "support/process.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell {
 namespace {
@@ -29,15 +30,8 @@ using namespace std::chrono_literals;
 
 class MeshTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc-mesh-testXXXXXX";
-    run_dir_ = ::mkdtemp(tmpl);
-    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", run_dir_}};
-  }
-  void TearDown() override {
-    Cli({"down"});
-    std::filesystem::remove_all(run_dir_);
-  }
+  void SetUp() override { env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", run_dir_}}; }
+  void TearDown() override { Cli({"down"}); }
 
   testing::CommandResult Cli(std::vector<std::string> args) {
     args.insert(args.begin(), testing::Bin("groundcell"));
@@ -61,7 +55,8 @@ class MeshTest : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   }
 
-  std::string run_dir_;
+  testing::ScratchDir scratch_{"gc-mesh-test"};
+  const std::string run_dir_ = scratch_.path();
   std::map<std::string, std::string> env_;
 };
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell {
 namespace {
@@ -47,14 +48,11 @@ class NetnsTest : public ::testing::Test {
       const auto r = testing::Run(argv, {}, 10s);
       ASSERT_EQ(r.exit_code, 0) << "ip " << ::testing::PrintToString(s) << ": " << r.err;
     }
-    char tmpl[] = "/tmp/gc-netnsXXXXXX";
-    dir_ = ::mkdtemp(tmpl);
   }
   void TearDown() override {
     if (a_.empty()) return;
     testing::Run({Ip(), "netns", "del", a_}, {}, 10s);
     testing::Run({Ip(), "netns", "del", b_}, {}, 10s);
-    std::filesystem::remove_all(dir_);
   }
   static std::string Ip() { return std::filesystem::exists("/usr/sbin/ip") ? "/usr/sbin/ip" : "/sbin/ip"; }
   std::vector<std::string> In(const std::string& ns, std::vector<std::string> argv) {
@@ -66,7 +64,9 @@ class NetnsTest : public ::testing::Test {
   }
   static std::string Qos() { return std::string(GC_SOURCE_DIR) + "/qos/fastdds/groundcell_udpv4.xml"; }
 
-  std::string a_, b_, dir_;
+  std::string a_, b_;
+  testing::ScratchDir scratch_{"gc-netns"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(NetnsTest, WatchdogOnHostASeesLedgerOnHostBDie) {

@@ -1,9 +1,7 @@
 #include "groundcell/logging.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
-#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -11,18 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/scratch_dir.hpp"
+
 namespace groundcell {
 namespace {
 
 class LoggingTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_log_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   std::vector<std::string> Lines(const std::string& file) {
     std::ifstream in(file);
     std::vector<std::string> out;
@@ -30,7 +23,8 @@ class LoggingTest : public ::testing::Test {
     return out;
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_log_test_"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(LoggingTest, JsonLinesWithEscapedMessage) {

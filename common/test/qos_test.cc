@@ -1,7 +1,6 @@
 #include "groundcell/qos.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <chrono>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "groundcell/error.hpp"
 #include "groundcell/topics.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell {
 namespace {
@@ -155,18 +155,7 @@ TEST(TopicQosTable, Content) {
 
 class QosXmlTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_qos_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string Write(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
 
   static ConfigError Expect(const std::function<void()>& f) {
     try {
@@ -196,7 +185,8 @@ class QosXmlTest : public ::testing::Test {
                  "</dds>\n");
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_qos_test_"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(QosXmlTest, MinimalFileLoads) {

@@ -1,30 +1,18 @@
 #include "groundcell/yaml_config.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
+
+#include "support/scratch_dir.hpp"
 
 namespace groundcell {
 namespace {
 
 class YamlConfigTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_yaml_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string Write(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
 
   /** Runs `f`, which must throw ConfigError; returns it. */
   static ConfigError Expect(const std::function<void()>& f) {
@@ -37,7 +25,8 @@ class YamlConfigTest : public ::testing::Test {
     return ConfigError("", 0, "", "none thrown");
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_yaml_test_"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(YamlConfigTest, ReadsTypedValues) {

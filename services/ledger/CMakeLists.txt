@@ -11,5 +11,6 @@ target_link_libraries(gc-ledger PRIVATE gc_ledger_node)
 
 add_executable(ledger_test test/ledger_core_test.cc)
 target_link_libraries(ledger_test PRIVATE gc_ledger_node GTest::gtest_main)
+target_include_directories(ledger_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(ledger_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ledger_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,7 +1,6 @@
 #include "ledger_core.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,19 +8,13 @@
 #include <vector>
 
 #include "groundcell/error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell::ledger {
 namespace {
 
 class LedgerCoreTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_ledger_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   static std::vector<std::string> Lines(const std::string& file) {
     std::ifstream in(file);
     std::vector<std::string> out;
@@ -29,7 +22,8 @@ class LedgerCoreTest : public ::testing::Test {
     return out;
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_ledger_test_"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(LedgerCoreTest, RecordsLinesAndReplayHash) {

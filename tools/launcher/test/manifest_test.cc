@@ -1,14 +1,12 @@
 #include "manifest.hpp"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
 
 #include "groundcell/error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell::launcher {
 namespace {
@@ -43,18 +41,7 @@ TEST(Manifest, RestartPolicyNames) {
 
 class ManifestFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_manifest_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string Write(const std::string& text) {
-    const std::string path = dir_ + "/m" + std::to_string(n_++) + ".yaml";
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string Write(const std::string& text) { return scratch_.Write("m" + std::to_string(n_++) + ".yaml", text); }
 
   /** Loads `text`, which must fail; returns the ConfigError. */
   ConfigError Bad(const std::string& text) {
@@ -76,7 +63,8 @@ class ManifestFileTest : public ::testing::Test {
            "services:\n";             // 4
   }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_manifest_test_"};
+  const std::string dir_ = scratch_.path();
   int n_ = 0;
 };
 

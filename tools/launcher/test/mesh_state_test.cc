@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <stdlib.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +14,7 @@
 
 #include "groundcell/error.hpp"
 #include "supervisor.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell::launcher {
 namespace {
@@ -23,17 +23,11 @@ namespace fs = std::filesystem;
 
 class TempDirTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gc_mesh_state_test_XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void Touch(const std::string& name) { std::ofstream(dir_ + "/" + name) << "x"; }
+  void Touch(const std::string& name) { scratch_.Write(name, "x"); }
   bool Exists(const std::string& name) const { return fs::exists(dir_ + "/" + name); }
 
-  std::string dir_;
+  testing::ScratchDir scratch_{"gc_mesh_state_test_"};
+  const std::string dir_ = scratch_.path();
 };
 
 using MeshStateTest = TempDirTest;
