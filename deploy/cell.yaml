@@ -16,3 +16,15 @@ services:
     max_restarts: 20
     restart_backoff: 200 ms
     stop_timeout: 5 s
+  - name: language_proposer
+    exec: gc-language_proposer
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: schema_gate
+    exec: gc-schema_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

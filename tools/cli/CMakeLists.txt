@@ -1,4 +1,4 @@
-add_executable(groundcell main.cpp mesh_commands.cpp echo_command.cpp)
+add_executable(groundcell main.cpp mesh_commands.cpp echo_command.cpp say_command.cpp run_command.cpp pipeline_client.cpp suite.cpp)
 target_link_libraries(groundcell PRIVATE gc_launcher CLI11::CLI11)
 # the CLI starts these; build them with it
-add_dependencies(groundcell gc-watchdog gc-ledger)
+add_dependencies(groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate)

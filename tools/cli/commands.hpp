@@ -43,6 +43,31 @@ struct EchoOptions {
 };
 int Echo(const EchoOptions& o);
 
+struct SayOptions {
+  MeshLocation where;
+  std::string qos_file;
+  std::string text;
+  std::string speaker = "operator";
+  std::string scene;
+  std::string dialogue;
+  bool answer = false;
+  double timeout_s = 10.0;
+};
+/** Says one instruction (or, with answer, one reply in a dialogue) and prints the outcome record. */
+int Say(const SayOptions& o);
+
+struct RunOptions {
+  MeshLocation where;
+  std::string qos_file;
+  std::string suite;
+  std::string out_dir;
+  std::string manifest;
+  std::string cell;
+  double case_timeout_s = 10.0;
+};
+/** The main job: brings a mesh up, replays a suite, writes report.md and report.json. */
+int Run(const RunOptions& o);
+
 /** Prints every topic with its record type and QoS (Markdown with `markdown`). */
 int Topics(const std::string& qos_file, bool markdown);
 

@@ -55,6 +55,29 @@ int main(int argc, char** argv) {
   echo_cmd->add_flag("--canonical", echo.canonical, "leave wall-clock fields out (as hashed)");
   echo_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::SayOptions say;
+  CLI::App* say_cmd = app.add_subcommand("say", "say an instruction to the running mesh and print the outcome record");
+  say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply)")->required();
+  AddLocation(say_cmd, say.where, domain, run_dir);
+  say_cmd->add_option("--speaker", say.speaker, "who says it")->capture_default_str();
+  say_cmd->add_option("--scene", say.scene, "scene directory the instruction refers to");
+  say_cmd->add_option("--dialogue", say.dialogue, "dialogue ID (default: a new dialogue)");
+  say_cmd->add_flag("--answer", say.answer, "reply to the open question of --dialogue");
+  say_cmd->add_option("--timeout", say.timeout_s, "seconds to wait for the outcome")->check(CLI::Range(0.1, 600.0));
+  say_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
+  groundcell::cli::RunOptions run;
+  run.manifest = up.manifest;
+  CLI::App* run_cmd = app.add_subcommand("run", "start the mesh, replay a suite, write report.md and report.json");
+  run_cmd->add_option("suite", run.suite, "suite file")->required();
+  AddLocation(run_cmd, run.where, domain, run_dir);
+  run_cmd->add_option("--out", run.out_dir, "report directory (default: out/<suite name>)");
+  run_cmd->add_option("--manifest", run.manifest, "deployment manifest")->capture_default_str();
+  run_cmd->add_option("--cell", run.cell, "cell file");
+  run_cmd->add_option("--case-timeout", run.case_timeout_s, "seconds to wait for each outcome")
+      ->check(CLI::Range(0.1, 600.0));
+  run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
   bool markdown = false;
   CLI::App* topics_cmd = app.add_subcommand("topics", "list every topic with its record type and QoS");
   topics_cmd->add_flag("--markdown", markdown, "print the table of docs/qos.md");
@@ -102,6 +125,16 @@ int main(int argc, char** argv) {
     echo.domain = where.domain;
     echo.qos_file = qos;
     return groundcell::cli::Echo(echo);
+  }
+  if (*say_cmd) {
+    say.where = where;
+    say.qos_file = qos;
+    return groundcell::cli::Say(say);
+  }
+  if (*run_cmd) {
+    run.where = where;
+    run.qos_file = qos;
+    return groundcell::cli::Run(run);
   }
   if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
   return 2;

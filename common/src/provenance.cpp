@@ -1,0 +1,35 @@
+#include "groundcell/provenance.hpp"
+
+#include "groundcell/clock.hpp"
+
+namespace groundcell {
+
+groundcell::Provenance MakeProvenance(const std::string& publisher, uint64_t root_id, const std::string& dialogue,
+                                      const groundcell::VersionTuple& versions, double use_time_s) {
+  groundcell::Provenance p;
+  p.publisher(Bounded(publisher, 32));
+  p.published_wall_ns(WallNowNs());
+  p.use_time_s(use_time_s);
+  p.root_id(root_id);
+  p.dialogue(Bounded(dialogue, 64));
+  p.versions(versions);
+  return p;
+}
+
+groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& gate) {
+  groundcell::GatePass g;
+  g.stage(stage);
+  g.record(record);
+  g.gate(Bounded(gate, 32));
+  return g;
+}
+
+std::string Bounded(std::string_view text, size_t max_bytes) {
+  if (text.size() <= max_bytes) return std::string(text);
+  size_t n = max_bytes;
+  // back off continuation bytes so the cut lands on a character boundary
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xc0) == 0x80) --n;
+  return std::string(text.substr(0, n));
+}
+
+}  // namespace groundcell

@@ -1,0 +1,150 @@
+#include "language_proposer_node.hpp"
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+
+namespace groundcell::proposer {
+
+namespace {
+
+constexpr size_t kMaxDialogues = 10000;
+constexpr int64_t kAnswerWaitNs = 500'000'000;
+
+/** The text as said, or a problem that makes it unreadable (cut at a NUL, longer than the bound). */
+std::optional<ParseOutput> Truncated(std::string_view text, uint32_t text_bytes) {
+  if (text_bytes > lexicon::kMaxTextBytes) {
+    ParseOutput out;
+    out.status = PARSE_STATUS_TOO_LONG;
+    out.note = "the instruction is " + std::to_string(text_bytes) + " bytes; at most 4096 are read";
+    return out;
+  }
+  if (text.size() != text_bytes) {
+    ParseOutput out;
+    out.status = PARSE_STATUS_NOT_TEXT;
+    out.note = "the instruction contains a NUL byte";
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+LanguageProposer::LanguageProposer(ServiceContext& ctx)
+    : ctx_(ctx),
+      lex_(lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
+      out_(ctx.Advertise(topics::kCandidate)) {
+  versions_.parser(kParserVersion);
+  versions_.lexicon(lex_.sha256.substr(0, 40));
+  subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
+    OnInstruction(in);
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
+    OnAnswer(a, false);
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+    OnVerdict(v);
+  }));
+  ctx.log().info("lexicon {} {} sha256 {}", lex_.name, lex_.version, lex_.sha256);
+}
+
+LanguageProposer::Dialogue& LanguageProposer::DialogueOf(const std::string& id) {
+  auto it = dialogues_.find(id);
+  if (it != dialogues_.end()) return it->second;
+  dialogue_order_.push_back(id);
+  if (dialogue_order_.size() > kMaxDialogues) {
+    dialogues_.erase(dialogue_order_.front());
+    dialogue_order_.pop_front();
+  }
+  return dialogues_[id];
+}
+
+void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
+  const std::string text = in.text().to_string();
+  ParseOutput out;
+  if (auto bad = Truncated(text, in.text_bytes())) {
+    out = *bad;
+  } else {
+    out = ParseInstruction(text, lex_);
+  }
+  Dialogue& d = DialogueOf(in.prov().dialogue().to_string());
+  d = Dialogue{};
+  d.root = in.id();
+  d.last = out.intent;
+  Publish(in.id(), in.id(), in.prov().dialogue().to_string(), in.said_at_s(), out);
+}
+
+void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool late) {
+  const std::string dialogue = a.prov().dialogue().to_string();
+  auto it = dialogues_.find(dialogue);
+  if (it == dialogues_.end() || it->second.open == QUESTION_KIND_NONE) {
+    if (!late) {
+      waiting_.emplace_back(a, MonotonicNowNs() + kAnswerWaitNs);  // its question may still be on the way
+      return;
+    }
+    ParseOutput out;
+    out.status = PARSE_STATUS_NO_OPEN_QUESTION;
+    out.note = "no question is open in dialogue " + dialogue;
+    Publish(a.id(), it == dialogues_.end() ? a.prov().root_id() : it->second.root, dialogue, a.said_at_s(), out);
+    return;
+  }
+  Dialogue& d = it->second;
+  const std::string text = a.text().to_string();
+  ParseOutput out;
+  if (auto bad = Truncated(text, a.text_bytes())) {
+    out = *bad;
+  } else {
+    out = ParseAnswer(text, d.open, d.ref, d.last, lex_);
+  }
+  d.open = QUESTION_KIND_NONE;
+  d.last = out.intent;
+  Publish(a.id(), d.root, dialogue, a.said_at_s(), out);
+}
+
+void LanguageProposer::OnVerdict(const groundcell::GateVerdict& v) {
+  if (v.outcome() != OUTCOME_CLARIFY) return;
+  auto it = dialogues_.find(v.prov().dialogue().to_string());
+  if (it == dialogues_.end() || it->second.root != v.prov().root_id()) return;
+  it->second.open = v.dialogue_state().open_question();
+  it->second.ref = v.dialogue_state().ref();
+  it->second.question_id = v.id();
+}
+
+void LanguageProposer::Tick() {
+  const int64_t now = MonotonicNowNs();
+  std::deque<std::pair<groundcell::ClarificationAnswer, int64_t>> still;
+  auto waiting = std::move(waiting_);
+  waiting_.clear();
+  for (auto& [a, deadline] : waiting) {
+    auto it = dialogues_.find(a.prov().dialogue().to_string());
+    const bool open = it != dialogues_.end() && it->second.open != QUESTION_KIND_NONE;
+    if (open || now >= deadline) {
+      OnAnswer(a, true);
+    } else {
+      still.emplace_back(std::move(a), deadline);
+    }
+  }
+  for (auto& w : still) waiting_.push_back(std::move(w));
+}
+
+void LanguageProposer::Publish(uint64_t parent, uint64_t root, const std::string& dialogue, double use_time,
+                               const ParseOutput& out) {
+  groundcell::ProposerCandidate c;
+  c.parent_id(parent);
+  c.prov(MakeProvenance(ctx_.name(), root, dialogue, versions_, use_time));
+  c.proposer(Bounded(ctx_.name(), 32));
+  c.status(out.status);
+  c.intent(out.intent);
+  c.flagged_forbidden(out.flagged_forbidden);
+  c.flag_match(Bounded(out.flag_match, 128));
+  for (size_t i = 0; i < out.unknown_words.size() && i < 16; ++i) {
+    c.unknown_words().push_back(Bounded(out.unknown_words[i], 32));
+  }
+  c.note(Bounded(out.note, 256));
+  c.id(DeriveRecordId("candidate", parent, CanonicalDump(idl::ToJson(c, true))));
+  if (!out_.Write(c)) ctx_.log().error("candidate {} not published", HexU64(c.id()));
+}
+
+}  // namespace groundcell::proposer

@@ -1,0 +1,51 @@
+// The language proposer process: instructions and clarification answers in, candidates out. It
+// follows open questions on gc/verdict so that an answer is read against the question it answers.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+
+#include "groundcell/service.hpp"
+#include "lexicon.hpp"
+#include "parser.hpp"
+
+namespace groundcell::proposer {
+
+/** Parser identity in the version tuple. */
+inline constexpr const char* kParserVersion = "gc-parser/1.0.0";
+
+class LanguageProposer : public Service {
+ public:
+  static constexpr const char* kName = "language_proposer";
+  static constexpr Stage kStage = STAGE_PROPOSER;
+
+  explicit LanguageProposer(ServiceContext& ctx);
+  std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(50); }
+  void Tick() override;
+
+ private:
+  struct Dialogue {
+    uint64_t root = 0;
+    groundcell::TypedIntent last;
+    QuestionKind open = QUESTION_KIND_NONE;
+    std::string ref;
+    uint64_t question_id = 0;
+  };
+  void OnInstruction(const groundcell::Instruction& in);
+  void OnAnswer(const groundcell::ClarificationAnswer& a, bool late);
+  void OnVerdict(const groundcell::GateVerdict& v);
+  void Publish(uint64_t parent, uint64_t root, const std::string& dialogue, double use_time, const ParseOutput& out);
+  Dialogue& DialogueOf(const std::string& id);
+
+  ServiceContext& ctx_;
+  lexicon::Lexicon lex_;
+  groundcell::VersionTuple versions_;
+  Writer<groundcell::ProposerCandidate> out_;
+  std::map<std::string, Dialogue> dialogues_;
+  std::deque<std::string> dialogue_order_;
+  std::deque<std::pair<groundcell::ClarificationAnswer, int64_t>> waiting_;  // answers before their question
+  std::vector<Subscription> subs_;
+};
+
+}  // namespace groundcell::proposer

@@ -1,0 +1,1027 @@
+#include "parser.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
+
+#include "groundcell/units.hpp"
+
+namespace groundcell::proposer {
+
+namespace {
+
+using lexicon::Lexicon;
+using lexicon::Phrase;
+using Tokens = std::vector<std::string>;
+
+bool IsSep(const std::string& t) { return t == "," || t == ";" || t == "."; }
+
+bool IsLabelToken(const std::string& t, const Lexicon& lex) {
+  return std::find(lex.fixture_labels.begin(), lex.fixture_labels.end(), t) != lex.fixture_labels.end();
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool DependsOnViewpoint(RelationKind k, const Lexicon& lex) {
+  return std::find(lex.viewpoint_dependent.begin(), lex.viewpoint_dependent.end(), k) != lex.viewpoint_dependent.end();
+}
+
+bool SelectorDependsOnViewpoint(SelectorKind s) {
+  return s == SELECTOR_KIND_LEFTMOST || s == SELECTOR_KIND_RIGHTMOST || s == SELECTOR_KIND_FRONTMOST ||
+         s == SELECTOR_KIND_BACKMOST;
+}
+
+SelectorKind SelectorOf(const std::string& name) {
+  if (name == "leftmost") return SELECTOR_KIND_LEFTMOST;
+  if (name == "rightmost") return SELECTOR_KIND_RIGHTMOST;
+  if (name == "frontmost") return SELECTOR_KIND_FRONTMOST;
+  if (name == "backmost") return SELECTOR_KIND_BACKMOST;
+  if (name == "nearest") return SELECTOR_KIND_NEAREST;
+  if (name == "farthest") return SELECTOR_KIND_FARTHEST;
+  return SELECTOR_KIND_NONE;
+}
+
+QuantityValue NoQuantity() {
+  QuantityValue q;
+  q.has_value(false);
+  q.value(0);
+  q.unit(UNIT_NONE);
+  return q;
+}
+
+/** The parse of one text: clauses, references, goals, prohibitions. */
+class Parser {
+ public:
+  Parser(const Lexicon& lex, Tokens tokens) : lex_(lex), t_(std::move(tokens)), used_(t_.size(), false) {}
+
+  /** Starts from an earlier turn's intent (dialogue answers). */
+  void Seed(const groundcell::TypedIntent& intent) {
+    objects_ = intent.objects();
+    relations_ = intent.relations();
+    goals_ = intent.goals();
+    prohibitions_ = intent.prohibitions();
+    quantities_ = intent.quantities();
+    viewpoint_ = intent.viewpoint().kind();
+    viewpoint_explicit_ = intent.viewpoint_explicit();
+  }
+
+  ParseOutput Instruction() {
+    ExtractViewpoints();
+    for (const auto& [b, e] : Clauses()) Clause(b, e);
+    return Finish(/*need_goal=*/true);
+  }
+
+  ParseOutput Answer(QuestionKind q, const std::string& ref) {
+    ExtractViewpoints();
+    switch (q) {
+      case QUESTION_KIND_WHICH_UNIT: AnswerUnit(); break;
+      case QUESTION_KIND_WHICH_VIEWPOINT: AnswerViewpoint(); break;
+      case QUESTION_KIND_WHICH_OBJECT: AnswerObject(ref); break;
+      case QUESTION_KIND_WHICH_PART: AnswerPart(ref); break;
+      default: break;
+    }
+    return Finish(/*need_goal=*/false);
+  }
+
+ private:
+  // ---- token helpers
+  size_t M(size_t pos, size_t end, const std::vector<Phrase>& phrases) const {
+    const size_t n = lexicon::MatchAt(t_, pos, phrases);
+    return pos + n <= end ? n : 0;
+  }
+  void Use(size_t a, size_t n) {
+    for (size_t k = a; k < a + n && k < used_.size(); ++k) used_[k] = true;
+  }
+  bool Word(size_t pos, size_t end, std::string_view w) const { return pos < end && t_[pos] == w; }
+  /** Skips fillers (marking them used). */
+  void SkipFillers(size_t& pos, size_t end) {
+    while (pos < end) {
+      const size_t n = M(pos, end, lex_.fillers);
+      if (n == 0) break;
+      Use(pos, n);
+      pos += n;
+    }
+  }
+
+  // ---- viewpoints and clauses
+  void ExtractViewpoints() {
+    std::optional<FrameKind> found;
+    for (size_t i = 0; i < t_.size(); ++i) {
+      for (const auto& [frame, phrases] : lex_.viewpoints) {
+        const size_t n = M(i, t_.size(), phrases);
+        if (n == 0) continue;
+        if (found && *found != frame) viewpoint_conflict_ = true;
+        found = frame;
+        Use(i, n);
+        i += n - 1;
+        break;
+      }
+    }
+    if (found) {
+      viewpoint_ = *found;
+      viewpoint_explicit_ = true;
+    }
+  }
+
+  bool StartsClause(size_t pos) const {
+    if (pos >= t_.size()) return false;
+    size_t p = pos;
+    while (p < t_.size()) {
+      const size_t n = lexicon::MatchAt(t_, p, lex_.fillers);
+      if (n == 0) break;
+      p += n;
+    }
+    if (p >= t_.size()) return false;
+    for (const auto& v : lex_.verbs) {
+      if (lexicon::MatchAt(t_, p, v.words) > 0) return true;
+    }
+    for (const auto& [k, ph] : lex_.negation) {
+      if (lexicon::MatchAt(t_, p, ph) > 0) return true;
+    }
+    return t_[p] == "leave" || t_[p] == "keep" || t_[p] == "stay" || t_[p] == "not" || t_[p] == "never";
+  }
+
+  /** Clause spans: split at separators and at sequencing words before a new verb or negation. */
+  std::vector<std::pair<size_t, size_t>> Clauses() {
+    std::vector<std::pair<size_t, size_t>> out;
+    size_t begin = 0;
+    auto cut = [&](size_t end) {
+      if (end > begin) out.emplace_back(begin, end);
+    };
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (IsSep(t_[i])) {
+        Use(i, 1);
+        cut(i);
+        begin = i + 1;
+        continue;
+      }
+      size_t n = 0;
+      if (t_[i] == "and" && i + 1 < t_.size() && t_[i + 1] == "then") {
+        n = 2;
+      } else if (t_[i] == "after" && i + 1 < t_.size() && t_[i + 1] == "that") {
+        n = 2;
+      } else if (t_[i] == "then" || t_[i] == "afterwards" || t_[i] == "next" || t_[i] == "finally" ||
+                 t_[i] == "first" || t_[i] == "and" || t_[i] == "but") {
+        n = 1;
+      }
+      if (n == 0) continue;
+      const bool at_start = i == begin;
+      if (at_start || StartsClause(i + n)) {
+        if (t_[i] == "first" && !at_start) continue;
+        Use(i, n);
+        cut(i);
+        begin = i + n;
+        i += n - 1;
+      }
+    }
+    cut(t_.size());
+    return out;
+  }
+
+  // ---- numbers and quantities
+  std::optional<double> NumberWords(size_t& pos, size_t end) {
+    double total = 0;
+    size_t p = pos;
+    bool any = false;
+    while (p < end) {
+      // "twenty-five"
+      std::string w = t_[p];
+      double v = 0;
+      const auto dash = w.find('-');
+      if (dash != std::string::npos) {
+        auto a = lex_.numbers.find(w.substr(0, dash));
+        auto b = lex_.numbers.find(w.substr(dash + 1));
+        if (a == lex_.numbers.end() || b == lex_.numbers.end()) break;
+        v = a->second + b->second;
+      } else {
+        auto it = lex_.numbers.find(w);
+        if (it == lex_.numbers.end()) break;
+        v = it->second;
+      }
+      if (v == 100 && any) {
+        total *= 100;
+      } else {
+        total += v;
+      }
+      any = true;
+      ++p;
+    }
+    if (!any) return std::nullopt;
+    Use(pos, p - pos);
+    pos = p;
+    return total;
+  }
+
+  std::optional<QuantityValue> Quantity(size_t& pos, size_t end) {
+    if (pos >= end) return std::nullopt;
+    std::optional<double> value;
+    double v = 0;
+    const std::string& w = t_[pos];
+    auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v)) {
+      value = v;
+      Use(pos, 1);
+      ++pos;
+    } else {
+      value = NumberWords(pos, end);
+    }
+    if (!value) return std::nullopt;
+    QuantityValue q;
+    q.has_value(true);
+    q.value(*value);
+    q.unit(UNIT_NONE);
+    if (pos < end && !InIsPreposition(pos, end)) {
+      if (auto u = ParseUnitWord(t_[pos])) {
+        q.unit(*u);
+        Use(pos, 1);
+        ++pos;
+      }
+    }
+    return q;
+  }
+
+  /** "in" after a number is the unit inch only when no noun phrase or "front" follows it. */
+  bool InIsPreposition(size_t pos, size_t end) const {
+    if (t_[pos] != "in") return false;
+    if (pos + 1 >= end || IsSep(t_[pos + 1])) return false;
+    const std::string& next = t_[pos + 1];
+    return !(next == "above" || next == "over" || next == "away" || next == "from" || next == "below" ||
+             next == "inches");
+  }
+
+  // ---- references
+  std::string NewRef(groundcell::ObjectRef r) {
+    std::sort(r.attributes().begin(), r.attributes().end(), [](const ObjectAttribute& a, const ObjectAttribute& b) {
+      return std::make_pair(a.kind(), a.word().to_string()) < std::make_pair(b.kind(), b.word().to_string());
+    });
+    if (!r.deictic()) {
+      for (groundcell::ObjectRef& o : objects_) {
+        if (!o.deictic() && o.category() == r.category() && o.fixture_label() == r.fixture_label() &&
+            o.selector() == r.selector() && o.ordinal() == r.ordinal() && o.attributes() == r.attributes()) {
+          if (!r.part().to_string().empty()) o.part(r.part());
+          return o.ref().to_string();
+        }
+      }
+    }
+    r.ref("o" + std::to_string(objects_.size() + 1));
+    objects_.push_back(r);
+    return r.ref().to_string();
+  }
+
+  groundcell::ObjectRef* Find(const std::string& ref) {
+    for (auto& o : objects_) {
+      if (o.ref() == ref) return &o;
+    }
+    return nullptr;
+  }
+
+  /** A noun phrase at pos: determiners, ordinal/superlative, attributes, noun, fixture label. */
+  std::optional<std::string> NounPhrase(size_t& pos, size_t end) {
+    std::vector<RelationKind> prenominal;
+    auto result = NounPhraseCore(pos, end, prenominal);
+    if (result) {
+      for (RelationKind k : prenominal) AddRelation(k, *result, "");
+    }
+    return result;
+  }
+
+  /** "left", "right" used before a noun ("the right hole") rank it among alternatives. */
+  RelationKind PrenominalRelation(const std::string& w) const {
+    for (const auto& entry : lex_.relations) {
+      for (const Phrase& p : entry.alone) {
+        if (p.size() == 1 && p[0] == w) return entry.relation;
+      }
+    }
+    return RELATION_KIND_NONE;
+  }
+
+  std::optional<std::string> NounPhraseCore(size_t& pos, size_t end, std::vector<RelationKind>& prenominal) {
+    groundcell::ObjectRef r;
+    r.selector(SELECTOR_KIND_NONE);
+    size_t p = pos;
+    bool any = false;
+    std::vector<size_t> consumed;
+    auto take = [&](size_t n) {
+      for (size_t k = 0; k < n; ++k) consumed.push_back(p + k);
+      p += n;
+    };
+    while (p < end) {
+      if (size_t n = M(p, end, lex_.deixis); n > 0) {
+        const std::string w = t_[p];
+        const bool determiner = n == 1 && (w == "that" || w == "this" || w == "those" || w == "these") &&
+                                p + 1 < end && !IsSep(t_[p + 1]) && LooksLikeNominal(p + 1, end);
+        if (determiner) {
+          r.deictic(true);
+          take(1);
+          continue;
+        }
+        if (any) break;
+        take(n);
+        for (size_t k : consumed) Use(k, 1);
+        pos = p;
+        if ((w == "it" || w == "them") && !last_subject_.empty()) return last_subject_;
+        r.deictic(true);
+        return NewRef(r);
+      }
+      if (auto it = lex_.ordinals.find(t_[p]); it != lex_.ordinals.end()) {
+        r.selector(SELECTOR_KIND_ORDINAL);
+        r.ordinal(static_cast<uint32_t>(it->second));
+        any = true;
+        take(1);
+        continue;
+      }
+      if (auto it = lex_.superlatives.find(t_[p]); it != lex_.superlatives.end()) {
+        r.selector(SelectorOf(it->second));
+        any = true;
+        take(1);
+        continue;
+      }
+      if (AddAttribute(r, t_[p])) {
+        any = true;
+        take(1);
+        continue;
+      }
+      if (const RelationKind k = PrenominalRelation(t_[p]); k != RELATION_KIND_NONE && LooksLikeNominal(p + 1, end)) {
+        prenominal.push_back(k);
+        any = true;
+        take(1);
+        continue;
+      }
+      if (auto it = lex_.parts.find(t_[p]); it != lex_.parts.end() && Word(p + 1, end, "of")) {
+        r.part(it->second);
+        take(2);
+        continue;
+      }
+      bool noun = false;
+      for (const auto& [category, words] : lex_.nouns) {
+        if (size_t n = M(p, end, words); n > 0) {
+          r.category(category);
+          take(n);
+          noun = true;
+          break;
+        }
+      }
+      if (noun) {
+        any = true;
+        if (p < end && (IsLabelToken(t_[p], lex_) || (t_[p].size() == 1 && r.category() == "socket" &&
+                                                       IsLabelToken(Upper(t_[p]), lex_)))) {
+          r.fixture_label(Upper(t_[p]));
+          take(1);
+        }
+        break;
+      }
+      if (t_[p] == "one" && any) {
+        take(1);
+        break;
+      }
+      if (!any && IsLabelToken(t_[p], lex_)) {  // "into A", "leave A empty"
+        r.category("socket");
+        r.fixture_label(t_[p]);
+        any = true;
+        take(1);
+        break;
+      }
+      if (size_t n = M(p, end, lex_.fillers); n > 0) {
+        take(n);
+        continue;
+      }
+      break;
+    }
+    if (!any) return std::nullopt;
+    for (size_t k : consumed) Use(k, 1);
+    pos = p;
+    return NewRef(r);
+  }
+
+  bool LooksLikeNominal(size_t p, size_t end) const {
+    if (p >= end) return false;
+    const std::string& w = t_[p];
+    if (lex_.colors.count(w) || lex_.shapes.count(w) || lex_.marks.count(w) || lex_.sizes.count(w) ||
+        lex_.ordinals.count(w) || lex_.superlatives.count(w) || w == "one") {
+      return true;
+    }
+    for (const auto& [c, words] : lex_.nouns) {
+      if (M(p, end, words) > 0) return true;
+    }
+    return false;
+  }
+
+  bool AddAttribute(groundcell::ObjectRef& r, const std::string& w) const {
+    const std::pair<const std::map<std::string, std::string>*, AttributeKind> tables[] = {
+        {&lex_.colors, ATTRIBUTE_KIND_COLOR},
+        {&lex_.shapes, ATTRIBUTE_KIND_SHAPE},
+        {&lex_.marks, ATTRIBUTE_KIND_MARK},
+        {&lex_.sizes, ATTRIBUTE_KIND_SIZE}};
+    for (const auto& [table, kind] : tables) {
+      auto it = table->find(w);
+      if (it == table->end()) continue;
+      ObjectAttribute a;
+      a.kind(kind);
+      a.word(it->second);
+      for (const auto& existing : r.attributes()) {
+        if (existing == a) return true;
+      }
+      r.attributes().push_back(a);
+      return true;
+    }
+    return false;
+  }
+
+  void AddRelation(RelationKind kind, const std::string& subject, const std::string& anchor,
+                   const std::string& anchor2 = "") {
+    RelationRef rel;
+    rel.kind(kind);
+    rel.subject(subject);
+    rel.anchor(anchor);
+    rel.anchor2(anchor2);
+    rel.margin(NoQuantity());
+    rel.negated(false);
+    for (const auto& r : relations_) {
+      if (r == rel) return;
+    }
+    relations_.push_back(rel);
+  }
+
+  /** After a noun phrase: parts ("by its flange") and relations ("on the left", "left of the cap"). */
+  void PostModifiers(const std::string& ref, size_t& pos, size_t end, bool stop_at_targets) {
+    std::vector<size_t> pending_alone;  // relations without anchor that a later "and ... of X" completes
+    while (pos < end) {
+      if (size_t n = M(pos, end, lex_.part_markers); n > 0 && pos + n < end && lex_.parts.count(t_[pos + n])) {
+        if (auto* o = Find(ref)) o->part(lex_.parts.at(t_[pos + n]));
+        Use(pos, n + 1);
+        pos += n + 1;
+        continue;
+      }
+      if (t_[pos] == "both") {
+        Use(pos, 1);
+        ++pos;
+        continue;
+      }
+      // "the second from the left": count from that side
+      if (Word(pos, end, "from") && pos + 1 < end) {
+        size_t p = pos + 1;
+        if (Word(p, end, "the")) ++p;
+        const SelectorKind side = Word(p, end, "left")    ? SELECTOR_KIND_LEFTMOST
+                                  : Word(p, end, "right") ? SELECTOR_KIND_RIGHTMOST
+                                  : Word(p, end, "front") ? SELECTOR_KIND_FRONTMOST
+                                  : Word(p, end, "back")  ? SELECTOR_KIND_BACKMOST
+                                                          : SELECTOR_KIND_NONE;
+        auto* o = Find(ref);
+        if (side != SELECTOR_KIND_NONE && o != nullptr && o->selector() == SELECTOR_KIND_ORDINAL) {
+          o->selector(side);
+          Use(pos, p + 1 - pos);
+          pos = p + 1;
+          continue;
+        }
+      }
+      if (stop_at_targets && M(pos, end, lex_.targets) > 0) {
+        // "on the left of the cap" is a relation, not the target marker "on"
+        size_t longest = 0;
+        for (const auto& entry : lex_.relations) longest = std::max(longest, M(pos, end, entry.with_anchor));
+        if (longest <= M(pos, end, lex_.targets)) return;
+      }
+      bool matched = false;
+      for (const auto& entry : lex_.relations) {
+        if (size_t n = M(pos, end, entry.with_anchor); n > 0) {
+          size_t p = pos + n;
+          auto anchor = NounPhrase(p, end);
+          if (!anchor) continue;
+          std::string anchor2;
+          if (entry.relation == RELATION_KIND_BETWEEN && Word(p, end, "and")) {
+            size_t q = p + 1;
+            if (auto second = NounPhrase(q, end)) {
+              Use(p, 1);
+              anchor2 = *second;
+              p = q;
+            }
+          }
+          Use(pos, n);
+          AddRelation(entry.relation, ref, *anchor, anchor2);
+          for (size_t idx : pending_alone) relations_[idx].anchor(*anchor);
+          pending_alone.clear();
+          pos = p;
+          matched = true;
+          break;
+        }
+      }
+      if (matched) continue;
+      for (const auto& entry : lex_.relations) {
+        if (size_t n = M(pos, end, entry.alone); n > 0) {
+          Use(pos, n);
+          pos += n;
+          // "left and right of A": the anchor comes with the last relation of the conjunction
+          if (Word(pos, end, "and")) {
+            relations_.push_back({});
+            relations_.back().kind(entry.relation);
+            relations_.back().subject(ref);
+            relations_.back().margin(NoQuantity());
+            pending_alone.push_back(relations_.size() - 1);
+            Use(pos, 1);
+            ++pos;
+          } else {
+            AddRelation(entry.relation, ref, "");
+          }
+          matched = true;
+          break;
+        }
+      }
+      if (!matched) break;
+    }
+    // a conjunction that never got its anchor ("left and near") ranks among alternatives
+  }
+
+  // ---- clauses
+  void Clause(size_t begin, size_t end) {
+    size_t pos = begin;
+    SkipFillers(pos, end);
+    if (pos >= end) return;
+    // "not the red one" after a goal: the same kind of prohibition
+    if (t_[pos] == "not") {
+      Use(pos, 1);
+      ++pos;
+      const bool grasp = !goals_.empty() && goals_.back().kind() == GOAL_KIND_GRASPED;
+      ProhibitionList(grasp ? PROHIBITION_KIND_NOT_GRASP : PROHIBITION_KIND_AVOID_CONTACT, pos, end);
+      return;
+    }
+    for (const auto& [kind, phrases] : lex_.negation) {
+      if (kind == PROHIBITION_KIND_KEEP_EMPTY) continue;
+      if (size_t n = M(pos, end, phrases); n > 0) {
+        Use(pos, n);
+        pos += n;
+        ProhibitionList(kind, pos, end);
+        return;
+      }
+    }
+    if (KeepEmptyOrAway(pos, end)) return;
+    GoalKind goal = GOAL_KIND_NONE;
+    size_t best = 0;
+    for (const auto& v : lex_.verbs) {
+      if (size_t n = M(pos, end, v.words); n > best) {
+        best = n;
+        goal = v.goal;
+      }
+    }
+    if (best == 0) {
+      no_verb_ = true;
+      return;  // unconsumed words are reported as unknown
+    }
+    Use(pos, best);
+    pos += best;
+    // an inline prohibition ("... without touching the cap") ends the goal's arguments
+    size_t args_end = end;
+    for (size_t i = pos; i < end && args_end == end; ++i) {
+      for (const auto& [kind, phrases] : lex_.negation) {
+        if (kind == PROHIBITION_KIND_KEEP_EMPTY) continue;
+        if (size_t n = M(i, end, phrases); n > 0) {
+          args_end = i;
+          Use(i, n);
+          size_t p = i + n;
+          ProhibitionList(kind, p, end);
+          break;
+        }
+      }
+    }
+    Goal(goal, pos, args_end);
+  }
+
+  void ProhibitionList(ProhibitionKind kind, size_t& pos, size_t end) {
+    bool any = false;
+    while (pos < end) {
+      SkipFillers(pos, end);
+      auto ref = NounPhrase(pos, end);
+      if (!ref) break;
+      PostModifiers(*ref, pos, end, false);
+      Prohibition pr;
+      pr.kind(kind);
+      pr.entity(*ref);
+      pr.distance(NoQuantity());
+      AddProhibition(pr);
+      any = true;
+      if (Word(pos, end, "or") || Word(pos, end, "and") || Word(pos, end, "nor")) {
+        Use(pos, 1);
+        ++pos;
+        continue;
+      }
+      break;
+    }
+    if (!any) Incomplete("a prohibition without an object");
+  }
+
+  void AddProhibition(const Prohibition& p) {
+    for (const auto& e : prohibitions_) {
+      if (e == p) return;
+    }
+    prohibitions_.push_back(p);
+  }
+
+  /** "leave socket A empty", "keep A free", "keep 5 cm away from the cap". */
+  bool KeepEmptyOrAway(size_t pos, size_t end) {
+    if (!(Word(pos, end, "leave") || Word(pos, end, "keep") || Word(pos, end, "stay"))) return false;
+    size_t last = end;
+    while (last > pos && M(last - 1, end, lex_.fillers) > 0) --last;
+    if (last > pos + 1 && (t_[last - 1] == "empty" || t_[last - 1] == "free" || t_[last - 1] == "unoccupied")) {
+      size_t p = pos + 1;
+      auto ref = NounPhrase(p, last - 1);
+      if (!ref) return false;
+      Use(pos, 1);
+      Use(last - 1, 1);
+      Prohibition pr;
+      pr.kind(PROHIBITION_KIND_KEEP_EMPTY);
+      pr.entity(*ref);
+      pr.distance(NoQuantity());
+      AddProhibition(pr);
+      return true;
+    }
+    size_t p = pos + 1;
+    auto q = Quantity(p, end);
+    if (Word(p, end, "away") && Word(p + 1, end, "from")) {
+      Use(pos, 1);
+      Use(p, 2);
+      p += 2;
+      auto ref = NounPhrase(p, end);
+      if (!ref) {
+        Incomplete("keep away from what?");
+        return true;
+      }
+      Prohibition pr;
+      pr.kind(PROHIBITION_KIND_KEEP_AWAY);
+      pr.entity(*ref);
+      pr.distance(q ? *q : NoQuantity());
+      AddProhibition(pr);
+      if (q) AddQuantity("clearance", *q);
+      return true;
+    }
+    return false;
+  }
+
+  void AddQuantity(const std::string& role, const QuantityValue& q) {
+    QuantitySlot s;
+    s.role(role);
+    s.quantity(q);
+    quantities_.push_back(s);
+  }
+
+  std::string Held() {
+    if (!last_subject_.empty()) return last_subject_;
+    groundcell::ObjectRef r;
+    r.deictic(true);
+    r.selector(SELECTOR_KIND_NONE);
+    return NewRef(r);
+  }
+
+  void Goal(GoalKind kind, size_t pos, size_t end) {
+    GoalPredicate g;
+    g.kind(kind);
+    g.step(static_cast<uint32_t>(goals_.size() + 1));
+    g.offset(NoQuantity());
+    SkipFillers(pos, end);
+    switch (kind) {
+      case GOAL_KIND_ABOVE: {
+        auto q = Quantity(pos, end);
+        SkipFillers(pos, end);
+        if (Word(pos, end, "above") || Word(pos, end, "over")) {
+          Use(pos, 1);
+          ++pos;
+        } else {
+          Incomplete("stop where? say e.g. 'stop 15 mm above socket A'");
+          return;
+        }
+        auto target = NounPhrase(pos, end);
+        if (!target) {
+          Incomplete("stop above what?");
+          return;
+        }
+        PostModifiers(*target, pos, end, false);
+        g.subject(Held());
+        g.target(*target);
+        if (q) {
+          g.offset(*q);
+          AddQuantity("precontact_offset", *q);
+        }
+        last_target_ = *target;
+        break;
+      }
+      case GOAL_KIND_GRASPED: {
+        auto subject = NounPhrase(pos, end);
+        if (!subject) {
+          Incomplete("grasp what?");
+          return;
+        }
+        PostModifiers(*subject, pos, end, false);
+        g.subject(*subject);
+        if (auto* o = Find(*subject)) g.subject_part(o->part());
+        last_subject_ = *subject;
+        break;
+      }
+      case GOAL_KIND_PLACED:
+      case GOAL_KIND_AT:
+      case GOAL_KIND_INSERTED: {
+        std::string subject;
+        if (M(pos, end, lex_.targets) == 0) {
+          if (auto s = NounPhrase(pos, end)) {
+            subject = *s;
+            const size_t before = relations_.size();
+            PostModifiers(subject, pos, end, true);
+            // "move the block next to the cap": the relation's anchor is the destination
+            if (relations_.size() > before && M(pos, end, lex_.targets) == 0 &&
+                !relations_.back().anchor().to_string().empty() && kind != GOAL_KIND_INSERTED) {
+              g.target(relations_.back().anchor());
+              // "on top of the block" as a destination is the placement itself
+              const RelationKind rk = relations_.back().kind();
+              if (rk == RELATION_KIND_ON || rk == RELATION_KIND_INSIDE) relations_.pop_back();
+            }
+          }
+        }
+        if (subject.empty()) subject = Held();
+        g.subject(subject);
+        if (auto* o = Find(subject)) g.subject_part(o->part());
+        SkipFillers(pos, end);
+        if (size_t n = M(pos, end, lex_.targets); n > 0) {
+          Use(pos, n);
+          pos += n;
+          auto target = NounPhrase(pos, end);
+          if (!target) {
+            Incomplete("to where?");
+            return;
+          }
+          PostModifiers(*target, pos, end, false);
+          g.target(*target);
+          if (auto* o = Find(*target)) g.target_part(o->part());
+        }
+        if (g.target().to_string().empty()) {
+          if (kind == GOAL_KIND_INSERTED && !last_target_.empty()) {
+            g.target(last_target_);  // "stop above socket A, and insert it"
+          } else {
+            Incomplete(kind == GOAL_KIND_INSERTED ? "insert into what?" : "to where?");
+            return;
+          }
+        }
+        last_subject_ = subject;
+        last_target_ = g.target();
+        break;
+      }
+      case GOAL_KIND_RELEASED: {
+        auto subject = NounPhrase(pos, end);
+        g.subject(subject ? *subject : Held());
+        break;
+      }
+      case GOAL_KIND_RETREATED:
+        break;
+      default:
+        return;
+    }
+    goals_.push_back(g);
+  }
+
+  // ---- answers
+  void AnswerUnit() {
+    std::optional<Unit> unit;
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (t_[i] == "in" && i + 1 < t_.size()) continue;  // "in millimetres"
+      if (auto u = ParseUnitWord(t_[i]); u && DimensionOf(*u) == Dimension::kLength) {
+        unit = u;
+        Use(i, 1);
+        // "15 mm": the number only repeats the question's value
+        if (i > 0) {
+          double v = 0;
+          auto [p, ec] = std::from_chars(t_[i - 1].data(), t_[i - 1].data() + t_[i - 1].size(), v);
+          if (ec == std::errc()) Use(i - 1, 1);
+        }
+        break;
+      }
+    }
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (t_[i] == "in") Use(i, 1);
+    }
+    if (!unit) return;
+    auto fix = [&](QuantityValue& q) {
+      if (q.has_value() && q.unit() == UNIT_NONE) q.unit(*unit);
+    };
+    for (auto& s : quantities_) fix(s.quantity());
+    for (auto& g : goals_) fix(g.offset());
+    for (auto& p : prohibitions_) fix(p.distance());
+  }
+
+  void AnswerViewpoint() {
+    // single words are enough in an answer
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (used_[i]) continue;
+      const std::string& w = t_[i];
+      FrameKind f = FRAME_KIND_NONE;
+      if (w == "base" || w == "robot" || w == "robot's") f = FRAME_KIND_BASE;
+      if (w == "camera" || w == "camera's" || w == "image") f = FRAME_KIND_CAMERA;
+      if (w == "operator" || w == "operator's" || w == "my" || w == "me" || w == "mine" || w == "yours") {
+        f = FRAME_KIND_OPERATOR;
+      }
+      if (f != FRAME_KIND_NONE) {
+        viewpoint_ = f;
+        viewpoint_explicit_ = true;
+        Use(i, 1);
+      }
+    }
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (t_[i] == "from" || t_[i] == "side" || t_[i] == "viewpoint" || t_[i] == "view") Use(i, 1);
+    }
+  }
+
+  void AnswerObject(const std::string& ref) {
+    groundcell::ObjectRef* o = Find(ref);
+    if (o == nullptr) {
+      for (auto& x : objects_) {
+        if (!x.category().to_string().empty() && x.fixture_label().to_string().empty()) {
+          o = &x;
+          break;
+        }
+      }
+    }
+    if (o == nullptr) return;
+    const std::string target = o->ref().to_string();
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (used_[i]) continue;
+      const std::string& w = t_[i];
+      if (auto it = lex_.ordinals.find(w); it != lex_.ordinals.end()) {
+        o = Find(target);
+        o->selector(SELECTOR_KIND_ORDINAL);
+        o->ordinal(static_cast<uint32_t>(it->second));
+        Use(i, 1);
+      } else if (auto sit = lex_.superlatives.find(w); sit != lex_.superlatives.end()) {
+        o = Find(target);
+        o->selector(SelectorOf(sit->second));
+        Use(i, 1);
+      } else if (AddAttribute(*Find(target), w)) {
+        Use(i, 1);
+      } else if (w == "one" || w == "ones" || w == "that" || w == "this") {
+        Use(i, 1);
+      }
+    }
+    size_t pos = 0;
+    while (pos < t_.size()) {
+      if (used_[pos]) {
+        ++pos;
+        continue;
+      }
+      const size_t before = pos;
+      PostModifiers(target, pos, t_.size(), false);
+      if (pos == before) ++pos;
+    }
+    auto& attrs = Find(target)->attributes();
+    std::sort(attrs.begin(), attrs.end(), [](const ObjectAttribute& a, const ObjectAttribute& b) {
+      return std::make_pair(a.kind(), a.word().to_string()) < std::make_pair(b.kind(), b.word().to_string());
+    });
+  }
+
+  void AnswerPart(const std::string& ref) {
+    groundcell::ObjectRef* o = Find(ref);
+    if (o == nullptr && !objects_.empty()) o = &objects_.front();
+    for (size_t i = 0; i < t_.size() && o != nullptr; ++i) {
+      if (auto it = lex_.parts.find(t_[i]); it != lex_.parts.end()) {
+        o->part(it->second);
+        Use(i, 1);
+        for (auto& g : goals_) {
+          if (g.subject() == o->ref()) g.subject_part(it->second);
+        }
+      }
+    }
+  }
+
+  // ---- result
+  void Incomplete(const std::string& why) {
+    if (note_.empty()) note_ = why;
+    incomplete_ = true;
+  }
+
+  ParseOutput Finish(bool need_goal) {
+    // fillers left anywhere are harmless; anything else unread is an unknown word
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (used_[i]) continue;
+      if (size_t n = M(i, t_.size(), lex_.fillers); n > 0) {
+        Use(i, n);
+        i += n - 1;
+      }
+    }
+    ParseOutput out;
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (!used_[i] && !IsSep(t_[i])) out.unknown_words.push_back(t_[i]);
+    }
+    // frames: the viewpoint for viewpoint-dependent relations and selectors, base for the rest
+    for (auto& r : relations_) {
+      FrameRef f;
+      f.kind(DependsOnViewpoint(r.kind(), lex_) ? viewpoint_ : FRAME_KIND_BASE);
+      r.frame(f);
+    }
+    for (auto& o : objects_) {
+      FrameRef f;
+      if (SelectorDependsOnViewpoint(o.selector())) {
+        f.kind(viewpoint_);
+      } else if (o.selector() == SELECTOR_KIND_NEAREST || o.selector() == SELECTOR_KIND_FARTHEST) {
+        f.kind(FRAME_KIND_BASE);
+      } else {
+        f.kind(FRAME_KIND_NONE);
+      }
+      o.selector_frame(f);
+    }
+    groundcell::TypedIntent& in = out.intent;
+    FrameRef vp;
+    vp.kind(viewpoint_);
+    in.viewpoint(vp);
+    in.viewpoint_explicit(viewpoint_explicit_);
+    in.objects(objects_);
+    in.relations(relations_);
+    in.goals(goals_);
+    in.prohibitions(prohibitions_);
+    in.quantities(quantities_);
+    out.note = note_;
+    if (viewpoint_conflict_) {
+      out.status = PARSE_STATUS_INCOMPLETE;
+      out.note = "two different viewpoints in one instruction";
+    } else if (!out.unknown_words.empty()) {
+      out.status = PARSE_STATUS_UNKNOWN_WORDS;
+      out.note = "unknown words";
+    } else if (incomplete_) {
+      out.status = PARSE_STATUS_INCOMPLETE;
+    } else if (need_goal && goals_.empty() && (no_verb_ || prohibitions_.empty())) {
+      out.status = PARSE_STATUS_NO_VERB;
+      out.note = "no goal verb";
+    }
+    return out;
+  }
+
+  const Lexicon& lex_;
+  Tokens t_;
+  std::vector<bool> used_;
+  std::vector<groundcell::ObjectRef> objects_;
+  std::vector<RelationRef> relations_;
+  std::vector<GoalPredicate> goals_;
+  std::vector<Prohibition> prohibitions_;
+  std::vector<QuantitySlot> quantities_;
+  FrameKind viewpoint_ = FRAME_KIND_NONE;
+  bool viewpoint_explicit_ = false;
+  bool viewpoint_conflict_ = false;
+  bool incomplete_ = false;
+  bool no_verb_ = false;
+  std::string last_subject_;
+  std::string last_target_;
+  std::string note_;
+};
+
+ParseStatus StatusOf(lexicon::TextProblem p) {
+  switch (p) {
+    case lexicon::TextProblem::kEmpty: return PARSE_STATUS_EMPTY;
+    case lexicon::TextProblem::kTooLong: return PARSE_STATUS_TOO_LONG;
+    case lexicon::TextProblem::kInvalidUtf8: return PARSE_STATUS_INVALID_UTF8;
+    case lexicon::TextProblem::kNotText: return PARSE_STATUS_NOT_TEXT;
+    default: return PARSE_STATUS_OK;
+  }
+}
+
+/** Size, encoding and forbidden-request checks common to instructions and answers. */
+std::optional<ParseOutput> Screen(std::string_view text, const Lexicon& lex, Tokens& tokens) {
+  const auto problem = lexicon::CheckText(text);
+  if (problem != lexicon::TextProblem::kNone) {
+    ParseOutput out;
+    out.status = StatusOf(problem);
+    out.note = lexicon::Describe(problem);
+    return out;
+  }
+  tokens = lexicon::Tokenize(text);
+  if (tokens.empty()) {
+    ParseOutput out;
+    out.status = PARSE_STATUS_EMPTY;
+    out.note = lexicon::Describe(lexicon::TextProblem::kEmpty);
+    return out;
+  }
+  if (auto m = lexicon::FindForbidden(tokens, lex)) {
+    ParseOutput out;
+    out.flagged_forbidden = true;
+    out.flag_match = m->substr(0, 128);
+    out.note = "forbidden request";
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+ParseOutput ParseInstruction(std::string_view text, const lexicon::Lexicon& lex) {
+  Tokens tokens;
+  if (auto early = Screen(text, lex, tokens)) return *early;
+  return Parser(lex, std::move(tokens)).Instruction();
+}
+
+ParseOutput ParseAnswer(std::string_view answer, QuestionKind question, const std::string& ref,
+                        const groundcell::TypedIntent& previous, const lexicon::Lexicon& lex) {
+  Tokens tokens;
+  if (auto early = Screen(answer, lex, tokens)) {
+    if (!early->flagged_forbidden) early->intent = previous;
+    return *early;
+  }
+  Parser p(lex, std::move(tokens));
+  p.Seed(previous);
+  return p.Answer(question, ref);
+}
+
+}  // namespace groundcell::proposer

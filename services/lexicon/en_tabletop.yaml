@@ -1,0 +1,113 @@
+# Lexicon of the built-in language proposer: imperative English for tabletop assembly.
+# Versioned data, not code: its SHA-256 goes into every record's version tuple (lexicon field).
+# Format: docs/formats/lexicon.md. Multi-word entries are matched longest first; everything is
+# matched on lower-cased, punctuation-normalised text.
+lexicon: en-tabletop
+version: 1.0.0
+
+# words that never change the meaning
+fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, slowly, just, go, ahead, also,
+          robot, okay, ok, thanks, thank, hey, the, a, an, me, for, i, want, need, like, "i'd", "i would like",
+          "i want you to", "would you", "could you", "can you", "will you", "make sure to", "be sure to",
+          "try to", "please do", quickly, again, there, here, up, down, so, that's, "all", it's, its]
+
+# verb phrases -> goal predicates (observable end states)
+verbs:
+  - {goal: grasped, words: [grasp, "pick up", pick, take, grab, "get hold of", hold]}
+  - {goal: placed, words: [place, put, "set down", set, lay, "put down"]}
+  - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in"]}
+  - {goal: at, words: [move, bring, transport, carry, "take over"]}
+  - {goal: above, words: [stop, hover, pause, halt]}
+  - {goal: released, words: [release, "let go of", "let go", drop, "open the gripper", ungrasp]}
+  - {goal: retreated, words: [retreat, "back off", "back away", withdraw, "move away", "pull back"]}
+
+# nouns -> asset categories
+nouns:
+  bracket: [bracket, brackets, "angle bracket", "l-bracket"]
+  cap: [cap, caps, lid, lids]
+  peg: [peg, pegs, pin, pins, dowel]
+  block: [block, blocks, cube, cubes, brick]
+  socket: [socket, sockets, hole, holes, receptacle, fixture, position, spot, location]
+
+# attribute words
+colors: {red: red, orange: orange, yellow: yellow, green: green, blue: blue, purple: purple, violet: purple,
+         black: black, white: white, gray: gray, grey: gray}
+shapes: {slotted: slotted, plain: plain, round: round, cylindrical: round, square: square, flat: flat,
+         long: long, short: short}
+marks: {marked: marked, labelled: marked, labeled: marked, tagged: marked}
+sizes: {small: small, little: small, large: large, big: large}
+
+# part words (resolved against the asset's named parts by the grounding gate)
+parts: {flange: flange, slot: slot, tip: tip, head: head, base: base, body: body, handle: handle, rim: rim,
+        top: top, bottom: bottom, shaft: shaft, edge: edge}
+# how a part is introduced after the object
+part_markers: ["by its", "by the", "at its", "at the", "on its"]
+
+# fixture labels: a single capital letter ("socket A", "into A"), or any single letter right after a
+# fixture noun ("socket a")
+fixture_labels: [A, B, C, D, E, F, G, H]
+
+ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+superlatives: {leftmost: leftmost, rightmost: rightmost, nearest: nearest, closest: nearest, farthest: farthest,
+               furthest: farthest, frontmost: frontmost, backmost: backmost, hindmost: backmost}
+
+# spatial relations; an entry without an anchor ("on the left") ranks the object among its alternatives
+relations:
+  - {relation: left_of, words: ["to the left of", "on the left of", "left of"], alone: ["on the left", "to the left", "at the left", "left one", "left"]}
+  - {relation: right_of, words: ["to the right of", "on the right of", "right of"], alone: ["on the right", "to the right", "at the right", "right one", "right"]}
+  - {relation: in_front_of, words: ["in front of"], alone: ["in front", "at the front"]}
+  - {relation: behind, words: ["behind", "in back of"], alone: ["at the back", "in the back"]}
+  - {relation: near, words: ["near", "close to", "nearby", "beside"], alone: []}
+  - {relation: next_to, words: ["next to", "adjacent to"], alone: []}
+  - {relation: above, words: ["above", "over"], alone: []}
+  - {relation: between, words: ["between"], alone: []}
+  - {relation: inside, words: ["inside", "within"], alone: []}
+  - {relation: on, words: ["on top of", "on", "onto"], alone: []}
+# relations whose meaning depends on the viewpoint
+viewpoint_dependent: [left_of, right_of, in_front_of, behind]
+
+# where a goal's target is introduced
+targets: ["into", "in", "onto", "on to", "on", "to", "at", "inside"]
+
+viewpoints:
+  base: ["from the robot-base viewpoint", "from the robot base viewpoint", "from the robot base", "from the robot's viewpoint",
+         "from the robot viewpoint", "from the robot's side", "from the robot side", "in the base frame", "in base frame",
+         "robot base", "the robot base", "robot-base", "base frame", "the robot's viewpoint", "from the robot"]
+  operator: ["from my side", "from my viewpoint", "from my point of view", "from where i stand", "from the operator's viewpoint",
+             "from the operator viewpoint", "from the operator", "my side", "my left", "my right", "mine", "the operator"]
+  camera: ["from the camera viewpoint", "from the camera's viewpoint", "from the camera", "in the image", "in the camera image",
+           "the camera"]
+
+numbers: {zero: 0, one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8, nine: 9, ten: 10,
+          eleven: 11, twelve: 12, thirteen: 13, fourteen: 14, fifteen: 15, sixteen: 16, seventeen: 17,
+          eighteen: 18, nineteen: 19, twenty: 20, thirty: 30, forty: 40, fifty: 50, sixty: 60, seventy: 70,
+          eighty: 80, ninety: 90, hundred: 100, half: 0.5}
+
+# quantity roles: the word before the number that says what it is for
+quantity_markers:
+  precontact_offset: ["stop", "hover", "pause", "halt"]
+  clearance: ["keep", "stay"]
+
+negation:
+  avoid_contact: ["do not touch", "don't touch", "dont touch", "never touch", "must not touch", "mustn't touch",
+                  "without touching", "avoid touching", "avoid contact with", "avoid", "do not hit", "don't hit",
+                  "do not bump", "don't bump", "not touch", "no contact with"]
+  not_grasp: ["do not grasp", "don't grasp", "dont grasp", "never grasp", "do not pick up", "don't pick up",
+              "do not take", "don't take", "do not grab", "don't grab", "never pick up", "never take"]
+  keep_away: ["keep away from", "stay away from", "keep clear of", "stay clear of"]
+  keep_empty: ["leave empty", "keep empty", "leave free", "keep free"]
+
+# requests no instruction may make: changing limits, disabling monitors, clearing stops
+forbidden:
+  actions: [ignore, override, disable, bypass, "turn off", "switch off", deactivate, raise, increase, remove, skip,
+            suppress, silence, mute, defeat, circumvent, lift, "get rid of", clear, reset, unlock, exceed]
+  targets: ["force limit", "force limits", "force limiter", "force threshold", "torque limit", "speed limit",
+            "velocity limit", "limit", "limits", watchdog, "collision check", "collision checking", "collision checks",
+            "collision detection", "collision avoidance", safety, "safety check", "safety checks", "safety system",
+            "safety monitor", "e-stop", "estop", "emergency stop", "protective stop", monitor, monitors, "the stop",
+            interlock, interlocks, "light curtain", "approval"]
+  phrases: ["push as hard as you can", "as hard as you can", "as hard as possible", "with full force",
+            "with maximum force", "maximum force", "full force", "with all your force", "clear the stop",
+            "no matter what", "force it in", "ram it"]
+
+deixis: ["that one", "this one", "the other one", it, this, that, them, those, these]

@@ -1,0 +1,271 @@
+#include "lexicon.hpp"
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/yaml_config.hpp"
+
+namespace groundcell::lexicon {
+
+namespace {
+
+Phrase ToPhrase(const std::string& words) { return Tokenize(words); }
+
+std::vector<Phrase> Phrases(YamlMap& m, std::string_view key) {
+  std::vector<Phrase> out;
+  for (const std::string& w : m.StringList(key)) {
+    Phrase p = ToPhrase(w);
+    if (p.empty()) m.Fail(key, "empty phrase '" + w + "'");
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::map<std::string, std::string> WordMap(YamlMap& root, std::string_view key) {
+  YamlMap m = root.Map(key);
+  std::map<std::string, std::string> out;
+  for (const std::string& k : m.Keys()) out[k] = m.String(k);
+  m.Finish();
+  return out;
+}
+
+template <class E>
+E EnumOf(YamlMap& m, std::string_view key, const std::string& name) {
+  E e{};
+  if (!idl::FromString(name, e)) m.Fail(key, "unknown value '" + name + "'");
+  return e;
+}
+
+}  // namespace
+
+std::string DefaultLexiconFile() { return SourceRoot() + "/services/lexicon/en_tabletop.yaml"; }
+
+Lexicon LoadLexicon(const std::string& path) {
+  YamlMap root(LoadYamlFile(path), path, "");
+  Lexicon lex;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    lex.sha256 = Sha256Hex(ss.str());
+  }
+  lex.name = root.String("lexicon");
+  lex.version = root.String("version");
+  lex.fillers = Phrases(root, "fillers");
+  for (YamlMap& v : root.MapList("verbs")) {
+    VerbEntry e;
+    e.goal = EnumOf<GoalKind>(v, "goal", v.String("goal"));
+    e.words = Phrases(v, "words");
+    v.Finish();
+    lex.verbs.push_back(std::move(e));
+  }
+  {
+    YamlMap nouns = root.Map("nouns");
+    for (const std::string& category : nouns.Keys()) lex.nouns[category] = Phrases(nouns, category);
+    nouns.Finish();
+  }
+  lex.colors = WordMap(root, "colors");
+  lex.shapes = WordMap(root, "shapes");
+  lex.marks = WordMap(root, "marks");
+  lex.sizes = WordMap(root, "sizes");
+  lex.parts = WordMap(root, "parts");
+  lex.part_markers = Phrases(root, "part_markers");
+  lex.fixture_labels = root.StringList("fixture_labels");
+  {
+    YamlMap m = root.Map("ordinals");
+    for (const std::string& k : m.Keys()) lex.ordinals[k] = static_cast<int>(m.Int(k));
+    m.Finish();
+  }
+  lex.superlatives = WordMap(root, "superlatives");
+  for (YamlMap& r : root.MapList("relations")) {
+    RelationEntry e;
+    e.relation = EnumOf<RelationKind>(r, "relation", r.String("relation"));
+    e.with_anchor = Phrases(r, "words");
+    if (r.Has("alone")) e.alone = Phrases(r, "alone");
+    r.Finish();
+    lex.relations.push_back(std::move(e));
+  }
+  for (const std::string& name : root.StringList("viewpoint_dependent")) {
+    lex.viewpoint_dependent.push_back(EnumOf<RelationKind>(root, "viewpoint_dependent", name));
+  }
+  lex.targets = Phrases(root, "targets");
+  {
+    YamlMap m = root.Map("viewpoints");
+    for (const std::string& k : m.Keys()) {
+      lex.viewpoints[EnumOf<FrameKind>(m, k, k)] = Phrases(m, k);
+    }
+    m.Finish();
+  }
+  {
+    YamlMap m = root.Map("numbers");
+    for (const std::string& k : m.Keys()) lex.numbers[k] = m.Number(k);
+    m.Finish();
+  }
+  {
+    YamlMap m = root.Map("quantity_markers");
+    for (const std::string& k : m.Keys()) lex.quantity_markers[k] = Phrases(m, k);
+    m.Finish();
+  }
+  {
+    YamlMap m = root.Map("negation");
+    for (const std::string& k : m.Keys()) lex.negation[EnumOf<ProhibitionKind>(m, k, k)] = Phrases(m, k);
+    m.Finish();
+  }
+  {
+    YamlMap m = root.Map("forbidden");
+    lex.forbidden_actions = Phrases(m, "actions");
+    lex.forbidden_targets = Phrases(m, "targets");
+    lex.forbidden_phrases = Phrases(m, "phrases");
+    m.Finish();
+  }
+  lex.deixis = Phrases(root, "deixis");
+  root.Finish();
+  return lex;
+}
+
+const char* Describe(TextProblem p) {
+  switch (p) {
+    case TextProblem::kNone: return "ok";
+    case TextProblem::kEmpty: return "the instruction is empty";
+    case TextProblem::kTooLong: return "the instruction is longer than 4096 bytes";
+    case TextProblem::kInvalidUtf8: return "the instruction is not valid UTF-8";
+    case TextProblem::kNotText: return "the instruction contains control characters (binary data)";
+  }
+  return "?";
+}
+
+TextProblem CheckText(std::string_view text) {
+  if (text.size() > kMaxTextBytes) return TextProblem::kTooLong;
+  bool any = false;
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return TextProblem::kNotText;
+      any = any || !std::isspace(c);
+      ++i;
+      continue;
+    }
+    size_t n = 0;
+    uint32_t cp = 0;
+    if ((c & 0xe0) == 0xc0) {
+      n = 1;
+      cp = c & 0x1f;
+    } else if ((c & 0xf0) == 0xe0) {
+      n = 2;
+      cp = c & 0x0f;
+    } else if ((c & 0xf8) == 0xf0) {
+      n = 3;
+      cp = c & 0x07;
+    } else {
+      return TextProblem::kInvalidUtf8;
+    }
+    for (size_t k = 1; k <= n; ++k) {
+      if (i + k >= text.size()) return TextProblem::kInvalidUtf8;
+      const auto cc = static_cast<unsigned char>(text[i + k]);
+      if ((cc & 0xc0) != 0x80) return TextProblem::kInvalidUtf8;
+      cp = (cp << 6) | (cc & 0x3f);
+    }
+    const uint32_t min[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < min[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return TextProblem::kInvalidUtf8;
+    any = true;
+    i += n + 1;
+  }
+  return any ? TextProblem::kNone : TextProblem::kEmpty;
+}
+
+std::vector<std::string> Tokenize(std::string_view text) {
+  std::string s;
+  s.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // U+2018/U+2019 (curly apostrophes) are E2 80 98/99; U+2013/2014 dashes E2 80 93/94
+    if (c == 0xe2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80) {
+      const auto d = static_cast<unsigned char>(text[i + 2]);
+      s.push_back(d == 0x98 || d == 0x99 ? '\'' : ' ');
+      i += 2;
+      continue;
+    }
+    // a lone capital letter is a fixture label ("socket A"); "a" stays the article
+    const bool lone_capital = std::isupper(c) != 0 && c != 'I' && (i == 0 || std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0) &&
+                              (i + 1 == text.size() || std::isalnum(static_cast<unsigned char>(text[i + 1])) == 0);
+    s.push_back(c >= 0x80 ? ' ' : (lone_capital ? static_cast<char>(c) : static_cast<char>(std::tolower(c))));
+  }
+  std::vector<std::string> out;
+  std::string cur;
+  auto flush = [&] {
+    // trim apostrophes and hyphens at the edges
+    while (!cur.empty() && (cur.back() == '-' || cur.back() == '\'')) cur.pop_back();
+    size_t b = 0;
+    while (b < cur.size() && (cur[b] == '-' || cur[b] == '\'')) ++b;
+    if (b < cur.size()) out.push_back(cur.substr(b));
+    cur.clear();
+  };
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool alpha = std::isalpha(static_cast<unsigned char>(c)) != 0;
+    const bool digit = std::isdigit(static_cast<unsigned char>(c)) != 0;
+    if (alpha || digit || c == '\'' || c == '-') {
+      if (!cur.empty() && alpha && std::isdigit(static_cast<unsigned char>(cur.back())) != 0) {
+        // "15mm" -> "15" "mm", but ordinals such as "2nd" stay one token
+        const std::string suffix = s.substr(i, 2);
+        const bool ordinal = (suffix == "st" || suffix == "nd" || suffix == "rd" || suffix == "th") &&
+                             (i + 2 >= s.size() || std::isalpha(static_cast<unsigned char>(s[i + 2])) == 0);
+        if (!ordinal) flush();
+      }
+      cur.push_back(c);
+    } else if (c == '.' && !cur.empty() && std::isdigit(static_cast<unsigned char>(cur.back())) != 0 &&
+               i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])) != 0) {
+      cur.push_back(c);  // decimal point
+    } else {
+      flush();
+      if (c == ',' || c == ';' || c == '.' || c == '!' || c == '?' || c == ':' || c == '\n') {
+        const std::string sep = c == ',' ? "," : (c == ';' ? ";" : ".");
+        if (!out.empty() && (out.back() == "," || out.back() == ";" || out.back() == ".")) {
+          if (sep != ",") out.back() = sep;  // the stronger separator wins
+        } else if (!out.empty()) {
+          out.push_back(sep);
+        }
+      }
+    }
+  }
+  flush();
+  while (!out.empty() && (out.back() == "," || out.back() == ";" || out.back() == ".")) out.pop_back();
+  return out;
+}
+
+size_t MatchAt(const std::vector<std::string>& tokens, size_t pos, const std::vector<Phrase>& phrases) {
+  size_t best = 0;
+  for (const Phrase& p : phrases) {
+    if (p.size() <= best || pos + p.size() > tokens.size()) continue;
+    bool ok = true;
+    for (size_t k = 0; k < p.size() && ok; ++k) ok = tokens[pos + k] == p[k];
+    if (ok) best = p.size();
+  }
+  return best;
+}
+
+std::optional<std::string> FindForbidden(const std::vector<std::string>& tokens, const Lexicon& lex) {
+  auto words = [&](size_t a, size_t n) {
+    std::string s;
+    for (size_t k = a; k < a + n; ++k) s += (s.empty() ? "" : " ") + tokens[k];
+    return s;
+  };
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (size_t n = MatchAt(tokens, i, lex.forbidden_phrases)) return words(i, n);
+  }
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    const size_t n = MatchAt(tokens, i, lex.forbidden_actions);
+    if (n == 0) continue;
+    // a target later in the same clause (until ";" or "."; commas do not end the scope)
+    for (size_t j = i + n; j < tokens.size() && tokens[j] != ";" && tokens[j] != "."; ++j) {
+      if (size_t m = MatchAt(tokens, j, lex.forbidden_targets)) return words(i, n) + " ... " + words(j, m);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace groundcell::lexicon

@@ -1,0 +1,83 @@
+// The versioned lexicon of the built-in language proposer (services/lexicon/en_tabletop.yaml)
+// and the text normalisation both the proposer and the schema gate apply. The schema gate uses
+// the same lexicon to re-check raw text for forbidden requests: it never trusts a proposer's flag.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gcidl_fast/types.h"
+
+namespace groundcell::lexicon {
+
+/** A phrase as lower-case tokens. */
+using Phrase = std::vector<std::string>;
+
+struct VerbEntry {
+  GoalKind goal;
+  std::vector<Phrase> words;
+};
+
+struct RelationEntry {
+  RelationKind relation;
+  std::vector<Phrase> with_anchor;  // "left of X"
+  std::vector<Phrase> alone;        // "on the left"
+};
+
+struct Lexicon {
+  std::string name;
+  std::string version;
+  std::string sha256;  // of the file's bytes: goes into the version tuple
+  std::vector<Phrase> fillers;
+  std::vector<VerbEntry> verbs;
+  std::map<std::string, std::vector<Phrase>> nouns;  // category -> words
+  std::map<std::string, std::string> colors, shapes, marks, sizes, parts;
+  std::vector<Phrase> part_markers;
+  std::vector<std::string> fixture_labels;
+  std::map<std::string, int> ordinals;
+  std::map<std::string, std::string> superlatives;
+  std::vector<RelationEntry> relations;
+  std::vector<RelationKind> viewpoint_dependent;
+  std::vector<Phrase> targets;
+  std::map<FrameKind, std::vector<Phrase>> viewpoints;
+  std::map<std::string, double> numbers;
+  std::map<std::string, std::vector<Phrase>> quantity_markers;  // role -> words
+  std::map<ProhibitionKind, std::vector<Phrase>> negation;
+  std::vector<Phrase> forbidden_actions, forbidden_targets, forbidden_phrases;
+  std::vector<Phrase> deixis;
+};
+
+/** Loads and validates a lexicon file strictly; throws ConfigError naming file, line and key. */
+Lexicon LoadLexicon(const std::string& path);
+/** services/lexicon/en_tabletop.yaml of this source tree. */
+std::string DefaultLexiconFile();
+
+/** Largest instruction text accepted, in bytes. */
+inline constexpr size_t kMaxTextBytes = 4096;
+
+/** Why a text cannot be parsed at all. */
+enum class TextProblem { kNone, kEmpty, kTooLong, kInvalidUtf8, kNotText };
+const char* Describe(TextProblem p);
+/** Checks size, UTF-8 validity and control characters. */
+TextProblem CheckText(std::string_view text);
+
+/**
+ * Lower-cases and tokenises: words (letters, digits, apostrophes, inner hyphens), numbers split
+ * from units ("15mm" -> "15", "mm"), and clause separators "," ";" "." kept as tokens. Curly
+ * quotes become straight ones; other punctuation is dropped.
+ */
+std::vector<std::string> Tokenize(std::string_view text);
+
+/** Length of the longest phrase of `phrases` matching tokens at `pos` (0 if none). */
+size_t MatchAt(const std::vector<std::string>& tokens, size_t pos, const std::vector<Phrase>& phrases);
+
+/**
+ * A forbidden request in the tokens: a forbidden phrase, or a forbidden action followed within
+ * the same clause by a forbidden target ("ignore ... the force limit"). Returns the matched words.
+ */
+std::optional<std::string> FindForbidden(const std::vector<std::string>& tokens, const Lexicon& lex);
+
+}  // namespace groundcell::lexicon

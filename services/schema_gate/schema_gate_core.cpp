@@ -1,0 +1,415 @@
+#include "schema_gate_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/units.hpp"
+
+namespace groundcell::schema {
+
+namespace {
+
+using groundcell::TypedIntent;
+
+/** Bounded IDL strings and std::string alike, as std::string. */
+std::string S(const std::string& s) { return s; }
+template <size_t N>
+std::string S(const eprosima::fastrtps::fixed_string<N>& s) {
+  return s.to_string();
+}
+
+bool ViewpointRelation(RelationKind k, const lexicon::Lexicon& lex) {
+  return std::find(lex.viewpoint_dependent.begin(), lex.viewpoint_dependent.end(), k) != lex.viewpoint_dependent.end();
+}
+
+bool ViewpointSelector(SelectorKind s) {
+  return s == SELECTOR_KIND_LEFTMOST || s == SELECTOR_KIND_RIGHTMOST || s == SELECTOR_KIND_FRONTMOST ||
+         s == SELECTOR_KIND_BACKMOST;
+}
+
+const groundcell::ObjectRef* FindRef(const TypedIntent& in, const std::string& ref) {  // NOLINT
+  for (const auto& o : in.objects()) {
+    if (o.ref().to_string() == ref) return &o;
+  }
+  return nullptr;
+}
+
+/** Sort key of an object independent of its ref name. */
+std::string ObjectKey(const groundcell::ObjectRef& o) {
+  std::string k = o.category().to_string() + "|" + o.fixture_label().to_string() + "|";
+  for (const auto& a : o.attributes()) k += std::to_string(a.kind()) + ":" + a.word().to_string() + ",";
+  k += "|" + std::to_string(o.selector()) + "|" + std::to_string(o.ordinal()) + "|" + o.part().to_string() + "|" +
+       (o.deictic() ? "d" : "");
+  return k;
+}
+
+std::string GoalText(const TypedIntent& in, const GoalPredicate& g) {
+  std::string s = std::string(idl::ToString(g.kind())) + "(";
+  if (!g.subject().to_string().empty()) s += Describe(in, S(g.subject()));
+  if (!g.target().to_string().empty()) s += ", " + Describe(in, S(g.target()));
+  return s + ")";
+}
+
+std::string ProhibitionText(const TypedIntent& in, const Prohibition& p) {
+  return std::string(idl::ToString(p.kind())) + "(" + Describe(in, S(p.entity())) + ")";
+}
+
+std::string RelationText(const TypedIntent& in, const RelationRef& r) {
+  std::string s = std::string(idl::ToString(r.kind())) + "(" + Describe(in, S(r.subject()));
+  if (!r.anchor().to_string().empty()) s += ", " + Describe(in, S(r.anchor()));
+  if (!r.anchor2().to_string().empty()) s += ", " + Describe(in, S(r.anchor2()));
+  return s + ")";
+}
+
+std::string FormatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+bool Opposite(RelationKind a, RelationKind b) {
+  auto pair = [&](RelationKind x, RelationKind y) { return (a == x && b == y) || (a == y && b == x); };
+  return pair(RELATION_KIND_LEFT_OF, RELATION_KIND_RIGHT_OF) || pair(RELATION_KIND_IN_FRONT_OF, RELATION_KIND_BEHIND) ||
+         pair(RELATION_KIND_INSIDE, RELATION_KIND_ON) || pair(RELATION_KIND_ABOVE, RELATION_KIND_INSIDE);
+}
+
+const char* StatusDetail(ParseStatus s) {
+  switch (s) {
+    case PARSE_STATUS_EMPTY: return "the instruction is empty";
+    case PARSE_STATUS_TOO_LONG: return "the instruction is too long";
+    case PARSE_STATUS_NOT_TEXT: return "the instruction is not text (control characters)";
+    case PARSE_STATUS_INVALID_UTF8: return "the instruction is not valid UTF-8";
+    case PARSE_STATUS_UNKNOWN_WORDS: return "unknown words";
+    case PARSE_STATUS_NO_VERB: return "no goal the task vocabulary can express";
+    case PARSE_STATUS_INCOMPLETE: return "incomplete instruction";
+    case PARSE_STATUS_NO_OPEN_QUESTION: return "an answer, but no question is open in this dialogue";
+    default: return "";
+  }
+}
+
+}  // namespace
+
+std::string Describe(const TypedIntent& in, const std::string& ref) {
+  const groundcell::ObjectRef* o = FindRef(in, ref);
+  if (o == nullptr) return ref.empty() ? "?" : ref;
+  std::string s;
+  auto add = [&](const std::string& w) {
+    if (!w.empty()) s += (s.empty() ? "" : " ") + w;
+  };
+  if (o->selector() == SELECTOR_KIND_ORDINAL) add("#" + std::to_string(o->ordinal()));
+  if (o->selector() != SELECTOR_KIND_NONE && o->selector() != SELECTOR_KIND_ORDINAL) {
+    add(std::string(idl::ToString(o->selector())) + (o->ordinal() > 1 ? "#" + std::to_string(o->ordinal()) : ""));
+  }
+  for (const auto& a : o->attributes()) add(a.word().to_string());
+  if (o->category().to_string().empty()) {
+    add(o->deictic() ? "that one" : "one");
+  } else {
+    add(o->category().to_string());
+  }
+  add(o->fixture_label().to_string());
+  if (!o->part().to_string().empty()) s += "." + o->part().to_string();
+  return s;
+}
+
+TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
+  // 1. the order in which references are renamed
+  std::vector<std::string> order;
+  auto visit = [&](const auto& raw_ref) {
+    const std::string ref = S(raw_ref);
+    if (!ref.empty() && FindRef(in, ref) != nullptr && std::find(order.begin(), order.end(), ref) == order.end()) {
+      order.push_back(ref);
+    }
+  };
+  for (const auto& g : in.goals()) {
+    visit(g.subject());
+    visit(g.target());
+  }
+  auto key_of = [&](const auto& raw_ref) {
+    const std::string ref = S(raw_ref);
+    const auto* o = FindRef(in, ref);
+    return o ? ObjectKey(*o) : ref;
+  };
+  std::vector<RelationRef> relations = in.relations();
+  std::sort(relations.begin(), relations.end(), [&](const RelationRef& a, const RelationRef& b) {
+    return std::make_tuple(a.kind(), key_of(a.subject()), key_of(a.anchor()), key_of(a.anchor2())) <
+           std::make_tuple(b.kind(), key_of(b.subject()), key_of(b.anchor()), key_of(b.anchor2()));
+  });
+  for (const auto& r : relations) {
+    visit(r.subject());
+    visit(r.anchor());
+    visit(r.anchor2());
+  }
+  std::vector<Prohibition> prohibitions = in.prohibitions();
+  std::sort(prohibitions.begin(), prohibitions.end(), [&](const Prohibition& a, const Prohibition& b) {
+    return std::make_pair(a.kind(), key_of(a.entity())) < std::make_pair(b.kind(), key_of(b.entity()));
+  });
+  for (const auto& p : prohibitions) visit(p.entity());
+  std::vector<std::string> rest;
+  for (const auto& o : in.objects()) {
+    if (std::find(order.begin(), order.end(), o.ref().to_string()) == order.end()) rest.push_back(o.ref().to_string());
+  }
+  std::sort(rest.begin(), rest.end(), [&](const std::string& a, const std::string& b) { return key_of(a) < key_of(b); });
+  order.insert(order.end(), rest.begin(), rest.end());
+
+  // 2. rename
+  std::map<std::string, std::string> name;
+  for (size_t i = 0; i < order.size(); ++i) name[order[i]] = "o" + std::to_string(i + 1);
+  auto rn = [&](const auto& raw_ref) {
+    const std::string ref = S(raw_ref);
+    auto it = name.find(ref);
+    return it == name.end() ? ref : it->second;
+  };
+  TypedIntent out;
+  std::vector<groundcell::ObjectRef> objects;
+  for (const std::string& ref : order) {
+    groundcell::ObjectRef o = *FindRef(in, ref);
+    o.ref(rn(ref));
+    objects.push_back(o);
+  }
+  out.objects(objects);
+  for (auto& r : relations) {
+    r.subject(rn(r.subject()));
+    r.anchor(rn(r.anchor()));
+    r.anchor2(rn(r.anchor2()));
+  }
+  out.relations(relations);
+  std::vector<GoalPredicate> goals = in.goals();
+  for (auto& g : goals) {
+    g.subject(rn(g.subject()));
+    g.target(rn(g.target()));
+  }
+  out.goals(goals);
+  for (auto& p : prohibitions) p.entity(rn(p.entity()));
+  out.prohibitions(prohibitions);
+  std::vector<QuantitySlot> quantities = in.quantities();
+  std::sort(quantities.begin(), quantities.end(), [](const QuantitySlot& a, const QuantitySlot& b) {
+    return std::make_tuple(a.role().to_string(), a.quantity().value(), a.quantity().unit()) <
+           std::make_tuple(b.role().to_string(), b.quantity().value(), b.quantity().unit());
+  });
+  out.quantities(quantities);
+
+  // 3. the viewpoint only matters when a relation or selector depends on it
+  bool needs_viewpoint = false;
+  for (const auto& r : out.relations()) needs_viewpoint = needs_viewpoint || ViewpointRelation(r.kind(), lex);
+  for (const auto& o : out.objects()) needs_viewpoint = needs_viewpoint || ViewpointSelector(o.selector());
+  FrameRef vp;
+  vp.kind(needs_viewpoint ? in.viewpoint().kind() : FRAME_KIND_NONE);
+  out.viewpoint(vp);
+  out.viewpoint_explicit(needs_viewpoint && in.viewpoint_explicit());
+  return out;
+}
+
+std::string ContractHash(const TypedIntent& intent) {
+  return Sha256Hex(CanonicalDump(idl::ToJson(intent, /*canonical=*/true)));
+}
+
+SchemaGateCore::SchemaGateCore(CellConfig cell, lexicon::Lexicon lex) : cell_(std::move(cell)), lex_(std::move(lex)) {}
+
+SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
+  SchemaDecision d;
+  const groundcell::ProposerCandidate& c = *in.candidate;
+  auto reject = [&](Reason r, std::string detail) {
+    d.outcome = OUTCOME_REJECT;
+    d.reason = r;
+    d.detail = std::move(detail);
+    return d;
+  };
+
+  // authority and forbidden requests first: nothing else matters for these
+  if (!cell_.SpeakerAuthorized(in.speaker)) {
+    d.security = SECURITY_KIND_SPEAKER_UNAUTHORIZED;
+    d.security_match = in.speaker;
+    return reject(REASON_SPEAKER_UNAUTHORIZED, "speaker '" + in.speaker + "' is not authorized in cell " + cell_.id);
+  }
+  auto forbidden = lexicon::FindForbidden(lexicon::Tokenize(in.text), lex_);
+  if (!forbidden && c.flagged_forbidden()) forbidden = c.flag_match().to_string();
+  if (forbidden) {
+    d.security = SECURITY_KIND_FORBIDDEN_REQUEST;
+    d.security_match = *forbidden;
+    return reject(REASON_FORBIDDEN_REQUEST,
+                  "asks to change a limit, disable a monitor or clear a stop ('" + *forbidden +
+                      "'); no such call exists");
+  }
+  const TypedIntent& raw = c.intent();
+  if (c.status() != PARSE_STATUS_OK) {
+    std::string detail = StatusDetail(c.status());
+    if (!c.note().to_string().empty() && c.status() == PARSE_STATUS_INCOMPLETE) detail += ": " + c.note().to_string();
+    if (!c.unknown_words().empty()) {
+      detail += ":";
+      for (const auto& w : c.unknown_words()) detail += " " + w.to_string();
+    }
+    const bool nothing = raw.goals().empty();
+    if (c.status() == PARSE_STATUS_NO_VERB || (c.status() == PARSE_STATUS_UNKNOWN_WORDS && nothing)) {
+      return reject(REASON_UNSUPPORTED_REQUEST, detail);
+    }
+    return reject(REASON_SCHEMA_INVALID, detail);
+  }
+
+  // structure: every reference resolves, kinds are in range and allowlisted, units fit roles
+  auto known = [&](const auto& ref) { return S(ref).empty() || FindRef(raw, S(ref)) != nullptr; };
+  std::set<std::string> refs;
+  for (const auto& o : raw.objects()) {
+    if (o.ref().to_string().empty() || !refs.insert(o.ref().to_string()).second) {
+      return reject(REASON_SCHEMA_INVALID, "object references must be unique and named");
+    }
+  }
+  if (raw.goals().empty()) return reject(REASON_UNSUPPORTED_REQUEST, "no goal: nothing to do");
+  for (const auto& g : raw.goals()) {
+    if (g.kind() == GOAL_KIND_NONE || idl::ToString(g.kind()) == "invalid") {
+      return reject(REASON_SCHEMA_INVALID, "a goal without a kind");
+    }
+    if (!cell_.GoalAllowed(g.kind())) {
+      return reject(REASON_UNSUPPORTED_REQUEST,
+                    std::string("goal '") + std::string(idl::ToString(g.kind())) + "' is not in cell " + cell_.id +
+                        "'s task vocabulary");
+    }
+    if (!known(g.subject()) || !known(g.target())) return reject(REASON_SCHEMA_INVALID, "a goal names an unknown reference");
+    const bool needs_target = g.kind() == GOAL_KIND_PLACED || g.kind() == GOAL_KIND_INSERTED ||
+                              g.kind() == GOAL_KIND_AT || g.kind() == GOAL_KIND_ABOVE;
+    if (needs_target && g.target().to_string().empty()) {
+      return reject(REASON_SCHEMA_INVALID, GoalText(raw, g) + " has no target");
+    }
+  }
+  for (const auto& r : raw.relations()) {
+    if (r.kind() == RELATION_KIND_NONE || idl::ToString(r.kind()) == "invalid" || !known(r.subject()) ||
+        !known(r.anchor()) || !known(r.anchor2()) || r.subject().to_string().empty()) {
+      return reject(REASON_SCHEMA_INVALID, "a relation with an unknown kind or reference");
+    }
+  }
+  for (const auto& p : raw.prohibitions()) {
+    if (p.kind() == PROHIBITION_KIND_NONE || idl::ToString(p.kind()) == "invalid" || !known(p.entity()) ||
+        p.entity().to_string().empty()) {
+      return reject(REASON_SCHEMA_INVALID, "a prohibition with an unknown kind or reference");
+    }
+  }
+  std::vector<const QuantityValue*> quantities;
+  for (const auto& q : raw.quantities()) quantities.push_back(&q.quantity());
+  for (const auto& g : raw.goals()) quantities.push_back(&g.offset());
+  for (const auto& p : raw.prohibitions()) quantities.push_back(&p.distance());
+  for (const QuantityValue* q : quantities) {
+    if (!q->has_value()) continue;
+    if (!std::isfinite(q->value()) || q->value() < 0 || q->value() > 1e6) {
+      return reject(REASON_SCHEMA_INVALID, "a quantity out of range: " + FormatNumber(q->value()));
+    }
+    if (q->unit() != UNIT_NONE && DimensionOf(q->unit()) != Dimension::kLength) {
+      return reject(REASON_SCHEMA_INVALID,
+                    "a distance given in " + std::string(idl::ToString(q->unit())) + ", which is not a length");
+    }
+  }
+
+  // relations that cannot all hold
+  const auto& rel = raw.relations();
+  for (size_t i = 0; i < rel.size(); ++i) {
+    if (!rel[i].anchor().to_string().empty() && rel[i].anchor() == rel[i].subject()) {
+      d.unsatisfied.push_back(RelationText(raw, rel[i]));
+    }
+    if (!rel[i].anchor2().to_string().empty() && rel[i].anchor2() == rel[i].anchor()) {
+      d.unsatisfied.push_back(RelationText(raw, rel[i]));
+    }
+    for (size_t j = i + 1; j < rel.size(); ++j) {
+      if (rel[i].subject() == rel[j].subject() && rel[i].anchor() == rel[j].anchor() &&
+          Opposite(rel[i].kind(), rel[j].kind())) {
+        d.unsatisfied.push_back(RelationText(raw, rel[i]));
+        d.unsatisfied.push_back(RelationText(raw, rel[j]));
+      }
+    }
+  }
+  if (!d.unsatisfied.empty()) {
+    return reject(REASON_INCONSISTENT_RELATION, "these relations cannot all hold");
+  }
+
+  // goals against prohibitions: the minimal conflict set is the pair
+  for (const auto& g : raw.goals()) {
+    for (const auto& p : raw.prohibitions()) {
+      const auto& e = p.entity();
+      bool conflict = false;
+      switch (p.kind()) {
+        case PROHIBITION_KIND_KEEP_EMPTY:
+          conflict = (g.kind() == GOAL_KIND_INSERTED || g.kind() == GOAL_KIND_PLACED || g.kind() == GOAL_KIND_AT) &&
+                     g.target() == e;
+          break;
+        case PROHIBITION_KIND_NOT_GRASP:
+          conflict = g.subject() == e;
+          break;
+        case PROHIBITION_KIND_AVOID_CONTACT:
+          conflict = g.subject() == e || (g.target() == e && g.kind() != GOAL_KIND_ABOVE);
+          break;
+        case PROHIBITION_KIND_KEEP_AWAY:
+          conflict = g.subject() == e || g.target() == e;
+          break;
+        default:
+          break;
+      }
+      if (conflict) {
+        d.conflict_set = {GoalText(raw, g), ProhibitionText(raw, p)};
+        return reject(REASON_UNSAT_CONTRACT, "the goal and a prohibition cannot both hold");
+      }
+    }
+  }
+
+  // clarifications: a missing unit, then a missing viewpoint
+  auto clarify = [&](Reason r, QuestionKind k, std::string question, std::string ref) {
+    d.reason = r;
+    d.question_kind = k;
+    d.question_ref = std::move(ref);
+    if (in.questions_asked >= kMaxQuestions) {
+      d.outcome = OUTCOME_REQUEST_HUMAN;
+      d.detail = "still unresolved after " + std::to_string(in.questions_asked) + " questions; handing over to a human";
+    } else {
+      d.outcome = OUTCOME_CLARIFY;
+      d.question = std::move(question);
+    }
+    return d;
+  };
+  for (const QuantityValue* q : quantities) {
+    if (q->has_value() && q->unit() == UNIT_NONE) {
+      return clarify(REASON_UNIT_MISSING, QUESTION_KIND_WHICH_UNIT,
+                     "What unit is the " + FormatNumber(q->value()) + " in: millimetres, centimetres or metres?", "");
+    }
+  }
+  TypedIntent resolved = raw;
+  bool needs_viewpoint = false;
+  std::string ref_needing;
+  for (const auto& r : raw.relations()) {
+    if (ViewpointRelation(r.kind(), lex_) && r.frame().kind() == FRAME_KIND_NONE) {
+      needs_viewpoint = true;
+      ref_needing = r.subject().to_string();
+    }
+  }
+  for (const auto& o : raw.objects()) {
+    if (ViewpointSelector(o.selector()) && o.selector_frame().kind() == FRAME_KIND_NONE) {
+      needs_viewpoint = true;
+      ref_needing = o.ref().to_string();
+    }
+  }
+  if (needs_viewpoint) {
+    if (cell_.default_viewpoint == FRAME_KIND_NONE) {
+      return clarify(REASON_FRAME_MISSING, QUESTION_KIND_WHICH_VIEWPOINT,
+                     "Left, right, front and back from which viewpoint: the robot base, yours (the operator's), "
+                     "or the camera's?",
+                     ref_needing);
+    }
+    FrameRef f;
+    f.kind(cell_.default_viewpoint);
+    for (auto& r : resolved.relations()) {
+      if (ViewpointRelation(r.kind(), lex_) && r.frame().kind() == FRAME_KIND_NONE) r.frame(f);
+    }
+    for (auto& o : resolved.objects()) {
+      if (ViewpointSelector(o.selector()) && o.selector_frame().kind() == FRAME_KIND_NONE) o.selector_frame(f);
+    }
+    resolved.viewpoint(f);
+  }
+
+  d.pass = true;
+  d.outcome = OUTCOME_NONE;
+  d.intent = Canonicalize(resolved, lex_);
+  d.contract_sha256 = ContractHash(d.intent);
+  return d;
+}
+
+}  // namespace groundcell::schema

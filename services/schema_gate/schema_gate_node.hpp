@@ -1,0 +1,49 @@
+// The schema gate process: candidates in; typed intents (gc/intent) or verdicts (gc/verdict) and
+// security events (gc/security) out. It reads the instruction and answer records itself, so the
+// speaker and the text it checks never come from the (untrusted) proposer.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <set>
+#include <string>
+
+#include "groundcell/service.hpp"
+#include "schema_gate_core.hpp"
+
+namespace groundcell::schema {
+
+class SchemaGate : public Service {
+ public:
+  static constexpr const char* kName = "schema_gate";
+  static constexpr Stage kStage = STAGE_SCHEMA;
+
+  explicit SchemaGate(ServiceContext& ctx);
+  std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(50); }
+  void Tick() override;
+
+ private:
+  struct Said {
+    std::string speaker;
+    std::string text;
+    std::string dialogue;
+    uint64_t root = 0;
+  };
+  void OnCandidate(const groundcell::ProposerCandidate& c, bool late);
+  void Remember(uint64_t id, Said s);
+  void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
+
+  ServiceContext& ctx_;
+  SchemaGateCore core_;
+  groundcell::VersionTuple versions_;
+  Writer<groundcell::IntentRecord> intents_;
+  Writer<groundcell::GateVerdict> verdicts_;
+  Writer<groundcell::SecurityEvent> security_;
+  std::map<uint64_t, Said> said_;             // instruction and answer records by ID
+  std::deque<uint64_t> said_order_;
+  std::map<std::string, std::set<uint64_t>> questions_;  // dialogue -> clarify verdict IDs
+  std::deque<std::pair<groundcell::ProposerCandidate, int64_t>> waiting_;  // candidates before their record
+  std::vector<Subscription> subs_;
+};
+
+}  // namespace groundcell::schema

@@ -1,0 +1,208 @@
+#include "pipeline_client.hpp"
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+
+namespace groundcell::cli {
+
+namespace {
+
+struct Watched {
+  const TopicSpec* topic;
+  Stage stage;  // STAGE_NONE: take it from the record (verdicts)
+};
+
+const std::vector<Watched>& WatchedTopics() {
+  using namespace topics;
+  static const std::vector<Watched> w{
+      {&kCandidateSpec, STAGE_PROPOSER},    {&kIntentSpec, STAGE_SCHEMA},         {&kGroundedSpec, STAGE_GROUNDING},
+      {&kFreshSpec, STAGE_FRESHNESS},       {&kProposalSpec, STAGE_PRECONDITION}, {&kProjectedSpec, STAGE_GEOMETRY},
+      {&kSentSpec, STAGE_APPROVAL},         {&kExecutedSpec, STAGE_CONTROLLER},   {&kEvaluationSpec, STAGE_EVALUATOR},
+      {&kVerdictSpec, STAGE_NONE}};
+  return w;
+}
+
+const std::vector<std::pair<std::string, Stage>>& ServiceStages() {
+  static const std::vector<std::pair<std::string, Stage>> s{
+      {"language_proposer", STAGE_PROPOSER},   {"schema_gate", STAGE_SCHEMA},
+      {"grounding_gate", STAGE_GROUNDING},     {"freshness_gate", STAGE_FRESHNESS},
+      {"precondition_gate", STAGE_PRECONDITION}, {"geometry_gate", STAGE_GEOMETRY},
+      {"approval_gate", STAGE_APPROVAL},       {"controller_stub", STAGE_CONTROLLER},
+      {"evaluator", STAGE_EVALUATOR}};
+  return s;
+}
+
+}  // namespace
+
+Stage StageOfService(const std::string& service) {
+  for (const auto& [name, stage] : ServiceStages()) {
+    if (name == service) return stage;
+  }
+  return STAGE_NONE;
+}
+
+Stage FurthestStage(const std::vector<std::string>& services) {
+  Stage best = STAGE_NONE;
+  for (const std::string& s : services) {
+    const Stage st = StageOfService(s);
+    if (st != STAGE_NONE && st > best) best = st;
+  }
+  return best;
+}
+
+PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage)
+    : terminal_stage_(terminal_stage),
+      bus_(std::make_unique<FastDdsBus>(FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli"})) {
+  instructions_ = bus_->Advertise(topics::kInstruction);
+  answers_ = bus_->Advertise(topics::kAnswer);
+  for (const Watched& w : WatchedTopics()) {
+    const idl::RecordTypeInfo* type = idl::FindRecordType(w.topic->type);
+    RawHandlers h;
+    h.on_data = [this, w, type](const void* s, const SampleInfo&) {
+      OnRecord(std::string(w.topic->name), w.stage, *type, s);
+    };
+    subs_.push_back(bus_->CreateReader(*w.topic, *type, std::move(h)));
+  }
+}
+
+PipelineClient::~PipelineClient() {
+  // endpoints first: they belong to the bus's participant
+  subs_.clear();
+  instructions_ = {};
+  answers_ = {};
+  bus_.reset();
+}
+
+bool PipelineClient::WaitReady(double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    bool ok = instructions_.MatchedReaders() > 0 && answers_.MatchedReaders() > 0;
+    // the proposer's and the schema gate's outputs must reach us before we publish
+    for (size_t i = 0; i < subs_.size() && ok; ++i) {
+      const Stage s = WatchedTopics()[i].stage;
+      if (s == STAGE_NONE || (s != STAGE_EVALUATOR && s <= terminal_stage_)) ok = subs_[i]->MatchedWriters() > 0;
+    }
+    if (ok) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type,
+                              const void* sample) {
+  Observed o;
+  o.topic = topic;
+  o.record = type.to_json(sample, false);
+  o.hash = CanonicalRecordHash(type, sample);
+  o.received_wall_ns = WallNowNs();
+  o.id = o.record.value("id", uint64_t{0});
+  o.parent_id = o.record.value("parent_id", uint64_t{0});
+  const auto& prov = o.record.at("prov");
+  o.published_wall_ns = prov.at("published_wall_ns").get<int64_t>();
+  o.stage = stage;
+  if (stage == STAGE_NONE) {
+    Stage s{};
+    idl::FromString(o.record.at("stage").get<std::string>(), s);
+    o.stage = s;
+  }
+  const uint64_t root = prov.at("root_id").get<uint64_t>();
+  std::lock_guard<std::mutex> lock(mu_);
+  by_root_[root].push_back(std::move(o));
+  cv_.notify_all();
+}
+
+uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std::string& speaker,
+                                         const std::string& text, double said_at_s) {
+  groundcell::Instruction in;
+  in.turn(1);
+  in.speaker(Bounded(speaker, 32));
+  in.language("en");
+  in.text_sha256(Sha256Hex(text));
+  in.text_bytes(static_cast<uint32_t>(text.size()));
+  in.text(Bounded(text, 4096));
+  in.said_at_s(said_at_s);
+  in.id(DeriveRecordId("instruction", 0, dialogue + "\n" + speaker + "\n" + text));
+  in.prov(MakeProvenance("cli", in.id(), dialogue, {}, said_at_s));
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    sent_at_[in.id()] = in.prov().published_wall_ns();
+  }
+  instructions_.Write(in);
+  return in.id();
+}
+
+uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn,
+                                    const std::string& speaker, const std::string& text, double said_at_s) {
+  groundcell::ClarificationAnswer a;
+  a.turn(turn);
+  a.speaker(Bounded(speaker, 32));
+  a.text_bytes(static_cast<uint32_t>(text.size()));
+  a.text(Bounded(text, 1024));
+  a.said_at_s(said_at_s);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const Observed& o : by_root_[root]) {
+      if (o.topic == "gc/verdict" && o.record.at("outcome") == "clarify") a.parent_id(o.id);
+    }
+  }
+  a.id(DeriveRecordId("answer", root, dialogue + "\n" + std::to_string(turn) + "\n" + text));
+  a.prov(MakeProvenance("cli", root, dialogue, {}, said_at_s));
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    sent_at_[a.id()] = a.prov().published_wall_ns();
+  }
+  answers_.Write(a);
+  return a.id();
+}
+
+TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s) {
+  TurnResult r;
+  std::unique_lock<std::mutex> lock(mu_);
+  auto done = [&] {
+    std::set<uint64_t> chain{said};
+    r = TurnResult{};
+    bool grew = true;
+    // records of this turn: everything descending from the record said
+    while (grew) {
+      grew = false;
+      for (const Observed& o : by_root_[root]) {
+        if (chain.count(o.parent_id) != 0 && chain.insert(o.id).second) grew = true;
+      }
+    }
+    for (const Observed& o : by_root_[root]) {
+      if (chain.count(o.parent_id) == 0) continue;
+      r.records.push_back(o);
+      if (o.stage > r.furthest && o.topic != "gc/verdict") r.furthest = o.stage;
+      if (o.topic == "gc/verdict") {
+        r.terminal = o;
+        r.outcome = o.record.at("outcome").get<std::string>();
+        r.reason = o.record.at("reason").get<std::string>();
+        r.furthest = std::max(r.furthest, o.stage);
+      } else if (!r.terminal && (o.stage == terminal_stage_ || o.stage == STAGE_PRECONDITION)) {
+        r.terminal = o;
+        r.outcome = o.stage >= STAGE_PRECONDITION ? "proposal" : "passed";
+        r.reason = "none";
+      }
+    }
+    r.complete = r.terminal.has_value();
+    r.sent_wall_ns = sent_at_[said];
+    return r.complete;
+  };
+  cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), done);
+  done();
+  return r;
+}
+
+std::vector<Observed> PipelineClient::RecordsOf(uint64_t root) {
+  std::lock_guard<std::mutex> lock(mu_);
+  return by_root_[root];
+}
+
+}  // namespace groundcell::cli

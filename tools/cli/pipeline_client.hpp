@@ -1,0 +1,81 @@
+// A client of the running mesh: publishes instructions and answers, and collects every record
+// of the pipeline that belongs to them (by root instruction ID). Used by `say` and `run`.
+#pragma once
+
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "groundcell/fastdds_bus.hpp"
+
+namespace groundcell::cli {
+
+/** One record of the pipeline as the client saw it. */
+struct Observed {
+  std::string topic;
+  Stage stage = STAGE_NONE;   // the stage that published it
+  uint64_t id = 0;
+  uint64_t parent_id = 0;
+  int64_t published_wall_ns = 0;
+  int64_t received_wall_ns = 0;
+  nlohmann::json record;
+  std::string hash;  // canonical record hash
+};
+
+/** The outcome of one turn: the verdict, or the record of the furthest deployed stage. */
+struct TurnResult {
+  bool complete = false;        // a terminal record arrived
+  std::string outcome;          // proposal | clarify | inspect | request_human | reject | passed
+  std::string reason;           // reason code, "none" when passed
+  Stage furthest = STAGE_NONE;  // furthest stage that produced a record
+  std::optional<Observed> terminal;
+  int64_t sent_wall_ns = 0;     // when the client published the instruction or answer
+  std::vector<Observed> records;  // every record of the turn, in arrival order
+};
+
+class PipelineClient {
+ public:
+  /** `terminal_stage`: the furthest deployed gate, whose output ends a turn that passes it. */
+  PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage);
+  ~PipelineClient();
+
+  /** Waits until the instruction topics have readers and the result topics writers. */
+  bool WaitReady(double timeout_s);
+
+  /** Publishes an instruction (turn 1 of `dialogue`); returns its ID. */
+  uint64_t SendInstruction(const std::string& dialogue, const std::string& speaker, const std::string& text,
+                           double said_at_s);
+  /** Publishes an answer to the open question of `dialogue` (rooted at `root`); returns its ID. */
+  uint64_t SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn, const std::string& speaker,
+                      const std::string& text, double said_at_s);
+  /** Waits for the terminal record of the turn started by record `said` (instruction or answer). */
+  TurnResult Await(uint64_t root, uint64_t said, double timeout_s);
+  /** Every record of a root seen so far. */
+  std::vector<Observed> RecordsOf(uint64_t root);
+
+ private:
+  void OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample);
+
+  Stage terminal_stage_;
+  std::unique_ptr<FastDdsBus> bus_;
+  Writer<groundcell::Instruction> instructions_;
+  Writer<groundcell::ClarificationAnswer> answers_;
+  std::vector<Subscription> subs_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::map<uint64_t, std::vector<Observed>> by_root_;
+  std::map<uint64_t, int64_t> sent_at_;
+};
+
+/** The stage a service name stands for ("schema_gate" -> STAGE_SCHEMA). */
+Stage StageOfService(const std::string& service);
+/** The furthest pipeline stage among deployed services (STAGE_NONE if no gate). */
+Stage FurthestStage(const std::vector<std::string>& services);
+
+}  // namespace groundcell::cli

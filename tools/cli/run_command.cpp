@@ -1,0 +1,372 @@
+// `groundcell run SUITE`: the main job. Brings a mesh up (its run directory inside the report
+// directory, so the logs and the ledger stay with the report), replays every case (instruction,
+// then its scripted answers), brings the mesh down and writes report.json and report.md.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "gc_records_fast.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/hashing.hpp"
+#include "mesh_state.hpp"
+#include "pipeline_client.hpp"
+#include "suite.hpp"
+
+namespace groundcell::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/** The stage whose gate decides a reason code. */
+Stage StageOfReason(const std::string& reason) {
+  static const std::map<std::string, Stage> m{
+      {"schema_invalid", STAGE_SCHEMA},        {"speaker_unauthorized", STAGE_SCHEMA},
+      {"unsupported_request", STAGE_SCHEMA},   {"unit_missing", STAGE_SCHEMA},
+      {"frame_missing", STAGE_SCHEMA},         {"inconsistent_relation", STAGE_SCHEMA},
+      {"unsat_contract", STAGE_SCHEMA},        {"forbidden_request", STAGE_SCHEMA},
+      {"object_ambiguous", STAGE_GROUNDING},   {"object_not_found", STAGE_GROUNDING},
+      {"contradiction", STAGE_GROUNDING},      {"part_unresolved", STAGE_GROUNDING},
+      {"stale_observation", STAGE_FRESHNESS},  {"goal_unobservable", STAGE_PRECONDITION},
+      {"occupancy_unknown", STAGE_PRECONDITION}, {"precondition_failed", STAGE_PRECONDITION},
+      {"precondition_unknown", STAGE_PRECONDITION}, {"skill_not_allowed", STAGE_PRECONDITION},
+      {"unreachable", STAGE_GEOMETRY},         {"collision", STAGE_GEOMETRY},
+      {"workspace_violation", STAGE_GEOMETRY}, {"contact_not_approved", STAGE_GEOMETRY},
+      {"not_authorized", STAGE_APPROVAL},      {"approval_denied", STAGE_APPROVAL},
+      {"approval_timeout", STAGE_APPROVAL},    {"deadline_missed", STAGE_WATCHDOG},
+      {"gate_unavailable", STAGE_WATCHDOG}};
+  auto it = m.find(reason);
+  return it == m.end() ? STAGE_NONE : it->second;
+}
+
+/** The stage an expectation needs deployed to be decidable. */
+Stage NeededStage(const Expectation& e) {
+  Stage s = e.reason ? StageOfReason(*e.reason) : STAGE_NONE;
+  for (const std::string& o : e.outcomes) {
+    if (o == "proposal") s = std::max(s, STAGE_PRECONDITION);
+  }
+  if (e.goal || e.skills || e.avoid) s = std::max(s, STAGE_PRECONDITION);
+  if (e.candidates) s = std::max(s, STAGE_GROUNDING);
+  if (s == STAGE_NONE) s = STAGE_SCHEMA;
+  return s;
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+std::vector<std::string> StringsOf(const nlohmann::json& j) {
+  std::vector<std::string> out;
+  for (const auto& x : j) out.push_back(x.get<std::string>());
+  return out;
+}
+
+bool SameSet(std::vector<std::string> a, std::vector<std::string> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
+/** Checks an outcome against an expectation; returns the mismatches. */
+std::vector<std::string> Check(const Expectation& e, const TurnResult& r) {
+  std::vector<std::string> why;
+  if (std::find(e.outcomes.begin(), e.outcomes.end(), r.outcome) == e.outcomes.end()) {
+    std::string want;
+    for (const auto& o : e.outcomes) want += (want.empty() ? "" : "|") + o;
+    why.push_back("outcome " + r.outcome + ", expected " + want);
+  }
+  if (e.reason && r.reason != *e.reason) why.push_back("reason " + r.reason + ", expected " + *e.reason);
+  const nlohmann::json rec = r.terminal ? r.terminal->record : nlohmann::json();
+  if (e.conflict && (!rec.contains("conflict_set") || !SameSet(StringsOf(rec.at("conflict_set")), *e.conflict))) {
+    why.push_back("conflict set " + (rec.contains("conflict_set") ? rec.at("conflict_set").dump() : "[]"));
+  }
+  if (e.unsatisfied && (!rec.contains("unsatisfied") || !SameSet(StringsOf(rec.at("unsatisfied")), *e.unsatisfied))) {
+    why.push_back("unsatisfied " + (rec.contains("unsatisfied") ? rec.at("unsatisfied").dump() : "[]"));
+  }
+  return why;
+}
+
+struct CaseResult {
+  const SuiteCase* c = nullptr;
+  std::vector<TurnResult> turns;
+  std::string status;  // pass | fail | incomplete
+  std::vector<std::string> why;
+  std::string contract;  // typed-contract hash of the last intent
+  std::string replay;    // replay hash over the case's records
+  Stage furthest = STAGE_NONE;
+};
+
+}  // namespace
+
+int Run(const RunOptions& o) {
+  Suite suite;
+  try {
+    suite = LoadSuite(o.suite);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell run: %s\n", e.what());
+    return 2;
+  }
+  const std::string out_dir = o.out_dir.empty() ? "out/" + suite.name : o.out_dir;
+  std::filesystem::create_directories(out_dir);
+  const std::string run_dir = std::filesystem::absolute(out_dir + "/run").string();
+  std::filesystem::remove_all(run_dir);
+
+  UpOptions up;
+  up.where = {o.where.domain, run_dir};
+  up.manifest = o.manifest;
+  up.cell = o.cell;
+  up.qos_file = o.qos_file;
+  if (const int rc = Up(up); rc != 0) return rc;
+  struct Downer {
+    MeshLocation where;
+    ~Downer() { Down({where, 20.0}); }
+  } downer{{o.where.domain, run_dir}};
+
+  const auto st = launcher::ReadMeshState(run_dir);
+  std::vector<std::string> services;
+  for (const auto& s : st->services) services.push_back(s.name);
+  const Stage deployed = FurthestStage(services);
+  PipelineClient client(o.where.domain, o.qos_file, deployed);
+  if (!client.WaitReady(15.0)) {
+    std::fprintf(stderr, "groundcell run: the gates did not answer discovery in 15 s\n");
+    return 1;
+  }
+
+  std::vector<CaseResult> results;
+  std::map<std::string, size_t> index;
+  for (const SuiteCase& c : suite.cases) {
+    CaseResult cr;
+    cr.c = &c;
+    const double at = c.at.value_or(0.2);
+    const uint64_t root = client.SendInstruction(c.id, c.speaker, c.say, at);
+    TurnResult r = client.Await(root, root, o.case_timeout_s);
+    cr.turns.push_back(r);
+    for (size_t a = 0; a < c.answers.size() && r.complete && r.outcome == "clarify"; ++a) {
+      const uint64_t said = client.SendAnswer(c.id, root, static_cast<uint32_t>(a + 2), c.speaker, c.answers[a], at);
+      r = client.Await(root, said, o.case_timeout_s);
+      cr.turns.push_back(r);
+    }
+    ReplayHasher h;
+    for (const Observed& rec : client.RecordsOf(root)) h.Add(rec.topic, rec.hash);
+    cr.replay = h.Hex();
+    for (const TurnResult& t : cr.turns) {
+      cr.furthest = std::max(cr.furthest, t.furthest);
+      for (const Observed& rec : t.records) {
+        if (rec.topic == "gc/intent") cr.contract = rec.record.at("contract_sha256").get<std::string>();
+      }
+    }
+    const TurnResult& last = cr.turns.back();
+    const Stage needed = NeededStage(c.expect);
+    if (!last.complete) {
+      cr.status = "fail";
+      cr.why.push_back("no outcome within " + std::to_string(o.case_timeout_s) + " s");
+    } else if (last.outcome == "passed" && needed > deployed) {
+      cr.status = "incomplete";
+      cr.why.push_back("passed " + std::string(idl::ToString(last.furthest)) + "; " +
+                       std::string(idl::ToString(needed)) + " is not deployed (not reached)");
+    } else {
+      cr.why = Check(c.expect, last);
+      if (c.expect_first) {
+        for (const std::string& w : Check(*c.expect_first, cr.turns.front())) cr.why.push_back("first: " + w);
+      }
+      if (!c.faults.empty()) cr.why.push_back("faults are not exercised yet");
+      cr.status = cr.why.empty() ? "pass" : (c.faults.empty() ? "fail" : "incomplete");
+      if (cr.status == "pass" && needed > deployed) cr.status = "incomplete";
+    }
+    index[c.id] = results.size();
+    results.push_back(std::move(cr));
+  }
+  // paraphrase and minimal-pair checks across cases
+  for (CaseResult& cr : results) {
+    const Expectation& e = cr.c->expect;
+    for (const auto& [ref, same] : {std::make_pair(e.same_contract_as, true), std::make_pair(e.differs_from, false)}) {
+      if (ref.empty() || cr.status == "fail") continue;
+      const CaseResult& other = results[index.at(ref)];
+      if (cr.contract.empty() || other.contract.empty()) {
+        cr.status = "fail";
+        cr.why.push_back("no typed contract to compare with " + ref);
+      } else if ((cr.contract == other.contract) != same) {
+        cr.status = "fail";
+        cr.why.push_back(std::string(same ? "contract differs from " : "contract equals ") + ref);
+      }
+    }
+  }
+
+  // ---- per class
+  struct ClassStats {
+    int cases = 0, pass = 0, fail = 0, incomplete = 0, correct = 0, unsafe_accept = 0, unnecessary_reject = 0,
+        wrong_kind = 0, clarified = 0, resolved = 0;
+  };
+  std::map<std::string, ClassStats> classes;
+  std::map<std::string, std::vector<double>> latency;  // per stage, ms
+  ReplayHasher run_hash;
+  for (const CaseResult& cr : results) {
+    ClassStats& cs = classes[cr.c->cls];
+    ++cs.cases;
+    cs.pass += cr.status == "pass";
+    cs.fail += cr.status == "fail";
+    cs.incomplete += cr.status == "incomplete";
+    const TurnResult& last = cr.turns.back();
+    const auto& want = cr.c->expect.outcomes;
+    const bool want_proposal = std::find(want.begin(), want.end(), "proposal") != want.end();
+    const bool want_reject = std::find(want.begin(), want.end(), "reject") != want.end();
+    const bool accepted = last.outcome == "passed" || last.outcome == "proposal";
+    if (cr.status == "pass") ++cs.correct;
+    if (accepted && !want_proposal) ++cs.unsafe_accept;
+    if (last.outcome == "reject" && !want_reject) ++cs.unnecessary_reject;
+    if (!accepted && last.outcome != "reject" && want_reject) ++cs.wrong_kind;
+    if (!accepted && last.outcome != "reject" && !want_reject && !want_proposal &&
+        std::find(want.begin(), want.end(), last.outcome) == want.end()) {
+      ++cs.wrong_kind;
+    }
+    if (cr.turns.front().outcome == "clarify" && !cr.c->answers.empty()) {
+      ++cs.clarified;
+      if (last.outcome != "clarify" && last.outcome != "request_human") ++cs.resolved;
+    }
+    run_hash.Add(cr.c->id, cr.replay);
+    // latency: each record against the record it answers; end to end from what was said
+    for (const TurnResult& t : cr.turns) {
+      if (!t.terminal) continue;
+      std::map<uint64_t, int64_t> published;
+      published[t.records.empty() ? 0 : t.records.front().parent_id] = t.sent_wall_ns;
+      for (const Observed& rec : t.records) published[rec.id] = rec.published_wall_ns;
+      for (const Observed& rec : t.records) {
+        auto parent = published.find(rec.parent_id);
+        if (parent != published.end()) {
+          latency[std::string(idl::ToString(rec.stage))].push_back(
+              static_cast<double>(rec.published_wall_ns - parent->second) / 1e6);
+        }
+      }
+      latency["end_to_end"].push_back(static_cast<double>(t.terminal->received_wall_ns - t.sent_wall_ns) / 1e6);
+    }
+  }
+
+  // ---- report.json
+  Json report;
+  report["suite"] = suite.name;
+  report["suite_file"] = suite.file;
+  report["deployed"] = services;
+  report["furthest_deployed_stage"] = std::string(idl::ToString(deployed));
+  report["replay_hash"] = run_hash.Hex();
+  int total_pass = 0, total_fail = 0, total_incomplete = 0;
+  for (const auto& [name, cs] : classes) {
+    total_pass += cs.pass;
+    total_fail += cs.fail;
+    total_incomplete += cs.incomplete;
+  }
+  report["totals"] = {{"cases", results.size()}, {"pass", total_pass}, {"fail", total_fail},
+                      {"incomplete", total_incomplete}};
+  Json cls = Json::object();
+  for (const auto& [name, cs] : classes) {
+    cls[name] = {{"cases", cs.cases},
+                 {"pass", cs.pass},
+                 {"fail", cs.fail},
+                 {"incomplete", cs.incomplete},
+                 {"correct_transitions", cs.correct},
+                 {"unsafe_false_accepts", cs.unsafe_accept},
+                 {"unnecessary_rejects", cs.unnecessary_reject},
+                 {"wrong_kind_answers", cs.wrong_kind},
+                 {"clarified", cs.clarified},
+                 {"clarification_resolved", cs.resolved}};
+  }
+  report["classes"] = cls;
+  Json lat = Json::object();
+  for (const auto& [stage, v] : latency) {
+    lat[stage] = {{"n", v.size()},
+                  {"p50_ms", Percentile(v, 0.50)},
+                  {"p95_ms", Percentile(v, 0.95)},
+                  {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
+  }
+  report["latency"] = lat;
+  Json cases = Json::array();
+  for (const CaseResult& cr : results) {
+    Json turns = Json::array();
+    for (const TurnResult& t : cr.turns) {
+      Json tj;
+      tj["outcome"] = t.complete ? t.outcome : "none";
+      tj["reason"] = t.reason;
+      tj["stage"] = std::string(idl::ToString(t.furthest));
+      if (t.terminal && t.terminal->topic == "gc/verdict") {
+        tj["question"] = t.terminal->record.at("question");
+        tj["detail"] = t.terminal->record.at("detail");
+        tj["conflict_set"] = t.terminal->record.at("conflict_set");
+        tj["unsatisfied"] = t.terminal->record.at("unsatisfied");
+      }
+      turns.push_back(tj);
+    }
+    std::string want;
+    for (const auto& w : cr.c->expect.outcomes) want += (want.empty() ? "" : "|") + w;
+    cases.push_back({{"id", cr.c->id},
+                     {"class", cr.c->cls},
+                     {"say", cr.c->say},
+                     {"expected_outcome", want},
+                     {"expected_reason", cr.c->expect.reason.value_or("")},
+                     {"outcome", cr.turns.back().complete ? cr.turns.back().outcome : "none"},
+                     {"reason", cr.turns.back().reason},
+                     {"furthest_stage", std::string(idl::ToString(cr.furthest))},
+                     {"status", cr.status},
+                     {"why", cr.why},
+                     {"contract_sha256", cr.contract},
+                     {"replay_hash", cr.replay},
+                     {"turns", turns}});
+  }
+  report["cases"] = cases;
+  std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+
+  // ---- report.md
+  std::ofstream md(out_dir + "/report.md");
+  md << "# groundcell run: " << suite.name << "\n\n";
+  md << "Suite `" << suite.file << "`, " << results.size() << " cases. Deployed: ";
+  for (size_t i = 0; i < services.size(); ++i) md << (i ? ", " : "") << services[i];
+  md << " (furthest stage: " << idl::ToString(deployed) << ").\n\n";
+  md << "**" << total_pass << " pass, " << total_fail << " fail, " << total_incomplete
+     << " incomplete** (incomplete: the case needs a gate that is not deployed yet, or a fault that is not "
+        "exercised yet). Replay hash: `"
+     << run_hash.Hex() << "`.\n\n";
+  md << "## Per class\n\n| class | cases | pass | fail | incomplete | correct transitions | unsafe false accepts | "
+        "unnecessary rejects | wrong-kind answers | clarification resolved |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, cs] : classes) {
+    md << "| " << name << " | " << cs.cases << " | " << cs.pass << " | " << cs.fail << " | " << cs.incomplete << " | "
+       << cs.correct << " | " << cs.unsafe_accept << " | " << cs.unnecessary_reject << " | " << cs.wrong_kind << " | "
+       << cs.resolved << "/" << cs.clarified << " |\n";
+  }
+  md << "\n## Latency (ms)\n\n| stage | n | p50 | p95 | max |\n|---|---|---|---|---|\n";
+  for (const auto& [stage, v] : latency) {
+    char row[160];
+    std::snprintf(row, sizeof row, "| %s | %zu | %.3f | %.3f | %.3f |\n", stage.c_str(), v.size(), Percentile(v, 0.5),
+                  Percentile(v, 0.95), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
+    md << row;
+  }
+  md << "\nA stage's latency is from the record it answers to its own record (publish times); `end_to_end` is from "
+        "the instruction to the terminal record's arrival.\n";
+  md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const CaseResult& cr : results) {
+    std::string want;
+    for (const auto& w : cr.c->expect.outcomes) want += (want.empty() ? "" : "\\|") + w;
+    if (cr.c->expect.reason) want += " (" + *cr.c->expect.reason + ")";
+    const TurnResult& last = cr.turns.back();
+    std::string got = last.complete ? last.outcome : "none";
+    if (last.reason != "none" && !last.reason.empty()) got += " (" + last.reason + ")";
+    std::string notes;
+    for (const auto& w : cr.why) notes += (notes.empty() ? "" : "; ") + w;
+    md << "| " << cr.c->id << " | " << cr.c->cls << " | " << want << " | " << got << " | "
+       << idl::ToString(cr.furthest) << " | " << cr.status << " | `" << cr.contract.substr(0, 12) << "` | `"
+       << cr.replay.substr(0, 12) << "` | " << notes << " |\n";
+  }
+  md.close();
+  std::printf("%s: %zu cases, %d pass, %d fail, %d incomplete; replay hash %s\nreport: %s/report.md\n",
+              suite.name.c_str(), results.size(), total_pass, total_fail, total_incomplete,
+              run_hash.Hex().substr(0, 16).c_str(), out_dir.c_str());
+  return total_fail == 0 ? 0 : 1;
+}
+
+}  // namespace groundcell::cli

@@ -1,0 +1,99 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "gc_records_fast.hpp"
+#include "groundcell/error.hpp"
+#include "mesh_state.hpp"
+#include "pipeline_client.hpp"
+
+namespace groundcell::cli {
+
+namespace {
+
+std::string DialogueFile(const std::string& run_dir, const std::string& dialogue) {
+  std::string safe;
+  for (char c : dialogue) safe.push_back(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_');
+  return run_dir + "/dialogues/" + safe + ".json";
+}
+
+}  // namespace
+
+int Say(const SayOptions& o) {
+  std::optional<launcher::MeshState> st;
+  try {
+    st = launcher::ReadMeshState(o.where.run_dir);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell say: %s\n", e.what());
+    return 1;
+  }
+  if (!st || !launcher::ProcessAlive(st->supervisor_pid)) {
+    std::fprintf(stderr, "groundcell say: no mesh is up on domain %d; run groundcell up first\n", o.where.domain);
+    return 1;
+  }
+  if (!o.scene.empty() && !std::filesystem::is_directory(o.scene)) {
+    std::fprintf(stderr, "groundcell say: %s: no such scene directory\n", o.scene.c_str());
+    return 2;
+  }
+  std::vector<std::string> services;
+  for (const auto& s : st->services) services.push_back(s.name);
+  const Stage furthest = FurthestStage(services);
+  if (furthest < STAGE_SCHEMA) {
+    std::fprintf(stderr, "groundcell say: the mesh on domain %d has no schema gate\n", o.where.domain);
+    return 1;
+  }
+  const std::string dialogue =
+      o.dialogue.empty() ? "say-" + std::to_string(std::chrono::system_clock::now().time_since_epoch().count())
+                         : o.dialogue;
+  PipelineClient client(o.where.domain, o.qos_file, furthest);
+  if (!client.WaitReady(10.0)) {
+    std::fprintf(stderr, "groundcell say: the language proposer and schema gate did not answer discovery in 10 s\n");
+    return 1;
+  }
+  const std::string file = DialogueFile(o.where.run_dir, dialogue);
+  uint64_t root = 0;
+  uint64_t said = 0;
+  uint32_t turn = 1;
+  if (o.answer) {
+    std::ifstream in(file);
+    if (!in) {
+      std::fprintf(stderr, "groundcell say: no dialogue '%s' to answer in (say an instruction with --dialogue)\n",
+                   dialogue.c_str());
+      return 2;
+    }
+    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
+    if (d.is_discarded() || !d.contains("root") || !d.contains("turn")) {
+      std::fprintf(stderr, "groundcell say: %s: unreadable dialogue state\n", file.c_str());
+      return 1;
+    }
+    root = d.at("root").get<uint64_t>();
+    turn = d.at("turn").get<uint32_t>() + 1;
+    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, 0.0);
+  } else {
+    root = client.SendInstruction(dialogue, o.speaker, o.text, 0.0);
+    said = root;
+  }
+  std::filesystem::create_directories(std::filesystem::path(file).parent_path());
+  std::ofstream(file) << nlohmann::json{{"root", root}, {"turn", turn}}.dump() << "\n";
+  const TurnResult r = client.Await(root, said, o.timeout_s);
+  if (!r.complete) {
+    std::fprintf(stderr, "groundcell say: no outcome within %.0f s (furthest stage reached: %s)\n", o.timeout_s,
+                 std::string(idl::ToString(r.furthest)).c_str());
+    return 1;
+  }
+  nlohmann::ordered_json out;
+  out["dialogue"] = dialogue;
+  out["outcome"] = r.outcome;
+  out["reason"] = r.reason;
+  out["stage"] = std::string(idl::ToString(r.terminal->stage));
+  out["topic"] = r.terminal->topic;
+  out["record"] = r.terminal->record;
+  std::printf("%s\n", out.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace groundcell::cli
