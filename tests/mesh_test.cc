@@ -112,7 +112,7 @@ TEST_F(MeshTest, UpRunsEveryServiceAsItsOwnProcessAndDownLeavesNothing) {
   const nlohmann::json st = Status();
   ASSERT_EQ(st.at("phase"), "up");
   const int supervisor = st.at("supervisor_pid").get<int>();
-  ASSERT_EQ(st.at("services").size(), 2U);
+  ASSERT_EQ(st.at("services").size(), 4U);  // watchdog, ledger, language_proposer, schema_gate
   std::vector<int> pids{supervisor};
   for (const auto& s : st.at("services")) {
     const int pid = s.at("pid").get<int>();

@@ -97,6 +97,15 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
     out = *bad;
   } else {
     out = ParseAnswer(text, d.open, d.ref, d.last, lex_);
+    if (out.status == PARSE_STATUS_UNKNOWN_WORDS) {
+      // an answer we cannot fully read adds nothing: the question stays unresolved and the gate
+      // asks again (or hands over to a human after its last question)
+      std::string words;
+      for (const auto& w : out.unknown_words) words += " " + w;
+      out = ParseOutput{};
+      out.intent = d.last;
+      out.note = "answer not understood:" + words;
+    }
   }
   d.open = QUESTION_KIND_NONE;
   d.last = out.intent;

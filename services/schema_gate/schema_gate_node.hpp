@@ -31,6 +31,7 @@ class SchemaGate : public Service {
   };
   void OnCandidate(const groundcell::ProposerCandidate& c, bool late);
   void Remember(uint64_t id, Said s);
+  void CountQuestion(const std::string& dialogue, uint64_t verdict);
   void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;
@@ -42,6 +43,7 @@ class SchemaGate : public Service {
   std::map<uint64_t, Said> said_;             // instruction and answer records by ID
   std::deque<uint64_t> said_order_;
   std::map<std::string, std::set<uint64_t>> questions_;  // dialogue -> clarify verdict IDs
+  std::deque<std::string> question_order_;
   std::deque<std::pair<groundcell::ProposerCandidate, int64_t>> waiting_;  // candidates before their record
   std::vector<Subscription> subs_;
 };
