@@ -39,10 +39,10 @@ LanguageProposer::LanguageProposer(ServiceContext& ctx)
   versions_.parser(kParserVersion);
   versions_.lexicon(lex_.sha256.substr(0, 40));
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
-    OnInstruction(in);
+    if (seen_.Insert(in.id())) OnInstruction(in);
   }));
   subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    OnAnswer(a, false);
+    if (seen_.Insert(a.id())) OnAnswer(a, false);
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     OnVerdict(v);

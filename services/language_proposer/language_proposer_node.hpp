@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "lexicon.hpp"
 #include "parser.hpp"
@@ -45,6 +46,7 @@ class LanguageProposer : public Service {
   std::map<std::string, Dialogue> dialogues_;
   std::deque<std::string> dialogue_order_;
   std::deque<std::pair<groundcell::ClarificationAnswer, int64_t>> waiting_;  // answers before their question
+  SeenIds seen_;  // instructions and answers already read
   std::vector<Subscription> subs_;
 };
 

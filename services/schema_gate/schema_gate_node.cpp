@@ -37,7 +37,9 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
     if (v.outcome() == OUTCOME_CLARIFY) CountQuestion(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kCandidate,
-                                [this](const groundcell::ProposerCandidate& c, const SampleInfo&) { OnCandidate(c, false); }));
+                                [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
+                                  if (seen_.Insert(c.id())) OnCandidate(c, false);
+                                }));
   ctx.log().info("cell {} ({} speakers, default viewpoint {}), lexicon sha256 {}", core_.cell().VersionString(),
                  core_.cell().speakers.size(), idl::ToString(core_.cell().default_viewpoint), core_.lexicon().sha256);
 }

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "schema_gate_core.hpp"
 
@@ -45,6 +46,7 @@ class SchemaGate : public Service {
   std::map<std::string, std::set<uint64_t>> questions_;  // dialogue -> clarify verdict IDs
   std::deque<std::string> question_order_;
   std::deque<std::pair<groundcell::ProposerCandidate, int64_t>> waiting_;  // candidates before their record
+  SeenIds seen_;  // candidates already judged
   std::vector<Subscription> subs_;
 };
 

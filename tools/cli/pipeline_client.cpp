@@ -114,7 +114,11 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
   }
   const uint64_t root = prov.at("root_id").get<uint64_t>();
   std::lock_guard<std::mutex> lock(mu_);
-  by_root_[root].push_back(std::move(o));
+  auto& list = by_root_[root];
+  for (const Observed& e : list) {
+    if (e.topic == o.topic && e.id == o.id) return;  // a transient-local repeat
+  }
+  list.push_back(std::move(o));
   cv_.notify_all();
 }
 

@@ -154,8 +154,12 @@ int Run(const RunOptions& o) {
       r = client.Await(root, said, o.case_timeout_s);
       cr.turns.push_back(r);
     }
+    // records of different topics may arrive in either order: hash them in a fixed order
+    std::vector<std::pair<std::string, std::string>> hashed;
+    for (const Observed& rec : client.RecordsOf(root)) hashed.emplace_back(rec.topic, rec.hash);
+    std::sort(hashed.begin(), hashed.end());
     ReplayHasher h;
-    for (const Observed& rec : client.RecordsOf(root)) h.Add(rec.topic, rec.hash);
+    for (const auto& [topic, hash] : hashed) h.Add(topic, hash);
     cr.replay = h.Hex();
     for (const TurnResult& t : cr.turns) {
       cr.furthest = std::max(cr.furthest, t.furthest);

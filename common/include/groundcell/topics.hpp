@@ -28,11 +28,11 @@ struct Topic {
 namespace topics {
 
 inline constexpr TopicSpec kInstructionSpec{"gc/instruction", "Instruction", "instruction", "cli,suite_runner",
-                                            "every instruction must arrive: reliable, deep history; volatile"};
+                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it"};
 inline constexpr TopicSpec kAnswerSpec{"gc/answer", "ClarificationAnswer", "instruction", "cli,suite_runner",
                                        "as instructions: an answer is part of a dialogue"};
 inline constexpr TopicSpec kCandidateSpec{"gc/candidate", "ProposerCandidate", "pipeline", "language_proposer",
-                                          "pipeline hop: reliable, deep, 30 s lifespan drops forgotten work"};
+                                          "pipeline hop: reliable, deep, transient-local (late matches lose nothing; readers drop repeats by ID), 30 s lifespan drops forgotten work"};
 inline constexpr TopicSpec kIntentSpec{"gc/intent", "IntentRecord", "pipeline", "schema_gate",
                                        "pipeline hop; only the trusted schema gate publishes"};
 inline constexpr TopicSpec kGroundedSpec{"gc/grounded", "GroundedTask", "pipeline", "grounding_gate",
