@@ -136,14 +136,30 @@ TEST(MemoryBus, KeyedInstancesAreDistinct) {
 
 TEST(MemoryBus, VolatileTopicHasNoReplay) {
   MemoryBus bus(Profiles());
+  Writer<groundcell::BenchRecord> w = bus.Advertise(topics::kBenchPing);
+  groundcell::BenchRecord r;
+  r.seq(1);
+  w.Write(r);
+  r.seq(2);
+  w.Write(r);
+  int n = 0;
+  Subscription late = bus.Subscribe(topics::kBenchPing, [&](const groundcell::BenchRecord&, const SampleInfo&) { ++n; });
+  EXPECT_EQ(n, 0);
+  r.seq(3);
+  w.Write(r);
+  EXPECT_EQ(n, 1);
+}
+
+TEST(MemoryBus, TransientLocalInstructionsReachALateReader) {
+  MemoryBus bus(Profiles());
   Writer<groundcell::Instruction> w = bus.Advertise(topics::kInstruction);
   w.Write(MakeInstruction(1));
   w.Write(MakeInstruction(2));
-  int n = 0;
-  Subscription late = bus.Subscribe(topics::kInstruction, [&](const groundcell::Instruction&, const SampleInfo&) { ++n; });
-  EXPECT_EQ(n, 0);
-  w.Write(MakeInstruction(3));
-  EXPECT_EQ(n, 1);
+  std::vector<uint64_t> ids;
+  Subscription late = bus.Subscribe(topics::kInstruction, [&](const groundcell::Instruction& in, const SampleInfo&) {
+    ids.push_back(in.id());
+  });
+  EXPECT_EQ(ids.size(), 2U);
 }
 
 TEST(MemoryBus, HeartbeatDeadline) {

@@ -50,8 +50,9 @@ TEST(QosLibrary, OtherProfiles) {
   const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
   const QosProfile* instr = lib.Writer("instruction");
   ASSERT_NE(instr, nullptr);
-  EXPECT_EQ(instr->durability, QosProfile::Durability::kVolatile);
+  EXPECT_EQ(instr->durability, QosProfile::Durability::kTransientLocal);
   EXPECT_EQ(instr->depth, 2000);
+  EXPECT_EQ(lib.Writer("bench")->durability, QosProfile::Durability::kVolatile);
   ASSERT_TRUE(instr->lifespan.has_value());
   EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(30s));
   EXPECT_FALSE(instr->deadline.has_value());
@@ -147,7 +148,7 @@ TEST(TopicQosTable, Content) {
                        "infinite | every service |"),
             std::string::npos)
       << table;
-  EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | volatile | keep last 2000 | "
+  EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | transient local | keep last 2000 | "
                        "infinite | 30 s | cli,suite_runner |"),
             std::string::npos)
       << table;
