@@ -431,8 +431,8 @@ cases:
       outcome: clarify
       reason: unit_missing
     expect:
-      outcome: reject
-      reason: schema_invalid
+      outcome: clarify
+      reason: unit_missing
   - id: FRAME-1
     class: ambiguous_viewpoint
     say: "Grasp the bracket on the left."

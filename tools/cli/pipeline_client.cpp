@@ -196,6 +196,7 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s)
       }
     }
     r.complete = r.terminal.has_value();
+    r.said = said;
     r.sent_wall_ns = sent_at_[said];
     return r.complete;
   };

@@ -35,7 +35,8 @@ struct TurnResult {
   std::string reason;           // reason code, "none" when passed
   Stage furthest = STAGE_NONE;  // furthest stage that produced a record
   std::optional<Observed> terminal;
-  int64_t sent_wall_ns = 0;     // when the client published the instruction or answer
+  uint64_t said = 0;            // the instruction or answer that started the turn
+  int64_t sent_wall_ns = 0;     // when the client published it
   std::vector<Observed> records;  // every record of the turn, in arrival order
 };
 

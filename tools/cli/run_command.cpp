@@ -240,7 +240,7 @@ int Run(const RunOptions& o) {
     for (const TurnResult& t : cr.turns) {
       if (!t.terminal) continue;
       std::map<uint64_t, int64_t> published;
-      published[t.records.empty() ? 0 : t.records.front().parent_id] = t.sent_wall_ns;
+      published[t.said] = t.sent_wall_ns;
       for (const Observed& rec : t.records) published[rec.id] = rec.published_wall_ns;
       for (const Observed& rec : t.records) {
         auto parent = published.find(rec.parent_id);
