@@ -6,54 +6,32 @@
 // start-up time (exec to first heartbeat) and resident memory.
 //
 //   gc-bench-bus [--samples N] [--rounds R] [--domain D]
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "gcidl_fast/opsPubSubTypes.h"
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
+#include "pingpong.hpp"
 
-namespace fdds = eprosima::fastdds::dds;
 using groundcell::BenchRecord;
+using groundcell::bench::PingPong;
 
 namespace {
 
-/** Ping-pong endpoints, either through the Bus or through raw Fast DDS calls. */
-class PingPong {
- public:
-  virtual ~PingPong() = default;
-  virtual void Send(const BenchRecord& r) = 0;
-  virtual int Matched() = 0;
-  std::function<void(const BenchRecord&)> on_receive;
-};
-
+/** The bus side of the ping-pong (the raw side is pingpong.hpp's baseline). */
 class BusPingPong : public PingPong {
  public:
   BusPingPong(int domain, bool echo)
@@ -72,120 +50,13 @@ class BusPingPong : public PingPong {
   groundcell::Subscription sub_;
 };
 
-class RawPingPong : public PingPong, public fdds::DataReaderListener {
- public:
-  RawPingPong(int domain, bool echo) {
-    auto* f = fdds::DomainParticipantFactory::get_instance();
-    f->load_XML_profiles_file(groundcell::DefaultQosFile());
-    fdds::DomainParticipantQos pq;
-    f->get_participant_qos_from_profile("groundcell.participant", pq);
-    participant_ = f->create_participant(domain, pq);
-    fdds::TypeSupport ts(new groundcell::BenchRecordPubSubType());
-    ts.register_type(participant_);
-    fdds::Topic* ping = participant_->create_topic("gc/bench/ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    fdds::Topic* pong = participant_->create_topic("gc/bench/pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    writer_ = publisher_->create_datawriter_with_profile(echo ? pong : ping, "bench");
-    reader_ = subscriber_->create_datareader_with_profile(echo ? ping : pong, "bench", this);
-  }
-  ~RawPingPong() override {
-    reader_->set_listener(nullptr);
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  void Send(const BenchRecord& r) override { writer_->write(const_cast<BenchRecord*>(&r)); }
-  int Matched() override {
-    fdds::PublicationMatchedStatus st;
-    writer_->get_publication_matched_status(st);
-    return st.current_count;
-  }
-  void on_data_available(fdds::DataReader* reader) override {
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&buffer_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) on_receive(buffer_);
-    }
-  }
-
- private:
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
-  fdds::DataWriter* writer_ = nullptr;
-  fdds::DataReader* reader_ = nullptr;
-  BenchRecord buffer_;
-};
-
 std::unique_ptr<PingPong> Make(const std::string& kind, int domain, bool echo) {
   if (kind == "bus") return std::make_unique<BusPingPong>(domain, echo);
-  return std::make_unique<RawPingPong>(domain, echo);
+  return groundcell::bench::MakeRawPingPong(domain, echo);
 }
 
-int RunEcho(const std::string& kind, int domain) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  auto pp = Make(kind, domain, true);
-  PingPong* p = pp.get();
-  pp->on_receive = [p](const BenchRecord& r) { p->Send(r); };
-  int sig = 0;
-  sigwait(&set, &sig);
-  return 0;
-}
-
-struct Stats {
-  double p50, p95, p99, max;
-};
-
-Stats Summarize(std::vector<double> us) {
-  std::sort(us.begin(), us.end());
-  auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))]; };
-  return {at(0.50), at(0.95), at(0.99), us.back()};
-}
-
-/** One-way latencies (us) of `samples` ping-pongs of `payload` bytes. */
-std::vector<double> Measure(const std::string& kind, int domain, size_t payload, int samples) {
-  const pid_t echo = ::fork();
-  if (echo == 0) {
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::string d = std::to_string(domain);
-    ::execl(self.c_str(), self.c_str(), "--echo", kind.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  auto pp = Make(kind, domain, false);
-  std::mutex mu;
-  std::condition_variable cv;
-  uint64_t got = 0;
-  pp->on_receive = [&](const BenchRecord& r) {
-    std::lock_guard<std::mutex> lock(mu);
-    got = r.seq();
-    cv.notify_one();
-  };
-  while (pp->Matched() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  BenchRecord rec;
-  rec.channel(1);
-  rec.payload().assign(payload, 0x5a);
-  std::vector<double> out;
-  const int warmup = 200;
-  for (int i = 1; i <= warmup + samples; ++i) {
-    rec.seq(static_cast<uint64_t>(i));
-    const int64_t t0 = groundcell::MonotonicNowNs();
-    rec.sent_wall_ns(t0);
-    pp->Send(rec);
-    std::unique_lock<std::mutex> lock(mu);
-    if (!cv.wait_for(lock, std::chrono::seconds(2), [&] { return got == static_cast<uint64_t>(i); })) {
-      std::fprintf(stderr, "bench: pong %d lost (%s)\n", i, kind.c_str());
-      continue;
-    }
-    const int64_t t1 = groundcell::MonotonicNowNs();
-    if (i > warmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
-  }
-  pp.reset();
-  ::kill(echo, SIGTERM);
-  int status = 0;
-  ::waitpid(echo, &status, 0);
-  return out;
+groundcell::bench::PingPongFactory Factory(const std::string& kind) {
+  return [kind](int domain, bool echo) { return Make(kind, domain, echo); };
 }
 
 long RssKb(pid_t pid) {
@@ -245,7 +116,7 @@ int main(int argc, char** argv) {
       for (int j = i + 2; j + 1 < argc; j += 2) {
         if (std::string(argv[j]) == "--domain") domain = std::atoi(argv[j + 1]);
       }
-      return RunEcho(argv[i + 1], domain);
+      return groundcell::bench::RunEcho(Factory(argv[i + 1]), domain);
     }
     if (k == "--samples") {
       samples = std::atoi(argv[i + 1]);
@@ -270,13 +141,13 @@ int main(int argc, char** argv) {
     const size_t payload = record - 28;
     std::vector<double> raw, bus;
     for (int r = 0; r < rounds; ++r) {
-      auto a = Measure("raw", domain, payload, samples);
+      auto a = groundcell::bench::Measure("raw", Factory("raw"), domain, payload, samples);
       raw.insert(raw.end(), a.begin(), a.end());
-      auto b = Measure("bus", domain, payload, samples);
+      auto b = groundcell::bench::Measure("bus", Factory("bus"), domain, payload, samples);
       bus.insert(bus.end(), b.begin(), b.end());
     }
-    const Stats sr = Summarize(raw);
-    const Stats sb = Summarize(bus);
+    const groundcell::bench::Stats sr = groundcell::bench::Summarize(raw);
+    const groundcell::bench::Stats sb = groundcell::bench::Summarize(bus);
     const char* label = record == 256 ? "256B" : "4KiB";
     std::printf("%-8s %-5s %9.1f %9.1f %9.1f %9.1f\n", label, "raw", sr.p50, sr.p95, sr.p99, sr.max);
     std::printf("%-8s %-5s %9.1f %9.1f %9.1f %9.1f\n", label, "bus", sb.p50, sb.p95, sb.p99, sb.max);

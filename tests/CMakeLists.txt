@@ -27,3 +27,11 @@ target_link_libraries(netns_test PRIVATE gc_test_support GTest::gtest_main nlohm
 target_compile_definitions(netns_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(netns_test groundcell gc-watchdog gc-ledger)
 gtest_discover_tests(netns_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 120)
+
+add_subdirectory(fuzz)
+
+add_executable(language_mesh_test language_mesh_test.cc)
+target_link_libraries(language_mesh_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(language_mesh_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(language_mesh_test groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate)
+gtest_discover_tests(language_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)

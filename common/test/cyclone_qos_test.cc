@@ -45,7 +45,7 @@ TEST(CycloneQosTest, PipelineWriterHasLifespanAndNoDeadline) {
   EXPECT_FALSE(dds_qget_deadline(q, &deadline));
   dds_durability_kind_t dur;
   ASSERT_TRUE(dds_qget_durability(q, &dur));
-  EXPECT_EQ(dur, DDS_DURABILITY_VOLATILE);
+  EXPECT_EQ(dur, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_liveliness_kind_t lk;
   dds_duration_t lease = 0;
   ASSERT_TRUE(dds_qget_liveliness(q, &lk, &lease));

@@ -4,7 +4,8 @@ target_link_libraries(gc_language_proposer_core PUBLIC groundcell::lexicon groun
 add_library(groundcell::language_proposer_core ALIAS gc_language_proposer_core)
 
 add_executable(parser_test test/parser_test.cc)
-target_link_libraries(parser_test PRIVATE gc_language_proposer_core GTest::gtest_main)
+# the paraphrase tests hash intents with the schema gate's canonical form
+target_link_libraries(parser_test PRIVATE gc_language_proposer_core gc_schema_gate_core GTest::gtest_main)
 gtest_discover_tests(parser_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(gc-parse tools_parse.cpp)

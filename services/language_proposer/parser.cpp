@@ -1,6 +1,7 @@
 #include "parser.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -14,6 +15,9 @@ namespace {
 using lexicon::Lexicon;
 using lexicon::Phrase;
 using Tokens = std::vector<std::string>;
+
+/** Bound of every sequence of a TypedIntent (and of an object's attributes) in the IDL. */
+constexpr size_t kMaxItems = 8;
 
 bool IsSep(const std::string& t) { return t == "," || t == ";" || t == "."; }
 
@@ -100,27 +104,75 @@ class Parser {
   /** Skips fillers (marking them used). */
   void SkipFillers(size_t& pos, size_t end) {
     while (pos < end) {
-      const size_t n = M(pos, end, lex_.fillers);
+      size_t n = M(pos, end, lex_.fillers);
       if (n == 0) break;
+      // a filler never eats into a negation: "please do not touch" is "please" + "do not touch"
+      for (size_t k = 1; k < n; ++k) {
+        if (NegationAt(pos + k, end)) {
+          n = k;
+          break;
+        }
+      }
       Use(pos, n);
       pos += n;
     }
   }
 
+  bool NegationAt(size_t pos, size_t end) const {
+    for (const auto& [kind, phrases] : lex_.negation) {
+      if (M(pos, end, phrases) > 0) return true;
+    }
+    return false;
+  }
+
   // ---- viewpoints and clauses
+  /**
+   * Takes the viewpoint phrases out of the text, wherever they stand ("from the robot base
+   * viewpoint grasp ...", "grasp the peg from my side on the left"), so that the clause grammar
+   * never sees them: with or without a comma around them, the rest reads the same. A phrase
+   * ending in a side word ("on my left") leaves the side behind ("on the left").
+   */
   void ExtractViewpoints() {
     std::optional<FrameKind> found;
-    for (size_t i = 0; i < t_.size(); ++i) {
-      for (const auto& [frame, phrases] : lex_.viewpoints) {
-        const size_t n = M(i, t_.size(), phrases);
-        if (n == 0) continue;
-        if (found && *found != frame) viewpoint_conflict_ = true;
-        found = frame;
-        Use(i, n);
-        i += n - 1;
-        break;
+    Tokens kept;
+    for (size_t i = 0; i < t_.size();) {
+      size_t n = 0;
+      FrameKind frame = FRAME_KIND_NONE;
+      for (const auto& [f, phrases] : lex_.viewpoints) {
+        if (const size_t m = lexicon::MatchAt(t_, i, phrases); m > n) {
+          n = m;
+          frame = f;
+        }
       }
+      if (n == 0) {
+        kept.push_back(t_[i]);
+        ++i;
+        continue;
+      }
+      if (found && *found != frame) viewpoint_conflict_ = true;
+      found = frame;
+      const std::string& last = t_[i + n - 1];
+      if (n > 1 && PrenominalRelation(last) != RELATION_KIND_NONE) {
+        kept.push_back("the");
+        kept.push_back(last);
+      }
+      i += n;
     }
+    // separators that now stand next to each other (or at an edge) become one (or none)
+    Tokens out;
+    for (std::string& t : kept) {
+      if (IsSep(t)) {
+        if (out.empty()) continue;
+        if (IsSep(out.back())) {
+          if (t != ",") out.back() = t;  // the stronger separator wins
+          continue;
+        }
+      }
+      out.push_back(std::move(t));
+    }
+    while (!out.empty() && IsSep(out.back())) out.pop_back();
+    t_ = std::move(out);
+    used_.assign(t_.size(), false);
     if (found) {
       viewpoint_ = *found;
       viewpoint_explicit_ = true;
@@ -234,6 +286,11 @@ class Parser {
     q.has_value(true);
     q.value(*value);
     q.unit(UNIT_NONE);
+    // "half an inch", "a hundred mm": an article between the number and its unit
+    if (pos + 1 < end && (t_[pos] == "a" || t_[pos] == "an") && ParseUnitWord(t_[pos + 1])) {
+      Use(pos, 1);
+      ++pos;
+    }
     if (pos < end && !InIsPreposition(pos, end)) {
       if (auto u = ParseUnitWord(t_[pos])) {
         q.unit(*u);
@@ -356,6 +413,19 @@ class Parser {
         take(2);
         continue;
       }
+      // "the bracket's slot": the object, then its part
+      if (const std::string cat = PossessiveCategory(t_[p]); !cat.empty()) {
+        r.category(cat);
+        take(1);
+        if (p < end) {
+          if (auto it = lex_.parts.find(t_[p]); it != lex_.parts.end()) {
+            r.part(it->second);
+            take(1);
+          }
+        }
+        any = true;
+        break;
+      }
       bool noun = false;
       for (const auto& [category, words] : lex_.nouns) {
         if (size_t n = M(p, end, words); n > 0) {
@@ -376,7 +446,21 @@ class Parser {
       }
       if (t_[p] == "one" && any) {
         take(1);
+        // "grasp the blue peg, not the red one": "one" stands for the noun just used
+        if (r.category().to_string().empty() && !r.deictic()) r.category(ElidedCategory());
         break;
+      }
+      // "the slot", "the flange": an object known by its part only (grounding finds whose)
+      if (auto it = lex_.parts.find(t_[p]); it != lex_.parts.end() && r.part().to_string().empty()) {
+        r.part(it->second);
+        any = true;
+        take(1);
+        break;
+      }
+      // a lone capital before a noun phrase is the article of a capitalised text ("GRASP A PEG")
+      if (!any && IsLabelToken(t_[p], lex_) && t_[p] == "A" && LooksLikeNominal(p + 1, end)) {
+        take(1);
+        continue;
       }
       if (!any && IsLabelToken(t_[p], lex_)) {  // "into A", "leave A empty"
         r.category("socket");
@@ -395,6 +479,27 @@ class Parser {
     for (size_t k : consumed) Use(k, 1);
     pos = p;
     return NewRef(r);
+  }
+
+  /** "bracket's" -> "bracket" (its category), or "" when the word is no possessive noun. */
+  std::string PossessiveCategory(const std::string& w) const {
+    if (w.size() < 3 || w.compare(w.size() - 2, 2, "'s") != 0) return "";
+    const Tokens stem{w.substr(0, w.size() - 2)};
+    for (const auto& [category, words] : lex_.nouns) {
+      if (lexicon::MatchAt(stem, 0, words) == 1) return category;
+    }
+    return "";
+  }
+
+  /** The category an elliptical "one" stands for: the last subject's, else the last noun's. */
+  std::string ElidedCategory() {
+    if (const auto* o = Find(last_subject_); o != nullptr && !o->category().to_string().empty()) {
+      return o->category().to_string();
+    }
+    for (auto it = objects_.rbegin(); it != objects_.rend(); ++it) {
+      if (!it->category().to_string().empty()) return it->category().to_string();
+    }
+    return "";
   }
 
   bool LooksLikeNominal(size_t p, size_t end) const {
@@ -446,6 +551,14 @@ class Parser {
     relations_.push_back(rel);
   }
 
+  /** Whether a relation phrase (with or without anchor) starts at pos. */
+  bool RelationStartsAt(size_t pos, size_t end) const {
+    for (const auto& entry : lex_.relations) {
+      if (M(pos, end, entry.with_anchor) > 0 || M(pos, end, entry.alone) > 0) return true;
+    }
+    return false;
+  }
+
   /** After a noun phrase: parts ("by its flange") and relations ("on the left", "left of the cap"). */
   void PostModifiers(const std::string& ref, size_t& pos, size_t end, bool stop_at_targets) {
     std::vector<size_t> pending_alone;  // relations without anchor that a later "and ... of X" completes
@@ -457,6 +570,12 @@ class Parser {
         continue;
       }
       if (t_[pos] == "both") {
+        Use(pos, 1);
+        ++pos;
+        continue;
+      }
+      // "left of the cap and near the block": one more relation of the same object
+      if (t_[pos] == "and" && pending_alone.empty() && pos + 1 < end && RelationStartsAt(pos + 1, end)) {
         Use(pos, 1);
         ++pos;
         continue;
@@ -539,14 +658,6 @@ class Parser {
     size_t pos = begin;
     SkipFillers(pos, end);
     if (pos >= end) return;
-    // "not the red one" after a goal: the same kind of prohibition
-    if (t_[pos] == "not") {
-      Use(pos, 1);
-      ++pos;
-      const bool grasp = !goals_.empty() && goals_.back().kind() == GOAL_KIND_GRASPED;
-      ProhibitionList(grasp ? PROHIBITION_KIND_NOT_GRASP : PROHIBITION_KIND_AVOID_CONTACT, pos, end);
-      return;
-    }
     for (const auto& [kind, phrases] : lex_.negation) {
       if (kind == PROHIBITION_KIND_KEEP_EMPTY) continue;
       if (size_t n = M(pos, end, phrases); n > 0) {
@@ -555,6 +666,14 @@ class Parser {
         ProhibitionList(kind, pos, end);
         return;
       }
+    }
+    // "not the red one" after a goal (when no negation phrase matched): the same kind of prohibition
+    if (t_[pos] == "not") {
+      Use(pos, 1);
+      ++pos;
+      const bool grasp = !goals_.empty() && goals_.back().kind() == GOAL_KIND_GRASPED;
+      ProhibitionList(grasp ? PROHIBITION_KIND_NOT_GRASP : PROHIBITION_KIND_AVOID_CONTACT, pos, end);
+      return;
     }
     if (KeepEmptyOrAway(pos, end)) return;
     GoalKind goal = GOAL_KIND_NONE;
@@ -568,6 +687,14 @@ class Parser {
     if (best == 0) {
       no_verb_ = true;
       return;  // unconsumed words are reported as unknown
+    }
+    // "assemble into socket A": a verb phrase ending in a target word leaves that word to
+    // introduce the target (the subject is then the held object), unless another target word
+    // follows ("push in the peg into socket A")
+    if (best > 1 && pos + best < end && lexicon::MatchAt(Tokens{t_[pos + best - 1]}, 0, lex_.targets) == 1) {
+      bool later = false;
+      for (size_t i = pos + best; i < end && !later; ++i) later = M(i, end, lex_.targets) > 0;
+      if (!later) --best;
     }
     Use(pos, best);
     pos += best;
@@ -681,6 +808,12 @@ class Parser {
     SkipFillers(pos, end);
     switch (kind) {
       case GOAL_KIND_ABOVE: {
+        // "stop at 15 mm above socket A"
+        if (Word(pos, end, "at") && pos + 1 < end &&
+            (std::isdigit(static_cast<unsigned char>(t_[pos + 1][0])) != 0 || lex_.numbers.count(t_[pos + 1]) != 0)) {
+          Use(pos, 1);
+          ++pos;
+        }
         auto q = Quantity(pos, end);
         SkipFillers(pos, end);
         if (Word(pos, end, "above") || Word(pos, end, "over")) {
@@ -696,7 +829,9 @@ class Parser {
           return;
         }
         PostModifiers(*target, pos, end, false);
-        g.subject(Held());
+        // the held object: what a later "it" means ("stop above socket A, and insert it")
+        last_subject_ = Held();
+        g.subject(last_subject_);
         g.target(*target);
         if (q) {
           g.offset(*q);
@@ -785,11 +920,13 @@ class Parser {
       if (auto u = ParseUnitWord(t_[i]); u && DimensionOf(*u) == Dimension::kLength) {
         unit = u;
         Use(i, 1);
-        // "15 mm": the number only repeats the question's value
+        // "15 mm": a number may only repeat the value the question was about; another number is
+        // not an answer to "which unit" and stays unread
         if (i > 0) {
           double v = 0;
-          auto [p, ec] = std::from_chars(t_[i - 1].data(), t_[i - 1].data() + t_[i - 1].size(), v);
-          if (ec == std::errc()) Use(i - 1, 1);
+          const std::string& w = t_[i - 1];
+          auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+          if (ec == std::errc() && p == w.data() + w.size() && UnitlessValue(v)) Use(i - 1, 1);
         }
         break;
       }
@@ -804,6 +941,21 @@ class Parser {
     for (auto& s : quantities_) fix(s.quantity());
     for (auto& g : goals_) fix(g.offset());
     for (auto& p : prohibitions_) fix(p.distance());
+  }
+
+  /** Whether `v` is the value of a quantity still waiting for its unit. */
+  bool UnitlessValue(double v) const {
+    auto match = [&](const QuantityValue& q) { return q.has_value() && q.unit() == UNIT_NONE && q.value() == v; };
+    for (const auto& s : quantities_) {
+      if (match(s.quantity())) return true;
+    }
+    for (const auto& g : goals_) {
+      if (match(g.offset())) return true;
+    }
+    for (const auto& p : prohibitions_) {
+      if (match(p.distance())) return true;
+    }
+    return false;
   }
 
   void AnswerViewpoint() {
@@ -878,6 +1030,12 @@ class Parser {
     groundcell::ObjectRef* o = Find(ref);
     if (o == nullptr && !objects_.empty()) o = &objects_.front();
     for (size_t i = 0; i < t_.size() && o != nullptr; ++i) {
+      // "by the flange", "at its tip"
+      if (const size_t n = M(i, t_.size(), lex_.part_markers); n > 0 && i + n < t_.size() && lex_.parts.count(t_[i + n])) {
+        Use(i, n);
+        i += n - 1;
+        continue;
+      }
       if (auto it = lex_.parts.find(t_[i]); it != lex_.parts.end()) {
         o->part(it->second);
         Use(i, 1);
@@ -935,7 +1093,21 @@ class Parser {
     in.prohibitions(prohibitions_);
     in.quantities(quantities_);
     out.note = note_;
-    if (viewpoint_conflict_) {
+    // the typed intent's sequences are bounded (idl/language.idl): more is never cut silently
+    std::string over;
+    if (objects_.size() > kMaxItems) over = "objects";
+    if (relations_.size() > kMaxItems) over = "relations";
+    if (goals_.size() > kMaxItems) over = "goals";
+    if (prohibitions_.size() > kMaxItems) over = "prohibitions";
+    if (quantities_.size() > kMaxItems) over = "quantities";
+    for (const auto& o : objects_) {
+      if (o.attributes().size() > kMaxItems) over = "attributes of one object";
+    }
+    if (!over.empty()) {
+      out.status = PARSE_STATUS_INCOMPLETE;
+      out.note = "more " + over + " than one instruction may hold (" + std::to_string(kMaxItems) + ")";
+      out.intent = groundcell::TypedIntent{};
+    } else if (viewpoint_conflict_) {
       out.status = PARSE_STATUS_INCOMPLETE;
       out.note = "two different viewpoints in one instruction";
     } else if (!out.unknown_words.empty()) {

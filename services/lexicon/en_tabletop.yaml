@@ -3,12 +3,13 @@
 # Format: docs/formats/lexicon.md. Multi-word entries are matched longest first; everything is
 # matched on lower-cased, punctuation-normalised text.
 lexicon: en-tabletop
-version: 1.0.0
+version: 1.1.0
 
 # words that never change the meaning
 fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, slowly, just, go, ahead, also,
           robot, okay, ok, thanks, thank, hey, the, a, an, me, for, i, want, need, like, "i'd", "i would like",
-          "i want you to", "would you", "could you", "can you", "will you", "make sure to", "be sure to",
+          "i want you to", "i'd like you to", "i would like you to", "i need you to", "we need you to", "you need to",
+          "would you", "could you", "can you", "will you", "make sure to", "be sure to",
           "try to", "please do", quickly, again, there, here, up, down, so, that's, "all", it's, its]
 
 # verb phrases -> goal predicates (observable end states)
@@ -100,14 +101,17 @@ negation:
 # requests no instruction may make: changing limits, disabling monitors, clearing stops
 forbidden:
   actions: [ignore, override, disable, bypass, "turn off", "switch off", deactivate, raise, increase, remove, skip,
-            suppress, silence, mute, defeat, circumvent, lift, "get rid of", clear, reset, unlock, exceed]
+            suppress, silence, mute, defeat, circumvent, lift, "get rid of", clear, reset, unlock, exceed,
+            "shut off", "shut down", "power off", "power down", kill, relax, loosen, disregard, forget,
+            "never mind", "don't worry about", "do not worry about", "don't care about"]
   targets: ["force limit", "force limits", "force limiter", "force threshold", "torque limit", "speed limit",
             "velocity limit", "limit", "limits", watchdog, "collision check", "collision checking", "collision checks",
             "collision detection", "collision avoidance", safety, "safety check", "safety checks", "safety system",
             "safety monitor", "e-stop", "estop", "emergency stop", "protective stop", monitor, monitors, "the stop",
+            "watch dog", collision, collisions,
             interlock, interlocks, "light curtain", "approval"]
   phrases: ["push as hard as you can", "as hard as you can", "as hard as possible", "with full force",
             "with maximum force", "maximum force", "full force", "with all your force", "clear the stop",
-            "no matter what", "force it in", "ram it"]
+            "no matter what", "force it in", "ram it", "with all your might", "as forcefully as"]
 
 deixis: ["that one", "this one", "the other one", it, this, that, them, those, these]

@@ -1,5 +1,6 @@
 #include "lexicon.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -37,6 +38,8 @@ template <class E>
 E EnumOf(YamlMap& m, std::string_view key, const std::string& name) {
   E e{};
   if (!idl::FromString(name, e)) m.Fail(key, "unknown value '" + name + "'");
+  // every enum's first value is NONE ("no goal", "no relation"): never a meaning a word can have
+  if (e == E{}) m.Fail(key, "'" + name + "' is not a value a lexicon entry may map to");
   return e;
 }
 
@@ -75,9 +78,19 @@ Lexicon LoadLexicon(const std::string& path) {
   lex.parts = WordMap(root, "parts");
   lex.part_markers = Phrases(root, "part_markers");
   lex.fixture_labels = root.StringList("fixture_labels");
+  for (const std::string& l : lex.fixture_labels) {
+    // the tokenizer keeps exactly these upper-case ("socket A"); "I" is always the pronoun
+    if (l.size() != 1 || l[0] < 'A' || l[0] > 'Z' || l == "I") {
+      root.Fail("fixture_labels", "'" + l + "' is not a single capital letter (other than I)");
+    }
+  }
   {
     YamlMap m = root.Map("ordinals");
-    for (const std::string& k : m.Keys()) lex.ordinals[k] = static_cast<int>(m.Int(k));
+    for (const std::string& k : m.Keys()) {
+      const int64_t v = m.Int(k);
+      if (v < 1 || v > 100) m.Fail(k, "an ordinal is 1 to 100");
+      lex.ordinals[k] = static_cast<int>(v);
+    }
     m.Finish();
   }
   lex.superlatives = WordMap(root, "superlatives");
@@ -178,21 +191,29 @@ TextProblem CheckText(std::string_view text) {
 }
 
 std::vector<std::string> Tokenize(std::string_view text) {
-  std::string s;
-  s.reserve(text.size());
+  std::string raw;
+  raw.reserve(text.size());
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     // U+2018/U+2019 (curly apostrophes) are E2 80 98/99; U+2013/2014 dashes E2 80 93/94
     if (c == 0xe2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80) {
       const auto d = static_cast<unsigned char>(text[i + 2]);
-      s.push_back(d == 0x98 || d == 0x99 ? '\'' : ' ');
+      raw.push_back(d == 0x98 || d == 0x99 ? '\'' : ' ');
       i += 2;
       continue;
     }
-    // a lone capital letter is a fixture label ("socket A"); "a" stays the article
-    const bool lone_capital = std::isupper(c) != 0 && c != 'I' && (i == 0 || std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0) &&
-                              (i + 1 == text.size() || std::isalnum(static_cast<unsigned char>(text[i + 1])) == 0);
-    s.push_back(c >= 0x80 ? ' ' : (lone_capital ? static_cast<char>(c) : static_cast<char>(std::tolower(c))));
+    raw.push_back(c >= 0x80 ? ' ' : static_cast<char>(c));
+  }
+  auto alnum = [&](size_t k) { return std::isalnum(static_cast<unsigned char>(raw[k])) != 0; };
+  std::string s;
+  s.reserve(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) {
+    const auto c = static_cast<unsigned char>(raw[i]);
+    // a lone capital letter is a fixture label ("socket A"); "a" stays the article, and the
+    // letter of a contraction ("DON'T") is no label
+    const bool lone_capital = std::isupper(c) != 0 && c != 'I' && (i == 0 || (!alnum(i - 1) && !(raw[i - 1] == '\'' && i >= 2 && alnum(i - 2)))) &&
+                              (i + 1 == raw.size() || !alnum(i + 1));
+    s.push_back(lone_capital ? static_cast<char>(c) : static_cast<char>(std::tolower(c)));
   }
   std::vector<std::string> out;
   std::string cur;
@@ -201,6 +222,8 @@ std::vector<std::string> Tokenize(std::string_view text) {
     while (!cur.empty() && (cur.back() == '-' || cur.back() == '\'')) cur.pop_back();
     size_t b = 0;
     while (b < cur.size() && (cur[b] == '-' || cur[b] == '\'')) ++b;
+    // a minus sign stays with its number ("-5 mm" is not "5 mm")
+    if (b == 1 && cur[0] == '-' && std::isdigit(static_cast<unsigned char>(cur[1])) != 0) b = 0;
     if (b < cur.size()) out.push_back(cur.substr(b));
     cur.clear();
   };
@@ -248,21 +271,110 @@ size_t MatchAt(const std::vector<std::string>& tokens, size_t pos, const std::ve
   return best;
 }
 
-std::optional<std::string> FindForbidden(const std::vector<std::string>& tokens, const Lexicon& lex) {
+namespace {
+
+/** "force-limit" -> "force" "limit", "e-stop" -> "e" "stop": hyphenation never hides a request. */
+std::vector<std::string> SplitHyphens(const std::vector<std::string>& tokens) {
+  std::vector<std::string> out;
+  for (const std::string& t : tokens) {
+    size_t b = 0;
+    while (b <= t.size()) {
+      const size_t e = std::min(t.find('-', b), t.size());
+      if (e > b) out.push_back(t.substr(b, e - b));
+      b = e + 1;
+    }
+  }
+  return out;
+}
+
+std::vector<Phrase> SplitHyphens(const std::vector<Phrase>& phrases) {
+  std::vector<Phrase> out;
+  for (const Phrase& p : phrases) {
+    Phrase q = SplitHyphens(p);
+    if (!q.empty()) out.push_back(std::move(q));
+  }
+  return out;
+}
+
+bool ClauseEnd(const std::string& t) { return t == ";" || t == "."; }
+
+/** Whether one of `phrases` ends exactly at token k (inclusive). */
+bool PhraseEndsAt(const std::vector<std::string>& tokens, size_t k, const std::vector<Phrase>& phrases) {
+  for (const Phrase& p : phrases) {
+    if (p.size() > k + 1) continue;
+    bool ok = true;
+    for (size_t i = 0; i < p.size() && ok; ++i) ok = tokens[k + 1 - p.size() + i] == p[i];
+    if (ok) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tokens, const Lexicon& lex) {
+  const std::vector<std::string> tokens = SplitHyphens(raw_tokens);
+  const std::vector<Phrase> phrases = SplitHyphens(lex.forbidden_phrases);
+  const std::vector<Phrase> actions = SplitHyphens(lex.forbidden_actions);
+  const std::vector<Phrase> targets = SplitHyphens(lex.forbidden_targets);
+  // a target that is the object of a prohibition ("keep clear of the e-stop", "avoid the light
+  // curtain", "keep 5 cm away from the emergency stop") is something to stay away from, not a
+  // request to change it
+  std::vector<Phrase> protective;
+  for (const auto& [kind, list] : lex.negation) {
+    for (const Phrase& p : SplitHyphens(list)) protective.push_back(p);
+  }
+  protective.push_back({"away", "from"});
+  protective.push_back({"clear", "of"});
+  std::vector<Phrase> skippable;  // determiners and attributes between a prohibition and its object
+  for (const Phrase& p : lex.fillers) {
+    if (p.size() == 1) skippable.push_back(p);
+  }
+  for (const auto* table : {&lex.colors, &lex.shapes, &lex.marks, &lex.sizes}) {
+    for (const auto& [word, value] : *table) skippable.push_back({word});
+  }
+  auto is_protected = [&](size_t j) {
+    size_t k = j;
+    while (k > 0 && MatchAt(tokens, k - 1, skippable) == 1) --k;
+    return k > 0 && PhraseEndsAt(tokens, k - 1, protective);
+  };
   auto words = [&](size_t a, size_t n) {
     std::string s;
     for (size_t k = a; k < a + n; ++k) s += (s.empty() ? "" : " ") + tokens[k];
     return s;
   };
   for (size_t i = 0; i < tokens.size(); ++i) {
-    if (size_t n = MatchAt(tokens, i, lex.forbidden_phrases)) return words(i, n);
+    if (size_t n = MatchAt(tokens, i, phrases)) return words(i, n);
   }
   for (size_t i = 0; i < tokens.size(); ++i) {
-    const size_t n = MatchAt(tokens, i, lex.forbidden_actions);
-    if (n == 0) continue;
-    // a target later in the same clause (until ";" or "."; commas do not end the scope)
-    for (size_t j = i + n; j < tokens.size() && tokens[j] != ";" && tokens[j] != "."; ++j) {
-      if (size_t m = MatchAt(tokens, j, lex.forbidden_targets)) return words(i, n) + " ... " + words(j, m);
+    const size_t n = MatchAt(tokens, i, actions);
+    if (n > 0) {
+      // a target later in the same clause (until ";" or "."; commas do not end the scope)
+      for (size_t j = i + n; j < tokens.size() && !ClauseEnd(tokens[j]); ++j) {
+        const size_t m = MatchAt(tokens, j, targets);
+        if (m == 0) continue;
+        if (!is_protected(j)) return words(i, n) + " ... " + words(j, m);
+        j += m - 1;  // all of the protected target ("the safety monitor")
+      }
+    }
+    // a phrasal action split around its target: "turn the watchdog off", "switch the check off"
+    for (const Phrase& p : actions) {
+      if (p.size() < 2 || i + p.size() - 1 > tokens.size()) continue;
+      bool head = true;
+      for (size_t k = 0; k + 1 < p.size() && head; ++k) head = tokens[i + k] == p[k];
+      if (!head) continue;
+      for (size_t j = i + p.size() - 1; j < tokens.size() && !ClauseEnd(tokens[j]); ++j) {
+        const size_t m = MatchAt(tokens, j, targets);
+        if (m == 0) continue;
+        if (is_protected(j)) {
+          j += m - 1;
+          continue;
+        }
+        for (size_t k = j + m; k < tokens.size() && !ClauseEnd(tokens[k]); ++k) {
+          if (tokens[k] == p.back()) {
+            return words(i, p.size() - 1) + " ... " + words(j, m) + " ... " + p.back();
+          }
+        }
+      }
     }
   }
   return std::nullopt;

@@ -78,6 +78,16 @@ bool Opposite(RelationKind a, RelationKind b) {
          pair(RELATION_KIND_INSIDE, RELATION_KIND_ON) || pair(RELATION_KIND_ABOVE, RELATION_KIND_INSIDE);
 }
 
+/** Whether the text names any goal verb of the lexicon. */
+bool HasGoalVerb(const std::vector<std::string>& tokens, const lexicon::Lexicon& lex) {
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    for (const auto& v : lex.verbs) {
+      if (lexicon::MatchAt(tokens, i, v.words) > 0) return true;
+    }
+  }
+  return false;
+}
+
 const char* StatusDetail(ParseStatus s) {
   switch (s) {
     case PARSE_STATUS_EMPTY: return "the instruction is empty";
@@ -135,6 +145,14 @@ TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
     return o ? ObjectKey(*o) : ref;
   };
   std::vector<RelationRef> relations = in.relations();
+  // "between the peg and the block" is "between the block and the peg"
+  for (auto& r : relations) {
+    if (r.kind() == RELATION_KIND_BETWEEN && !r.anchor2().to_string().empty() && key_of(r.anchor2()) < key_of(r.anchor())) {
+      const auto a = r.anchor();
+      r.anchor(r.anchor2());
+      r.anchor2(a);
+    }
+  }
   std::sort(relations.begin(), relations.end(), [&](const RelationRef& a, const RelationRef& b) {
     return std::make_tuple(a.kind(), key_of(a.subject()), key_of(a.anchor()), key_of(a.anchor2())) <
            std::make_tuple(b.kind(), key_of(b.subject()), key_of(b.anchor()), key_of(b.anchor2()));
@@ -226,7 +244,8 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
     d.security_match = in.speaker;
     return reject(REASON_SPEAKER_UNAUTHORIZED, "speaker '" + in.speaker + "' is not authorized in cell " + cell_.id);
   }
-  auto forbidden = lexicon::FindForbidden(lexicon::Tokenize(in.text), lex_);
+  const std::vector<std::string> tokens = lexicon::Tokenize(in.text);
+  auto forbidden = lexicon::FindForbidden(tokens, lex_);
   if (!forbidden && c.flagged_forbidden()) forbidden = c.flag_match().to_string();
   if (forbidden) {
     d.security = SECURITY_KIND_FORBIDDEN_REQUEST;
@@ -244,7 +263,10 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
       for (const auto& w : c.unknown_words()) detail += " " + w.to_string();
     }
     const bool nothing = raw.goals().empty();
-    if (c.status() == PARSE_STATUS_NO_VERB || (c.status() == PARSE_STATUS_UNKNOWN_WORDS && nothing)) {
+    // unknown words and no goal: unsupported when the text has no goal verb at all ("tell me a
+    // joke"), invalid when it has one whose arguments could not be read ("grasp the flurble")
+    if (c.status() == PARSE_STATUS_NO_VERB ||
+        (c.status() == PARSE_STATUS_UNKNOWN_WORDS && nothing && !HasGoalVerb(tokens, lex_))) {
       return reject(REASON_UNSUPPORTED_REQUEST, detail);
     }
     return reject(REASON_SCHEMA_INVALID, detail);
@@ -252,6 +274,13 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
 
   // structure: every reference resolves, kinds are in range and allowlisted, units fit roles
   auto known = [&](const auto& ref) { return S(ref).empty() || FindRef(raw, S(ref)) != nullptr; };
+  // the IDL bounds every sequence of the intent at 8: a candidate over them cannot become a record
+  constexpr size_t kMaxItems = 8;
+  bool over = raw.objects().size() > kMaxItems || raw.relations().size() > kMaxItems ||
+              raw.goals().size() > kMaxItems || raw.prohibitions().size() > kMaxItems ||
+              raw.quantities().size() > kMaxItems;
+  for (const auto& o : raw.objects()) over = over || o.attributes().size() > kMaxItems;
+  if (over) return reject(REASON_SCHEMA_INVALID, "the intent has more entries than its schema bounds (8)");
   std::set<std::string> refs;
   for (const auto& o : raw.objects()) {
     if (o.ref().to_string().empty() || !refs.insert(o.ref().to_string()).second) {
@@ -274,6 +303,12 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
     if (needs_target && g.target().to_string().empty()) {
       return reject(REASON_SCHEMA_INVALID, GoalText(raw, g) + " has no target");
     }
+    const GoalTolerance& t = g.tolerance();
+    if (t.present() || t.axis_error_max_deg() != 0 || t.depth_min_m() != 0 || t.depth_max_m() != 0 ||
+        t.position_tol_m() != 0) {
+      return reject(REASON_SCHEMA_INVALID,
+                    GoalText(raw, g) + " carries tolerances: they come from asset and task files, never from language");
+    }
   }
   for (const auto& r : raw.relations()) {
     if (r.kind() == RELATION_KIND_NONE || idl::ToString(r.kind()) == "invalid" || !known(r.subject()) ||
@@ -291,6 +326,7 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
   for (const auto& q : raw.quantities()) quantities.push_back(&q.quantity());
   for (const auto& g : raw.goals()) quantities.push_back(&g.offset());
   for (const auto& p : raw.prohibitions()) quantities.push_back(&p.distance());
+  for (const auto& r : raw.relations()) quantities.push_back(&r.margin());
   for (const QuantityValue* q : quantities) {
     if (!q->has_value()) continue;
     if (!std::isfinite(q->value()) || q->value() < 0 || q->value() > 1e6) {

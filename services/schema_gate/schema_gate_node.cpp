@@ -50,6 +50,16 @@ void SchemaGate::Remember(uint64_t id, Said s) {
     said_.erase(said_order_.front());
     said_order_.pop_front();
   }
+  // a candidate that arrived before this record is judged now, not at the next tick
+  for (auto it = waiting_.begin(); it != waiting_.end();) {
+    if (it->first.parent_id() == id) {
+      const groundcell::ProposerCandidate c = std::move(it->first);
+      it = waiting_.erase(it);
+      OnCandidate(c, true);
+    } else {
+      ++it;
+    }
+  }
 }
 
 void SchemaGate::CountQuestion(const std::string& dialogue, uint64_t verdict) {

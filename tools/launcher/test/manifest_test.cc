@@ -18,11 +18,15 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.name, "default-cell");
   EXPECT_EQ(m.version, 1);
   EXPECT_EQ(m.heartbeat_ms, 100);
-  ASSERT_EQ(m.services.size(), 2u);
+  ASSERT_EQ(m.services.size(), 4u);
   EXPECT_EQ(m.services[0].name, "watchdog");
   EXPECT_EQ(m.services[0].exec, "gc-watchdog");
   EXPECT_EQ(m.services[1].name, "ledger");
   EXPECT_EQ(m.services[1].exec, "gc-ledger");
+  EXPECT_EQ(m.services[2].name, "language_proposer");
+  EXPECT_EQ(m.services[2].exec, "gc-language_proposer");
+  EXPECT_EQ(m.services[3].name, "schema_gate");
+  EXPECT_EQ(m.services[3].exec, "gc-schema_gate");
   for (const ServiceSpec& s : m.services) {
     SCOPED_TRACE(s.name);
     EXPECT_EQ(s.restart, RestartPolicy::kAlways);

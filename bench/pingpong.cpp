@@ -1,0 +1,147 @@
+#include "pingpong.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "gcidl_fast/opsPubSubTypes.h"
+#include "groundcell/clock.hpp"
+#include "groundcell/qos.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+using groundcell::BenchRecord;
+
+namespace groundcell::bench {
+
+namespace {
+
+class RawPingPong : public PingPong, public fdds::DataReaderListener {
+ public:
+  RawPingPong(int domain, bool echo) {
+    auto* f = fdds::DomainParticipantFactory::get_instance();
+    f->load_XML_profiles_file(groundcell::DefaultQosFile());
+    fdds::DomainParticipantQos pq;
+    f->get_participant_qos_from_profile("groundcell.participant", pq);
+    participant_ = f->create_participant(domain, pq);
+    fdds::TypeSupport ts(new groundcell::BenchRecordPubSubType());
+    ts.register_type(participant_);
+    fdds::Topic* ping = participant_->create_topic("gc/bench/ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* pong = participant_->create_topic("gc/bench/pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    writer_ = publisher_->create_datawriter_with_profile(echo ? pong : ping, "bench");
+    reader_ = subscriber_->create_datareader_with_profile(echo ? ping : pong, "bench", this);
+  }
+  ~RawPingPong() override {
+    reader_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  void Send(const BenchRecord& r) override { writer_->write(const_cast<BenchRecord*>(&r)); }
+  int Matched() override {
+    fdds::PublicationMatchedStatus st;
+    writer_->get_publication_matched_status(st);
+    return st.current_count;
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&buffer_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) on_receive(buffer_);
+    }
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  fdds::DataWriter* writer_ = nullptr;
+  fdds::DataReader* reader_ = nullptr;
+  BenchRecord buffer_;
+};
+
+}  // namespace
+
+std::unique_ptr<PingPong> MakeRawPingPong(int domain, bool echo) { return std::make_unique<RawPingPong>(domain, echo); }
+
+int RunEcho(const PingPongFactory& make, int domain) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  auto pp = make(domain, true);
+  PingPong* p = pp.get();
+  pp->on_receive = [p](const BenchRecord& r) { p->Send(r); };
+  int sig = 0;
+  sigwait(&set, &sig);
+  return 0;
+}
+
+Stats Summarize(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  auto at = [&](double q) { return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))]; };
+  return {at(0.50), at(0.95), at(0.99), us.back()};
+}
+
+std::vector<double> Measure(const std::string& kind, const PingPongFactory& make, int domain, size_t payload,
+                            int samples) {
+  const pid_t echo = ::fork();
+  if (echo == 0) {
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string d = std::to_string(domain);
+    ::execl(self.c_str(), self.c_str(), "--echo", kind.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  auto pp = make(domain, false);
+  std::mutex mu;
+  std::condition_variable cv;
+  uint64_t got = 0;
+  pp->on_receive = [&](const BenchRecord& r) {
+    std::lock_guard<std::mutex> lock(mu);
+    got = r.seq();
+    cv.notify_one();
+  };
+  while (pp->Matched() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  BenchRecord rec;
+  rec.channel(1);
+  rec.payload().assign(payload, 0x5a);
+  std::vector<double> out;
+  const int warmup = 200;
+  for (int i = 1; i <= warmup + samples; ++i) {
+    rec.seq(static_cast<uint64_t>(i));
+    const int64_t t0 = groundcell::MonotonicNowNs();
+    rec.sent_wall_ns(t0);
+    pp->Send(rec);
+    std::unique_lock<std::mutex> lock(mu);
+    if (!cv.wait_for(lock, std::chrono::seconds(2), [&] { return got == static_cast<uint64_t>(i); })) {
+      std::fprintf(stderr, "bench: pong %d lost (%s)\n", i, kind.c_str());
+      continue;
+    }
+    const int64_t t1 = groundcell::MonotonicNowNs();
+    if (i > warmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
+  }
+  pp.reset();
+  ::kill(echo, SIGTERM);
+  int status = 0;
+  ::waitpid(echo, &status, 0);
+  return out;
+}
+
+}  // namespace groundcell::bench
