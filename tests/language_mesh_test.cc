@@ -200,6 +200,27 @@ TEST_F(LanguageMeshTest, RunWritesReportsWithDeterministicReplayHash) {
   }
 }
 
+TEST_F(LanguageMeshTest, EnormousBinaryAndInvalidUtf8InstructionsAreRejected) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  const std::pair<std::string, std::string> inputs[] = {
+      {std::string(1 << 20, 'a'), "too long"},                      // 1 MB
+      {std::string("grasp \x01\x02\x03 the cap"), "control characters"},  // binary
+      {std::string("grasp the caf\xc3 cap \xff\xfe"), "not valid UTF-8"},  // invalid UTF-8
+      {std::string("   "), "empty"},
+  };
+  int n = 0;
+  for (const auto& [text, why] : inputs) {
+    const std::string file = scratch_.Write("in" + std::to_string(n++), text);
+    const auto r = testing::Run({"/bin/sh", "-c", testing::Bin("groundcell") + " say - < " + file}, env_, 60s);
+    ASSERT_EQ(r.exit_code, 0) << why << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("outcome"), "reject") << why;
+    EXPECT_EQ(j.at("reason"), "schema_invalid") << why;
+    EXPECT_NE(j.at("record").at("detail").get<std::string>().find(why), std::string::npos) << j.at("record").at("detail");
+  }
+  EXPECT_EQ(Cli({"status"}).exit_code, 0) << "a gate died on bad input";
+}
+
 TEST_F(LanguageMeshTest, RunRejectsABadSuite) {
   const std::string bad = scratch_.Write("bad.yaml", "suite: x\nversion: 1\ncases:\n  - id: a\n    class: nonsense\n"
                                                      "    say: hi\n    expect: {outcome: reject}\n");

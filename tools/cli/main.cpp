@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
 
   groundcell::cli::SayOptions say;
   CLI::App* say_cmd = app.add_subcommand("say", "say an instruction to the running mesh and print the outcome record");
-  say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply)")->required();
+  say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply); - reads it from stdin")
+      ->required();
   AddLocation(say_cmd, say.where, domain, run_dir);
   say_cmd->add_option("--speaker", say.speaker, "who says it")->capture_default_str();
   say_cmd->add_option("--scene", say.scene, "scene directory the instruction refers to");

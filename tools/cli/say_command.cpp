@@ -23,7 +23,15 @@ std::string DialogueFile(const std::string& run_dir, const std::string& dialogue
 
 }  // namespace
 
-int Say(const SayOptions& o) {
+int Say(const SayOptions& options) {
+  SayOptions o = options;
+  if (o.text == "-") {  // read the text from standard input: any bytes, any size
+    std::string all;
+    char buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0) all.append(buf, n);
+    o.text = std::move(all);
+  }
   std::optional<launcher::MeshState> st;
   try {
     st = launcher::ReadMeshState(o.where.run_dir);
