@@ -76,23 +76,6 @@ const Case kCases[] = {
     {"intent", "Insert the red peg into socket A.", "intent"},
 };
 
-/** An Instruction as tools/cli/pipeline_client.cpp SendInstruction builds it. */
-groundcell::Instruction MakeInstruction(const std::string& dialogue, const std::string& speaker,
-                                        const std::string& text, double said_at_s) {
-  using namespace groundcell;
-  groundcell::Instruction in;
-  in.turn(1);
-  in.speaker(Bounded(speaker, 32));
-  in.language("en");
-  in.text_sha256(Sha256Hex(text));
-  in.text_bytes(static_cast<uint32_t>(text.size()));
-  in.text(Bounded(text, 4096));
-  in.said_at_s(said_at_s);
-  in.id(DeriveRecordId("instruction", 0, dialogue + "\n" + speaker + "\n" + text));
-  in.prov(MakeProvenance("cli", in.id(), dialogue, {}, said_at_s));
-  return in;
-}
-
 template <class PubSubType, class T>
 size_t SerializedBytes(const T& record) {
   PubSubType type;
@@ -321,7 +304,7 @@ bool WaitReady(Client& client, Services& services, double timeout_s) {
       return false;
     }
     client.Reset();
-    const auto in = MakeInstruction(Dialogue("probe", k), kSpeaker, kCases[0].text, 0.0);
+    const auto in = groundcell::MakeInstruction("bench", Dialogue("probe", k), kSpeaker, kCases[0].text, 0.0);
     client.Send(in);
     if (client.Await(in.id(), std::chrono::milliseconds(200))) return true;
   }
@@ -340,7 +323,7 @@ CaseResult MeasureCase(Client& client, const Case& c, int samples) {
   CaseResult r;
   client.Reset();
   for (int i = 0; i < kWarmup + samples; ++i) {
-    const auto in = MakeInstruction(Dialogue(c.label, i), kSpeaker, c.text, 0.0);
+    const auto in = groundcell::MakeInstruction("bench", Dialogue(c.label, i), kSpeaker, c.text, 0.0);
     const int64_t t0 = client.Send(in);
     const auto out = client.Await(in.id(), std::chrono::seconds(2));
     if (i < kWarmup) continue;
@@ -374,7 +357,7 @@ Throughput Sustained(Client& client, int rate, int seconds) {
   std::vector<groundcell::Instruction> ins;
   ins.reserve(static_cast<size_t>(total));
   for (long i = 0; i < total; ++i) {
-    ins.push_back(MakeInstruction(Dialogue("sustained", i), kSpeaker, kCases[i % 3].text, 0.0));
+    ins.push_back(groundcell::MakeInstruction("bench", Dialogue("sustained", i), kSpeaker, kCases[i % 3].text, 0.0));
   }
   std::vector<int64_t> sent_at(static_cast<size_t>(total), 0);
   const int64_t period = 1'000'000'000LL / rate;
@@ -482,7 +465,7 @@ int main(int argc, char** argv) {
     double reject_p50_us = 0;
     std::vector<std::string> ratios;
     for (const Case& c : kCases) {
-      const auto probe = MakeInstruction(Dialogue("size", 0), kSpeaker, c.text, 0.0);
+      const auto probe = groundcell::MakeInstruction("bench", Dialogue("size", 0), kSpeaker, c.text, 0.0);
       const size_t bytes = SerializedBytes<groundcell::InstructionPubSubType>(probe);
       // baseline first, services idle but running (same machine state as the gate run after it)
       const auto raw = groundcell::bench::Measure("raw", groundcell::bench::MakeRawPingPong, domain, PayloadFor(bytes),

@@ -1,6 +1,8 @@
 #include "groundcell/provenance.hpp"
 
 #include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
 
 namespace groundcell {
 
@@ -22,6 +24,21 @@ groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& g
   g.record(record);
   g.gate(Bounded(gate, 32));
   return g;
+}
+
+groundcell::Instruction MakeInstruction(const std::string& publisher, const std::string& dialogue,
+                                        const std::string& speaker, const std::string& text, double said_at_s) {
+  groundcell::Instruction in;
+  in.turn(1);
+  in.speaker(Bounded(speaker, 32));
+  in.language("en");
+  in.text_sha256(Sha256Hex(text));
+  in.text_bytes(static_cast<uint32_t>(text.size()));
+  in.text(Bounded(text, 4096));
+  in.said_at_s(said_at_s);
+  in.id(DeriveRecordId("instruction", 0, dialogue + "\n" + speaker + "\n" + text));
+  in.prov(MakeProvenance(publisher, in.id(), dialogue, {}, said_at_s));
+  return in;
 }
 
 std::string Bounded(std::string_view text, size_t max_bytes) {

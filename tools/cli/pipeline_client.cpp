@@ -124,16 +124,7 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
 
 uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std::string& speaker,
                                          const std::string& text, double said_at_s) {
-  groundcell::Instruction in;
-  in.turn(1);
-  in.speaker(Bounded(speaker, 32));
-  in.language("en");
-  in.text_sha256(Sha256Hex(text));
-  in.text_bytes(static_cast<uint32_t>(text.size()));
-  in.text(Bounded(text, 4096));
-  in.said_at_s(said_at_s);
-  in.id(DeriveRecordId("instruction", 0, dialogue + "\n" + speaker + "\n" + text));
-  in.prov(MakeProvenance("cli", in.id(), dialogue, {}, said_at_s));
+  const groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s);
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[in.id()] = in.prov().published_wall_ns();

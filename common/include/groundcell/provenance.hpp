@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "gcidl_fast/types.h"
+#include "gcidl_fast/language.h"
 
 namespace groundcell {
 
@@ -14,6 +14,14 @@ groundcell::Provenance MakeProvenance(const std::string& publisher, uint64_t roo
 
 /** A gate-pass entry for a lineage. */
 groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& gate);
+
+/**
+ * An instruction (turn 1 of `dialogue`) as an operator interface says it: deterministic ID from
+ * dialogue, speaker and text; text_bytes and text_sha256 of the whole text, the text itself cut
+ * to the IDL bound (a longer text is then rejected by the proposer, never shortened silently).
+ */
+groundcell::Instruction MakeInstruction(const std::string& publisher, const std::string& dialogue,
+                                        const std::string& speaker, const std::string& text, double said_at_s);
 
 /**
  * `text` cut to at most `max_bytes` without splitting a UTF-8 sequence, for bounded IDL strings
