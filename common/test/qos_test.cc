@@ -11,6 +11,7 @@
 
 #include "groundcell/error.hpp"
 #include "groundcell/topics.hpp"
+#include "support/expect_error.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -158,15 +159,7 @@ class QosXmlTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
 
-  static ConfigError Expect(const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const ConfigError& e) {
-      return e;
-    }
-    ADD_FAILURE() << "expected a ConfigError";
-    return ConfigError("", 0, "", "none thrown");
-  }
+  static ConfigError Expect(const std::function<void()>& f) { return testing::ExpectConfigError(f); }
 
   /** A profile file with one writer and one reader profile "p" whose <qos> body is `qos`. */
   std::string Profiles(const std::string& name, const std::string& qos, const std::string& topic = "") {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "support/expect_error.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -14,16 +15,7 @@ class YamlConfigTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
 
-  /** Runs `f`, which must throw ConfigError; returns it. */
-  static ConfigError Expect(const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const ConfigError& e) {
-      return e;
-    }
-    ADD_FAILURE() << "expected a ConfigError";
-    return ConfigError("", 0, "", "none thrown");
-  }
+  static ConfigError Expect(const std::function<void()>& f) { return testing::ExpectConfigError(f); }
 
   testing::ScratchDir scratch_{"gc_yaml_test_"};
   const std::string dir_ = scratch_.path();
