@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 add_compile_options(-Wall -Wextra)

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "support/process.hpp"
 #include "support/scratch_dir.hpp"
@@ -100,6 +102,19 @@ TEST_F(CliInputTest, MissingCellFileAndBadDomain) {
   r = testing::Run({testing::Bin("groundcell"), "status"}, {{"GROUNDCELL_DOMAIN", "abc"}}, 30s);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("GROUNDCELL_DOMAIN must be a DDS domain ID 0..232, not 'abc'"), std::string::npos) << r.err;
+}
+
+TEST_F(CliInputTest, BadCellFileNamesLineAndKey) {
+  std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cell = text.str();
+  cell.replace(cell.find("approval_timeout: 30 s"), 22, "approval_timeout: 30");
+  const std::string path = Write("bad_cell.yaml", cell);
+  const auto r = Cli({"up", "--cell", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'approval_timeout': missing unit"), std::string::npos) << r.err;
+  ExpectNothingStarted();
 }
 
 TEST_F(CliInputTest, StatusAndDownWithoutMesh) {

@@ -1,12 +1,26 @@
 #include "groundcell/cell_config.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <set>
 
 #include "gc_records_fast.hpp"
+#include "groundcell/pose_yaml.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/yaml_config.hpp"
 
 namespace groundcell {
+
+Eigen::Isometry3d RigidPose::Isometry() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = rotation.toRotationMatrix();
+  t.translation() = xyz;
+  return t;
+}
+
+bool WorkspaceBounds::Contains(const Eigen::Vector3d& p) const {
+  return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max && p.z() >= z_min && p.z() <= z_max;
+}
 
 bool CellConfig::SpeakerAuthorized(const std::string& speaker) const {
   return std::find(speakers.begin(), speakers.end(), speaker) != speakers.end();
@@ -16,7 +30,52 @@ bool CellConfig::GoalAllowed(GoalKind g) const {
   return std::find(allowed_goals.begin(), allowed_goals.end(), g) != allowed_goals.end();
 }
 
+const FixtureConfig* CellConfig::Fixture(const std::string& label) const {
+  for (const auto& f : fixtures) {
+    if (f.label == label) return &f;
+  }
+  return nullptr;
+}
+
+const CameraConfig* CellConfig::Camera(const std::string& cam) const {
+  for (const auto& c : cameras) {
+    if (c.id == cam) return &c;
+  }
+  return nullptr;
+}
+
 std::string DefaultCellFile() { return SourceRoot() + "/cells/default.yaml"; }
+
+namespace {
+
+double Positive(YamlMap& m, std::string_view key, Dimension dim, std::optional<Unit> bare = std::nullopt) {
+  const double v = m.Quantity(key, dim, bare);
+  if (!(v > 0)) m.Fail(key, "must be greater than zero");
+  return v;
+}
+
+CameraConfig LoadCamera(YamlMap m) {
+  CameraConfig c;
+  c.id = m.String("id");
+  if (c.id.empty() || c.id.size() > 32) m.Fail("id", "camera ids are 1 to 32 characters");
+  c.width = static_cast<int>(m.Int("width"));
+  c.height = static_cast<int>(m.Int("height"));
+  if (c.width < 16 || c.width > 8192 || c.height < 16 || c.height > 8192) m.Fail("width", "image size out of range");
+  c.fx = m.Number("fx");
+  c.fy = m.Number("fy");
+  c.cx = m.Number("cx");
+  c.cy = m.Number("cy");
+  if (!(c.fx > 0 && c.fy > 0)) m.Fail("fx", "focal lengths must be positive (pixels)");
+  if (c.cx < 0 || c.cx > c.width || c.cy < 0 || c.cy > c.height) m.Fail("cx", "principal point outside the image");
+  c.calibration_generation = static_cast<uint32_t>(m.Int("calibration_generation"));
+  YamlMap pose = m.Map("pose");
+  c.pose = ReadPose(pose, /*allow_look_at=*/true);
+  pose.Finish();
+  m.Finish();
+  return c;
+}
+
+}  // namespace
 
 CellConfig LoadCell(const std::string& path) {
   YamlMap root(LoadYamlFile(path), path, "");
@@ -39,6 +98,94 @@ CellConfig LoadCell(const std::string& path) {
     if (!idl::FromString(g, k) || k == GOAL_KIND_NONE) root.Fail("allowed_goals", "unknown goal '" + g + "'");
     c.allowed_goals.push_back(k);
   }
+  std::set<std::string> ids;
+  for (YamlMap& cam : root.MapList("cameras")) {
+    c.cameras.push_back(LoadCamera(cam));
+    if (!ids.insert(c.cameras.back().id).second) cam.Fail("id", "camera '" + c.cameras.back().id + "' is listed twice");
+  }
+  if (c.cameras.empty()) root.Fail("cameras", "a cell needs at least one camera");
+  {
+    YamlMap w = root.Map("workspace");
+    auto range = [&](std::string_view key, double& lo, double& hi) {
+      const std::vector<double> v = w.NumberList(key);
+      if (v.size() != 2 || !(v[0] < v[1])) w.Fail(key, "expected [min, max] in metres with min < max");
+      lo = v[0];
+      hi = v[1];
+    };
+    range("x_m", c.workspace.x_min, c.workspace.x_max);
+    range("y_m", c.workspace.y_min, c.workspace.y_max);
+    range("z_m", c.workspace.z_min, c.workspace.z_max);
+    w.Finish();
+  }
+  {
+    YamlMap a = root.Map("arm");
+    c.arm.model = a.String("model");
+    std::vector<YamlMap> rows = a.MapList("dh");
+    if (rows.size() != 6) a.Fail("dh", "a 6-DOF arm needs exactly 6 DH rows");
+    for (size_t i = 0; i < 6; ++i) {
+      DhRow& r = c.arm.dh[i];
+      r.a = rows[i].Quantity("a_m", Dimension::kLength);
+      r.alpha = rows[i].Quantity("alpha_deg", Dimension::kAngle);
+      r.d = rows[i].Quantity("d_m", Dimension::kLength);
+      r.theta_offset = rows[i].OptQuantity("theta_offset_deg", Dimension::kAngle).value_or(0.0);
+      rows[i].Finish();
+    }
+    std::vector<YamlMap> limits = a.MapList("joint_limits");
+    if (limits.size() != 6) a.Fail("joint_limits", "a 6-DOF arm needs exactly 6 joint limits");
+    for (size_t i = 0; i < 6; ++i) {
+      const double lo = limits[i].Quantity("min_deg", Dimension::kAngle);
+      const double hi = limits[i].Quantity("max_deg", Dimension::kAngle);
+      if (!(lo < hi)) limits[i].Fail("max_deg", "must be above min_deg");
+      c.arm.joint_limits[i] = {lo, hi};
+      limits[i].Finish();
+    }
+    c.arm.max_reach_m = Positive(a, "max_reach_m", Dimension::kLength);
+    a.Finish();
+  }
+  {
+    YamlMap g = root.Map("gripper");
+    c.gripper.max_opening_m = Positive(g, "max_opening_m", Dimension::kLength);
+    c.gripper.finger_length_m = Positive(g, "finger_length_m", Dimension::kLength);
+    c.gripper.finger_width_m = Positive(g, "finger_width_m", Dimension::kLength);
+    c.gripper.finger_thickness_m = Positive(g, "finger_thickness_m", Dimension::kLength);
+    c.gripper.palm_depth_m = Positive(g, "palm_depth_m", Dimension::kLength);
+    g.Finish();
+  }
+  std::set<std::string> labels;
+  for (YamlMap& f : root.MapList("fixtures")) {
+    FixtureConfig fx;
+    fx.label = f.String("label");
+    if (fx.label.size() != 1 || fx.label[0] < 'A' || fx.label[0] > 'Z' || fx.label == "I") {
+      f.Fail("label", "fixture labels are one capital letter (not I), found '" + fx.label + "'");
+    }
+    if (!labels.insert(fx.label).second) f.Fail("label", "fixture '" + fx.label + "' is listed twice");
+    fx.asset = f.String("asset");
+    YamlMap pose = f.Map("pose");
+    fx.pose = ReadPose(pose, false);
+    pose.Finish();
+    fx.bore_diameter_m = Positive(f, "bore_diameter_m", Dimension::kLength);
+    fx.bore_depth_m = Positive(f, "bore_depth_m", Dimension::kLength);
+    f.Finish();
+    c.fixtures.push_back(fx);
+  }
+  {
+    YamlMap fr = root.Map("freshness");
+    for (const std::string& k : fr.Keys()) {
+      EvidenceKind e{};
+      if (!idl::FromString(k, e) || e == EVIDENCE_KIND_NONE) fr.Fail(k, "unknown evidence kind");
+      c.freshness_s[e] = Positive(fr, k, Dimension::kTime);
+    }
+    fr.Finish();
+  }
+  for (YamlMap& s : root.MapList("contact_skills")) {
+    ContactApproval a;
+    a.skill = s.String("skill");
+    if (a.skill.find('@') == std::string::npos) s.Fail("skill", "name a skill with its version, e.g. insert@2.3");
+    a.max_force_n = Positive(s, "max_force", Dimension::kForce);
+    s.Finish();
+    c.contact_skills.push_back(a);
+  }
+  c.approval_timeout_s = Positive(root, "approval_timeout", Dimension::kTime);
   root.Finish();
   return c;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "groundcell/cell_config.hpp"
 #include "groundcell/clock.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/qos.hpp"
@@ -90,10 +91,11 @@ int Up(const UpOptions& o) {
   try {
     manifest = launcher::LoadManifest(o.manifest);
     for (const auto& s : manifest.services) launcher::ResolveExec(s.exec, BinDir());
-    if (!o.cell.empty()) {
-      if (!std::filesystem::is_regular_file(o.cell)) throw Error(o.cell + ": no such cell file");
-      cell = std::filesystem::absolute(o.cell).string();
-    }
+    // the cell every service will load: checked here, so a bad cell stops `up` with its error
+    const std::string cell_file = o.cell.empty() ? DefaultCellFile() : o.cell;
+    if (!std::filesystem::is_regular_file(cell_file)) throw Error(cell_file + ": no such cell file");
+    LoadCell(cell_file);
+    cell = std::filesystem::absolute(cell_file).string();
     if (!std::filesystem::is_regular_file(o.qos_file)) throw Error(o.qos_file + ": no such QoS profile file");
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell up: %s\n", e.what());

@@ -1,12 +1,73 @@
-// The cell file (cells/<name>.yaml): what a cell declares. Loaded strictly.
+// The cell file (cells/<name>.yaml, docs/formats/cell.md): what a cell declares. Loaded strictly.
 #pragma once
 
+#include <array>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "gcidl_fast/types.h"
 
 namespace groundcell {
+
+/** A rigid transform: position in metres and rotation. */
+struct RigidPose {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Isometry3d Isometry() const;
+};
+
+struct CameraConfig {
+  std::string id;
+  int width = 0;
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  RigidPose pose;                   // camera optical frame (x right, y down, z forward) in base
+  uint32_t calibration_generation = 0;
+};
+
+struct WorkspaceBounds {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0, z_min = 0, z_max = 0;
+  bool Contains(const Eigen::Vector3d& p) const;
+};
+
+/** One row of standard Denavit-Hartenberg parameters (metres, radians). */
+struct DhRow {
+  double a = 0, alpha = 0, d = 0, theta_offset = 0;
+};
+
+struct ArmConfig {
+  std::string model;
+  std::array<DhRow, 6> dh;
+  std::array<std::pair<double, double>, 6> joint_limits;  // radians
+  double max_reach_m = 0;
+};
+
+struct GripperConfig {
+  double max_opening_m = 0;
+  double finger_length_m = 0;
+  double finger_width_m = 0;
+  double finger_thickness_m = 0;
+  double palm_depth_m = 0;
+};
+
+/** A fixture of the cell, such as socket A. */
+struct FixtureConfig {
+  std::string label;
+  std::string asset;  // the fixture's asset model (e.g. socket_round)
+  RigidPose pose;     // in base
+  double bore_diameter_m = 0;
+  double bore_depth_m = 0;
+};
+
+/** A contact skill with approved force limits; contact without one is rejected. */
+struct ContactApproval {
+  std::string skill;  // name@version
+  double max_force_n = 0;
+};
 
 struct CellConfig {
   std::string file;
@@ -15,9 +76,19 @@ struct CellConfig {
   std::vector<std::string> speakers;               // authorized speakers
   FrameKind default_viewpoint = FRAME_KIND_NONE;   // none: viewpoint-dependent words need a question
   std::vector<GoalKind> allowed_goals;             // the task vocabulary
+  std::vector<CameraConfig> cameras;
+  WorkspaceBounds workspace;
+  ArmConfig arm;
+  GripperConfig gripper;
+  std::vector<FixtureConfig> fixtures;
+  std::map<EvidenceKind, double> freshness_s;      // limit on observation age per evidence kind
+  std::vector<ContactApproval> contact_skills;
+  double approval_timeout_s = 0;
 
   bool SpeakerAuthorized(const std::string& speaker) const;
   bool GoalAllowed(GoalKind g) const;
+  const FixtureConfig* Fixture(const std::string& label) const;
+  const CameraConfig* Camera(const std::string& id) const;
   /** "default@1": the cell part of the version tuple. */
   std::string VersionString() const { return id + "@" + std::to_string(version); }
 };

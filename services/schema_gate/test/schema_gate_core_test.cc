@@ -8,6 +8,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -41,8 +42,18 @@ class TempCell {
     dir_ = fs::temp_directory_path() / ("gc_schema_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
     fs::create_directories(dir_);
     path_ = (dir_ / "cell.yaml").string();
-    std::ofstream(path_) << "cell: scratch\nversion: 3\nspeakers: [operator]\ndefault_viewpoint: " << default_viewpoint
-                         << "\nallowed_goals: " << goals << "\n";
+    // the default cell with its identity, speakers, viewpoint and vocabulary replaced
+    std::ifstream in(DefaultCellFile());
+    std::stringstream out;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("cell:", 0) == 0) line = "cell: scratch";
+      if (line.rfind("version:", 0) == 0) line = "version: 3";
+      if (line.rfind("speakers:", 0) == 0) line = "speakers: [operator]";
+      if (line.rfind("default_viewpoint:", 0) == 0) line = "default_viewpoint: " + default_viewpoint;
+      if (line.rfind("allowed_goals:", 0) == 0) line = "allowed_goals: " + goals;
+      out << line << "\n";
+    }
+    std::ofstream(path_) << out.str();
   }
   ~TempCell() {
     std::error_code ec;
