@@ -112,6 +112,11 @@ bool YamlMap::Has(std::string_view key) const {
   return false;
 }
 
+bool YamlMap::IsNull(std::string_view key) {
+  YAML::Node n = Get(key, false);
+  return n.IsDefined() && n.IsNull();
+}
+
 YAML::Node YamlMap::Get(std::string_view key, bool required) {
   read_.insert(std::string(key));
   for (const auto& kv : node_) {

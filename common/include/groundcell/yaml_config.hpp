@@ -26,6 +26,8 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string file, std::string path);
 
   bool Has(std::string_view key) const;
+  /** True when the key is present with the value null (`~` or `null`); marks it read. */
+  bool IsNull(std::string_view key);
   std::string String(std::string_view key);
   std::optional<std::string> OptString(std::string_view key);
   double Number(std::string_view key);
