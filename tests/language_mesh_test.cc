@@ -221,6 +221,14 @@ TEST_F(LanguageMeshTest, EnormousBinaryAndInvalidUtf8InstructionsAreRejected) {
   EXPECT_EQ(Cli({"status"}).exit_code, 0) << "a gate died on bad input";
 }
 
+TEST_F(LanguageMeshTest, RunRefusesADomainWithAMeshUp) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  const auto r = Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/mini_suite.yaml", "--out", dir_ + "/o"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("a mesh is already up on domain 53"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/o/report.json"));
+}
+
 TEST_F(LanguageMeshTest, RunRejectsABadSuite) {
   const std::string bad = scratch_.Write("bad.yaml", "suite: x\nversion: 1\ncases:\n  - id: a\n    class: nonsense\n"
                                                      "    say: hi\n    expect: {outcome: reject}\n");

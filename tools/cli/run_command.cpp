@@ -14,6 +14,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/hashing.hpp"
+#include "groundcell/run_paths.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
 #include "suite.hpp"
@@ -113,6 +114,18 @@ int Run(const RunOptions& o) {
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell run: %s\n", e.what());
     return 2;
+  }
+  // two meshes on one domain would answer each other's instructions
+  for (const std::string& other : {o.where.run_dir, DefaultRunDir(o.where.domain)}) {
+    try {
+      if (auto st = launcher::ReadMeshState(other); st && launcher::ProcessAlive(st->supervisor_pid)) {
+        std::fprintf(stderr, "groundcell run: a mesh is already up on domain %d (%s); stop it or use --domain\n",
+                     o.where.domain, other.c_str());
+        return 1;
+      }
+    } catch (const Error&) {
+      // an unreadable state file belongs to no live mesh
+    }
   }
   const std::string out_dir = o.out_dir.empty() ? "out/" + suite.name : o.out_dir;
   std::filesystem::create_directories(out_dir);
