@@ -42,16 +42,6 @@ const Asset* AssetLibrary::Find(const std::string& name) const {
 
 std::string DefaultAssetDir() { return SourceRoot() + "/assets"; }
 
-namespace {
-
-double PositiveLength(YamlMap& m, std::string_view key) {
-  const double v = m.Quantity(key, Dimension::kLength);
-  if (!(v > 0)) m.Fail(key, "must be greater than zero");
-  return v;
-}
-
-}  // namespace
-
 Asset LoadAsset(const std::string& path) {
   YamlMap root(LoadYamlFile(path), path, "");
   Asset a;
@@ -80,8 +70,8 @@ Asset LoadAsset(const std::string& path) {
     } else if (g.Has("cylinder")) {
       p.kind = Primitive::Kind::kCylinder;
       YamlMap c = g.Map("cylinder");
-      p.radius = PositiveLength(c, "radius_m");
-      p.length = PositiveLength(c, "length_m");
+      p.radius = c.PositiveQuantity("radius_m", Dimension::kLength);
+      p.length = c.PositiveQuantity("length_m", Dimension::kLength);
       c.Finish();
     } else {
       g.Fail("", "a primitive is a box or a cylinder");
@@ -115,7 +105,7 @@ Asset LoadAsset(const std::string& path) {
       p.axis = Eigen::Vector3d(v[0], v[1], v[2]).normalized();
     }
     if (p.kind == AssetPart::Kind::kInsertionFeature || p.kind == AssetPart::Kind::kOpening) {
-      p.diameter_m = PositiveLength(m, "diameter_m");
+      p.diameter_m = m.PositiveQuantity("diameter_m", Dimension::kLength);
     }
     m.Finish();
     a.parts.push_back(p);

@@ -48,12 +48,6 @@ std::string DefaultCellFile() { return SourceRoot() + "/cells/default.yaml"; }
 
 namespace {
 
-double Positive(YamlMap& m, std::string_view key, Dimension dim, std::optional<Unit> bare = std::nullopt) {
-  const double v = m.Quantity(key, dim, bare);
-  if (!(v > 0)) m.Fail(key, "must be greater than zero");
-  return v;
-}
-
 CameraConfig LoadCamera(YamlMap m) {
   CameraConfig c;
   c.id = m.String("id");
@@ -139,16 +133,16 @@ CellConfig LoadCell(const std::string& path) {
       c.arm.joint_limits[i] = {lo, hi};
       limits[i].Finish();
     }
-    c.arm.max_reach_m = Positive(a, "max_reach_m", Dimension::kLength);
+    c.arm.max_reach_m = a.PositiveQuantity("max_reach_m", Dimension::kLength);
     a.Finish();
   }
   {
     YamlMap g = root.Map("gripper");
-    c.gripper.max_opening_m = Positive(g, "max_opening_m", Dimension::kLength);
-    c.gripper.finger_length_m = Positive(g, "finger_length_m", Dimension::kLength);
-    c.gripper.finger_width_m = Positive(g, "finger_width_m", Dimension::kLength);
-    c.gripper.finger_thickness_m = Positive(g, "finger_thickness_m", Dimension::kLength);
-    c.gripper.palm_depth_m = Positive(g, "palm_depth_m", Dimension::kLength);
+    c.gripper.max_opening_m = g.PositiveQuantity("max_opening_m", Dimension::kLength);
+    c.gripper.finger_length_m = g.PositiveQuantity("finger_length_m", Dimension::kLength);
+    c.gripper.finger_width_m = g.PositiveQuantity("finger_width_m", Dimension::kLength);
+    c.gripper.finger_thickness_m = g.PositiveQuantity("finger_thickness_m", Dimension::kLength);
+    c.gripper.palm_depth_m = g.PositiveQuantity("palm_depth_m", Dimension::kLength);
     g.Finish();
   }
   std::set<std::string> labels;
@@ -163,8 +157,8 @@ CellConfig LoadCell(const std::string& path) {
     YamlMap pose = f.Map("pose");
     fx.pose = ReadPose(pose, false);
     pose.Finish();
-    fx.bore_diameter_m = Positive(f, "bore_diameter_m", Dimension::kLength);
-    fx.bore_depth_m = Positive(f, "bore_depth_m", Dimension::kLength);
+    fx.bore_diameter_m = f.PositiveQuantity("bore_diameter_m", Dimension::kLength);
+    fx.bore_depth_m = f.PositiveQuantity("bore_depth_m", Dimension::kLength);
     f.Finish();
     c.fixtures.push_back(fx);
   }
@@ -173,7 +167,7 @@ CellConfig LoadCell(const std::string& path) {
     for (const std::string& k : fr.Keys()) {
       EvidenceKind e{};
       if (!idl::FromString(k, e) || e == EVIDENCE_KIND_NONE) fr.Fail(k, "unknown evidence kind");
-      c.freshness_s[e] = Positive(fr, k, Dimension::kTime);
+      c.freshness_s[e] = fr.PositiveQuantity(k, Dimension::kTime);
     }
     fr.Finish();
   }
@@ -181,11 +175,11 @@ CellConfig LoadCell(const std::string& path) {
     ContactApproval a;
     a.skill = s.String("skill");
     if (a.skill.find('@') == std::string::npos) s.Fail("skill", "name a skill with its version, e.g. insert@2.3");
-    a.max_force_n = Positive(s, "max_force", Dimension::kForce);
+    a.max_force_n = s.PositiveQuantity("max_force", Dimension::kForce);
     s.Finish();
     c.contact_skills.push_back(a);
   }
-  c.approval_timeout_s = Positive(root, "approval_timeout", Dimension::kTime);
+  c.approval_timeout_s = root.PositiveQuantity("approval_timeout", Dimension::kTime);
   root.Finish();
   return c;
 }

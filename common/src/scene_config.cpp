@@ -39,6 +39,30 @@ std::string ExistingFile(YamlMap& m, std::string_view key, const fs::path& dir) 
   return p.string();
 }
 
+/** A palette name (kept in `name`) or [r, g, b] integers 0-255. */
+std::array<int, 3> ReadColor(YamlMap& o, std::string& name) {
+  std::optional<std::string> word;
+  try {
+    word = o.OptString("color");
+  } catch (const ConfigError&) {
+    // not a single word: [r, g, b] below
+  }
+  if (word) {
+    auto rgb = PaletteColor(*word);
+    if (!rgb) o.Fail("color", "unknown colour '" + *word + "' (palette: red orange yellow green blue purple black white gray)");
+    name = *word;
+    return *rgb;
+  }
+  const std::vector<double> v = o.NumberList("color");
+  if (v.size() != 3) o.Fail("color", "a colour is a palette name or [r, g, b] 0-255");
+  std::array<int, 3> rgb{};
+  for (int i = 0; i < 3; ++i) {
+    if (v[i] < 0 || v[i] > 255 || v[i] != static_cast<int>(v[i])) o.Fail("color", "r, g, b are integers 0-255");
+    rgb[i] = static_cast<int>(v[i]);
+  }
+  return rgb;
+}
+
 }  // namespace
 
 SceneConfig LoadScene(const std::string& dir, const AssetLibrary& assets) {
@@ -68,25 +92,7 @@ SceneConfig LoadScene(const std::string& dir, const AssetLibrary& assets) {
       const Asset* a = assets.Find(obj.asset);
       if (a == nullptr) o.Fail("asset", "no asset '" + obj.asset + "' in " + assets.dir);
       if (a->fixture) o.Fail("asset", "'" + obj.asset + "' is a fixture model; fixtures belong to the cell");
-      if (auto name = [&]() -> std::optional<std::string> {
-            try {
-              return o.OptString("color");
-            } catch (const ConfigError&) {
-              return std::nullopt;
-            }
-          }()) {
-        auto rgb = PaletteColor(*name);
-        if (!rgb) o.Fail("color", "unknown colour '" + *name + "' (palette: red orange yellow green blue purple black white gray)");
-        obj.rgb = *rgb;
-        obj.color = *name;
-      } else {
-        const std::vector<double> v = o.NumberList("color");
-        if (v.size() != 3) o.Fail("color", "a colour is a palette name or [r, g, b] 0-255");
-        for (int i = 0; i < 3; ++i) {
-          if (v[i] < 0 || v[i] > 255 || v[i] != static_cast<int>(v[i])) o.Fail("color", "r, g, b are integers 0-255");
-          obj.rgb[i] = static_cast<int>(v[i]);
-        }
-      }
+      obj.rgb = ReadColor(o, obj.color);
       YamlMap pose = o.Map("pose");
       obj.pose = ReadPose(pose, false);
       pose.Finish();

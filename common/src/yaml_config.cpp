@@ -240,6 +240,12 @@ double YamlMap::Quantity(std::string_view key, Dimension dim, std::optional<Unit
   return *OptQuantity(key, dim, bare_unit);
 }
 
+double YamlMap::PositiveQuantity(std::string_view key, Dimension dim, std::optional<Unit> bare_unit) {
+  const double v = Quantity(key, dim, bare_unit);
+  if (!(v > 0)) Fail(key, "must be greater than zero");
+  return v;
+}
+
 YamlMap YamlMap::Map(std::string_view key) {
   YAML::Node n = Get(key, true);
   if (!n.IsMap()) Fail(key, std::string("expected a mapping, found ") + KindName(n));

@@ -47,6 +47,8 @@ class YamlMap {
    */
   double Quantity(std::string_view key, Dimension dim, std::optional<Unit> bare_unit = std::nullopt);
   std::optional<double> OptQuantity(std::string_view key, Dimension dim, std::optional<Unit> bare_unit = std::nullopt);
+  /** Quantity() that must also be greater than zero. */
+  double PositiveQuantity(std::string_view key, Dimension dim, std::optional<Unit> bare_unit = std::nullopt);
 
   YamlMap Map(std::string_view key);
   std::optional<YamlMap> OptMap(std::string_view key);
