@@ -1,11 +1,11 @@
 # common/: the runtime every service shares. Nothing here pulls in PCL, FCL, OMPL or OpenCV.
 
-add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp)
+add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp src/files.cpp)
 target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
 add_library(groundcell::core ALIAS gc_core)
 
-add_library(gc_config STATIC src/yaml_config.cpp src/cell_config.cpp src/pose_yaml.cpp src/asset_library.cpp src/scene_config.cpp)
+add_library(gc_config STATIC src/yaml_config.cpp src/cell_config.cpp src/pose_yaml.cpp src/asset_library.cpp src/scene_config.cpp src/frames_manifest.cpp src/spatial.cpp)
 target_link_libraries(gc_config PUBLIC gc_core gc_qos yaml-cpp Eigen3::Eigen)
 add_library(groundcell::config ALIAS gc_config)
 

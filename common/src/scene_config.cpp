@@ -161,6 +161,10 @@ SceneConfig LoadScene(const std::string& dir, const AssetLibrary& assets) {
   const std::string calibration = root.OptString("calibration").value_or("present");
   if (calibration != "present" && calibration != "missing") root.Fail("calibration", "expected present or missing");
   s.calibrated = calibration == "present";
+  if (auto gen = root.OptInt("calibration_generation")) {
+    if (*gen < 0 || *gen > 1000000) root.Fail("calibration_generation", "expected a generation number 0..1000000");
+    s.calibration_generation = static_cast<uint32_t>(*gen);
+  }
   if (auto in = root.OptMap("intrinsics")) {
     s.intrinsics = std::array<double, 4>{in->Number("fx"), in->Number("fy"), in->Number("cx"), in->Number("cy")};
     in->Finish();

@@ -8,7 +8,7 @@ const std::vector<const TopicSpec*>& AllTopics() {
       &kInstructionSpec, &kAnswerSpec,           &kCandidateSpec,        &kIntentSpec,       &kGroundedSpec,
       &kFreshSpec,       &kProposalSpec,         &kProjectedSpec,        &kApprovalRequestSpec,
       &kApprovalDecisionSpec, &kSentSpec,        &kExecutedSpec,         &kEvaluationSpec,   &kVerdictSpec,
-      &kSceneSpec,       &kHeartbeatSpec,        &kServiceStateSpec,     &kSecuritySpec,     &kBenchPingSpec,
+      &kPlaybackSpec,    &kSceneSpec,       &kHeartbeatSpec,        &kServiceStateSpec,     &kSecuritySpec,     &kBenchPingSpec,
       &kBenchPongSpec};
   return all;
 }

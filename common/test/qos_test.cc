@@ -61,7 +61,7 @@ TEST(QosLibrary, OtherProfiles) {
   const QosProfile* scene = lib.Reader("scene");
   ASSERT_NE(scene, nullptr);
   EXPECT_EQ(scene->durability, QosProfile::Durability::kTransientLocal);
-  EXPECT_EQ(scene->depth, 4);
+  EXPECT_EQ(scene->depth, 64);
   EXPECT_EQ(*scene->deadline, std::chrono::nanoseconds(1s));
   EXPECT_EQ(*scene->lifespan, std::chrono::nanoseconds(5s));
 
@@ -73,7 +73,7 @@ TEST(QosLibrary, OtherProfiles) {
 
 TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
   const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
-  ASSERT_EQ(AllTopics().size(), 20u);
+  ASSERT_EQ(AllTopics().size(), 21u);
   for (const TopicSpec* t : AllTopics()) {
     EXPECT_NE(lib.Writer(std::string(t->profile)), nullptr) << t->name;
     EXPECT_NE(lib.Reader(std::string(t->profile)), nullptr) << t->name;

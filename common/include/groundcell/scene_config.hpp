@@ -62,6 +62,7 @@ struct SceneConfig {
   std::vector<SceneFrame> frames;
   bool calibrated = true;  // `calibration: missing` -> false: every base-frame quantity is missing
   std::optional<std::array<double, 4>> intrinsics;  // fx, fy, cx, cy of a real recording
+  std::optional<uint32_t> calibration_generation;  // of the extrinsic used at capture; default: the cell's
 
   const SceneObject* Object(const std::string& id) const;
 };

@@ -53,8 +53,11 @@ inline constexpr TopicSpec kVerdictSpec{"gc/verdict", "GateVerdict", "verdict",
                                         "schema_gate,grounding_gate,freshness_gate,precondition_gate,geometry_gate,"
                                         "approval_gate,watchdog",
                                         "terminal outcomes: reliable, deep, none may be dropped"};
+inline constexpr TopicSpec kPlaybackSpec{"gc/playback", "PlaybackRequest", "instruction", "cli,suite_runner",
+                                         "a request to play a recording: transient-local so a restarted perception "
+                                         "still sees it"};
 inline constexpr TopicSpec kSceneSpec{"gc/scene", "SceneSnapshot", "scene", "perception",
-                                      "latest few snapshots, transient-local; 1 s deadline and 5 s lifespan are a "
+                                      "the last 64 snapshots, transient-local; 1 s deadline and 5 s lifespan are a "
                                       "second freshness layer"};
 inline constexpr TopicSpec kHeartbeatSpec{"gc/heartbeat", "Heartbeat", "heartbeat", "every service",
                                           "keyed per service; 250 ms deadline lets the watchdog see a dead or "
@@ -81,6 +84,7 @@ inline constexpr Topic<groundcell::Sent> kSent{&kSentSpec};
 inline constexpr Topic<groundcell::Execution> kExecuted{&kExecutedSpec};
 inline constexpr Topic<groundcell::Evaluation> kEvaluation{&kEvaluationSpec};
 inline constexpr Topic<groundcell::GateVerdict> kVerdict{&kVerdictSpec};
+inline constexpr Topic<groundcell::PlaybackRequest> kPlayback{&kPlaybackSpec};
 inline constexpr Topic<groundcell::SceneSnapshot> kScene{&kSceneSpec};
 inline constexpr Topic<groundcell::Heartbeat> kHeartbeat{&kHeartbeatSpec};
 inline constexpr Topic<groundcell::ServiceState> kServiceState{&kServiceStateSpec};
