@@ -26,6 +26,8 @@ find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus segmentation search kdtree filters)
 
 add_compile_options(-Wall -Wextra)
 
