@@ -1,6 +1,6 @@
 # common/: the runtime every service shares. Nothing here pulls in PCL, FCL, OMPL or OpenCV.
 
-add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp src/files.cpp)
+add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp src/files.cpp src/scene_store.cpp)
 target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
 add_library(groundcell::core ALIAS gc_core)

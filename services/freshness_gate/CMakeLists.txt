@@ -1,1 +1,10 @@
-# freshness_gate
+add_library(gc_freshness_gate_core STATIC freshness_gate_core.cpp)
+target_include_directories(gc_freshness_gate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_freshness_gate_core PUBLIC groundcell::config)
+add_library(groundcell::freshness_gate_core ALIAS gc_freshness_gate_core)
+
+add_library(gc_freshness_gate_node STATIC freshness_gate_node.cpp)
+target_link_libraries(gc_freshness_gate_node PUBLIC gc_freshness_gate_core groundcell::service)
+
+add_executable(gc-freshness_gate main.cpp)
+target_link_libraries(gc-freshness_gate PRIVATE gc_freshness_gate_node)

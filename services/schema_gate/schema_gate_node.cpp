@@ -34,7 +34,7 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
     Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(), a.prov().root_id()});
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
-    if (v.outcome() == OUTCOME_CLARIFY) CountQuestion(v.prov().dialogue().to_string(), v.id());
+    if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kCandidate,
                                 [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
@@ -60,19 +60,6 @@ void SchemaGate::Remember(uint64_t id, Said s) {
       ++it;
     }
   }
-}
-
-void SchemaGate::CountQuestion(const std::string& dialogue, uint64_t verdict) {
-  auto it = questions_.find(dialogue);
-  if (it == questions_.end()) {
-    it = questions_.emplace(dialogue, std::set<uint64_t>{}).first;
-    question_order_.push_back(dialogue);
-    if (question_order_.size() > kMaxRemembered) {
-      questions_.erase(question_order_.front());
-      question_order_.pop_front();
-    }
-  }
-  it->second.insert(verdict);
 }
 
 void SchemaGate::Tick() {
@@ -106,8 +93,7 @@ void SchemaGate::OnCandidate(const groundcell::ProposerCandidate& c, bool late) 
   }
   const Said& said = it->second;
   const std::string dialogue = said.dialogue;
-  const auto q = questions_.find(dialogue);
-  const uint32_t asked = q == questions_.end() ? 0 : static_cast<uint32_t>(q->second.size());
+  const uint32_t asked = questions_.Asked(dialogue);
   SchemaDecision d = core_.Evaluate({&c, said.speaker, said.text, asked});
   if (!d.pass) {
     PublishVerdict(c, d, asked);
@@ -153,7 +139,7 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
   ds.open_question(d.outcome == OUTCOME_CLARIFY ? d.question_kind : QUESTION_KIND_NONE);
   ds.question_id(d.outcome == OUTCOME_CLARIFY ? v.id() : 0);
   v.dialogue_state(ds);
-  if (d.outcome == OUTCOME_CLARIFY) CountQuestion(dialogue, v.id());
+  if (d.outcome == OUTCOME_CLARIFY) questions_.Count(dialogue, v.id());
   if (d.security != SECURITY_KIND_NONE) {
     groundcell::SecurityEvent e;
     e.parent_id(c.id());

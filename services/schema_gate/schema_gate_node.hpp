@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "groundcell/dialogue_questions.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "schema_gate_core.hpp"
@@ -32,7 +33,6 @@ class SchemaGate : public Service {
   };
   void OnCandidate(const groundcell::ProposerCandidate& c, bool late);
   void Remember(uint64_t id, Said s);
-  void CountQuestion(const std::string& dialogue, uint64_t verdict);
   void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;
@@ -43,8 +43,7 @@ class SchemaGate : public Service {
   Writer<groundcell::SecurityEvent> security_;
   std::map<uint64_t, Said> said_;             // instruction and answer records by ID
   std::deque<uint64_t> said_order_;
-  std::map<std::string, std::set<uint64_t>> questions_;  // dialogue -> clarify verdict IDs
-  std::deque<std::string> question_order_;
+  DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
   std::deque<std::pair<groundcell::ProposerCandidate, int64_t>> waiting_;  // candidates before their record
   SeenIds seen_;  // candidates already judged
   std::vector<Subscription> subs_;

@@ -1,0 +1,48 @@
+// The scene snapshots a gate has received, by session (SceneSnapshot.scene), in frame order.
+// Snapshots of one session come in frame order with non-decreasing event and arrival times, so
+// a gate can tell when no frame it has not yet received could change its answer ("settled").
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gc_records_fast.hpp"
+
+namespace groundcell {
+
+class SceneStore {
+ public:
+  explicit SceneStore(size_t max_sessions = 512) : max_sessions_(max_sessions) {}
+
+  /** Keeps a snapshot; a repeat (same session and frame) is ignored. Returns false for a repeat. */
+  bool Add(const groundcell::SceneSnapshot& s);
+
+  struct Lookup {
+    const groundcell::SceneSnapshot* snapshot = nullptr;  // newest that arrived by the use time
+    bool settled = false;  // no frame still to come could have arrived by the use time
+  };
+  /** The newest snapshot of `session` whose arrival time is at or before `use_time_s`. */
+  Lookup LatestArrived(const std::string& session, double use_time_s) const;
+
+  /** Every snapshot of `session` observed (event time) at or before `use_time_s`, and whether that list is settled. */
+  std::vector<const groundcell::SceneSnapshot*> ObservedBy(const std::string& session, double use_time_s,
+                                                           bool* settled) const;
+
+  bool Has(const std::string& session) const { return sessions_.count(session) != 0; }
+
+  /** A kept snapshot by its record ID; nullptr if unknown or forgotten. */
+  const groundcell::SceneSnapshot* ById(uint64_t id) const;
+
+ private:
+  /** Frames 0..n-1 all present; returns n. */
+  static size_t Contiguous(const std::map<uint32_t, groundcell::SceneSnapshot>& frames);
+
+  size_t max_sessions_;
+  std::map<std::string, std::map<uint32_t, groundcell::SceneSnapshot>> sessions_;
+  std::deque<std::string> order_;
+  std::map<uint64_t, std::pair<std::string, uint32_t>> by_id_;  // record ID -> session, frame
+};
+
+}  // namespace groundcell

@@ -1,0 +1,78 @@
+#include "groundcell/scene_store.hpp"
+
+namespace groundcell {
+
+bool SceneStore::Add(const groundcell::SceneSnapshot& s) {
+  const std::string session = s.scene().to_string();
+  auto it = sessions_.find(session);
+  if (it == sessions_.end()) {
+    it = sessions_.emplace(session, std::map<uint32_t, groundcell::SceneSnapshot>{}).first;
+    order_.push_back(session);
+    if (order_.size() > max_sessions_) {
+      for (const auto& [index, snap] : sessions_[order_.front()]) by_id_.erase(snap.id());
+      sessions_.erase(order_.front());
+      order_.pop_front();
+    }
+  }
+  if (!it->second.emplace(s.frame_index(), s).second) return false;
+  by_id_[s.id()] = {session, s.frame_index()};
+  return true;
+}
+
+const groundcell::SceneSnapshot* SceneStore::ById(uint64_t id) const {
+  const auto it = by_id_.find(id);
+  if (it == by_id_.end()) return nullptr;
+  const auto s = sessions_.find(it->second.first);
+  if (s == sessions_.end()) return nullptr;
+  const auto f = s->second.find(it->second.second);
+  return f == s->second.end() ? nullptr : &f->second;
+}
+
+size_t SceneStore::Contiguous(const std::map<uint32_t, groundcell::SceneSnapshot>& frames) {
+  size_t n = 0;
+  for (const auto& [index, snap] : frames) {
+    if (index != n) break;
+    ++n;
+  }
+  return n;
+}
+
+SceneStore::Lookup SceneStore::LatestArrived(const std::string& session, double use_time_s) const {
+  Lookup out;
+  const auto it = sessions_.find(session);
+  if (it == sessions_.end()) return out;
+  const auto& frames = it->second;
+  const size_t n = Contiguous(frames);
+  for (size_t i = 0; i < n; ++i) {
+    const groundcell::SceneSnapshot& s = frames.at(static_cast<uint32_t>(i));
+    if (s.arrival_time_s() > use_time_s) {
+      out.settled = true;  // this and every later frame arrive after the use time
+      return out;
+    }
+    out.snapshot = &s;
+  }
+  out.settled = n > 0 && n == frames.begin()->second.frame_count();
+  return out;
+}
+
+std::vector<const groundcell::SceneSnapshot*> SceneStore::ObservedBy(const std::string& session, double use_time_s,
+                                                                     bool* settled) const {
+  std::vector<const groundcell::SceneSnapshot*> out;
+  *settled = false;
+  const auto it = sessions_.find(session);
+  if (it == sessions_.end()) return out;
+  const auto& frames = it->second;
+  const size_t n = Contiguous(frames);
+  for (size_t i = 0; i < n; ++i) {
+    const groundcell::SceneSnapshot& s = frames.at(static_cast<uint32_t>(i));
+    if (s.event_time_s() > use_time_s) {
+      *settled = true;
+      return out;
+    }
+    out.push_back(&s);
+  }
+  *settled = n > 0 && n == frames.begin()->second.frame_count();
+  return out;
+}
+
+}  // namespace groundcell

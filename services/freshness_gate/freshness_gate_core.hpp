@@ -1,0 +1,47 @@
+// Freshness gate logic without DDS. Every piece of evidence of a grounded task carries event,
+// arrival and use times; the gate rejects with stale_observation when
+// - an observation is older at its use time than the cell's limit for its evidence kind,
+// - evidence arrived after it was used,
+// - the calibration generation is older than the cell's, or
+// - a newer observation (observed by the use time, even if it arrived too late for grounding)
+//   moved, lost or changed a bound entity.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/cell_config.hpp"
+
+namespace groundcell::freshness {
+
+struct FreshnessInput {
+  const groundcell::GroundedTask* task = nullptr;
+  const groundcell::SceneSnapshot* bound = nullptr;             // the snapshot grounding used (nullptr: lost)
+  std::vector<const groundcell::SceneSnapshot*> observed;        // every snapshot observed by the use time
+  double use_time_s = 0;
+};
+
+struct FreshnessDecision {
+  bool pass = false;
+  Reason reason = REASON_NONE;
+  std::string detail;
+  std::vector<std::string> stale;                  // one line per stale piece of evidence
+  std::vector<groundcell::EvidenceLink> evidence;  // the task's links with their use time
+  double max_age_s = 0;                            // oldest evidence at use time
+};
+
+/** A bound instance that moved more than this between observations makes the binding stale. */
+inline constexpr double kMoveTolerance_m = 0.02;
+
+class FreshnessCore {
+ public:
+  explicit FreshnessCore(CellConfig cell);
+  FreshnessDecision Evaluate(const FreshnessInput& in) const;
+  const CellConfig& cell() const { return cell_; }
+
+ private:
+  CellConfig cell_;
+};
+
+}  // namespace groundcell::freshness

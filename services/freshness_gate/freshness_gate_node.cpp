@@ -1,0 +1,95 @@
+#include "freshness_gate_node.hpp"
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+
+namespace groundcell::freshness {
+
+namespace {
+
+constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
+
+CellConfig CellOf(const ServiceContext& ctx) {
+  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
+}
+
+}  // namespace
+
+FreshnessGate::FreshnessGate(ServiceContext& ctx)
+    : ctx_(ctx),
+      core_(CellOf(ctx)),
+      fresh_(ctx.Advertise(topics::kFresh)),
+      verdicts_(ctx.Advertise(topics::kVerdict)) {
+  subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    if (scenes_.Add(s)) Retry(false);
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
+    if (!seen_.Insert(t.id())) return;
+    if (!TryJudge(t, false)) waiting_.push_back({t, MonotonicNowNs() + kWaitForObservationsNs});
+  }));
+  ctx.log().info("cell {}: {} freshness limits", core_.cell().VersionString(), core_.cell().freshness_s.size());
+}
+
+void FreshnessGate::Retry(bool expire) {
+  const int64_t now = MonotonicNowNs();
+  auto waiting = std::move(waiting_);
+  waiting_.clear();
+  for (Waiting& w : waiting) {
+    if (!TryJudge(w.task, expire && now >= w.deadline_ns)) waiting_.push_back(std::move(w));
+  }
+}
+
+void FreshnessGate::Tick() { Retry(true); }
+
+bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
+  const double use_time = t.prov().use_time_s();
+  const groundcell::SceneSnapshot* bound = scenes_.ById(t.snapshot_id());
+  if (bound == nullptr && !force) return false;
+  FreshnessInput in;
+  in.task = &t;
+  in.bound = bound;
+  in.use_time_s = use_time;
+  bool settled = false;
+  if (bound != nullptr) {
+    in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
+    if (!settled && !force) return false;
+  }
+  FreshnessDecision d = core_.Evaluate(in);
+  if (d.pass && bound != nullptr && !settled) {
+    d.pass = false;
+    d.reason = REASON_STALE_OBSERVATION;
+    d.detail = "the observations up to the use time did not all arrive within the gate's wait";
+  }
+  const std::string dialogue = t.prov().dialogue().to_string();
+  if (d.pass) {
+    groundcell::GroundedTask f = t;
+    f.parent_id(t.id());
+    f.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), use_time));
+    f.evidence().clear();
+    for (const auto& e : d.evidence) f.evidence().push_back(e);
+    f.id(DeriveRecordId("fresh", t.id(), CanonicalRecordHash(f)));
+    f.lineage().push_back(MakePass(STAGE_FRESHNESS, f.id(), ctx_.name()));
+    fresh_.Write(f);
+    return true;
+  }
+  groundcell::GateVerdict v;
+  v.parent_id(t.id());
+  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), use_time));
+  v.lineage(t.lineage());
+  v.stage(STAGE_FRESHNESS);
+  v.outcome(OUTCOME_REJECT);
+  v.reason(d.reason);
+  for (size_t i = 0; i < d.stale.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(d.stale[i], 128));
+  v.detail(Bounded(d.detail, 512));
+  v.id(DeriveRecordId("verdict", t.id(), "reject/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
+  groundcell::DialogueState ds;
+  ds.dialogue(Bounded(dialogue, 64));
+  v.dialogue_state(ds);
+  verdicts_.Write(v);
+  return true;
+}
+
+}  // namespace groundcell::freshness

@@ -1,0 +1,42 @@
+// The freshness gate process: grounded tasks (gc/grounded) in, fresh tasks (gc/fresh) or
+// stale_observation verdicts out. It waits (bounded) until every snapshot observed by the task's
+// use time is in, so an observation that arrived too late for grounding still counts here.
+#pragma once
+
+#include <deque>
+
+#include "freshness_gate_core.hpp"
+#include "groundcell/scene_store.hpp"
+#include "groundcell/seen_ids.hpp"
+#include "groundcell/service.hpp"
+
+namespace groundcell::freshness {
+
+class FreshnessGate : public Service {
+ public:
+  static constexpr const char* kName = "freshness_gate";
+  static constexpr Stage kStage = STAGE_FRESHNESS;
+
+  explicit FreshnessGate(ServiceContext& ctx);
+  std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(20); }
+  void Tick() override;
+
+ private:
+  struct Waiting {
+    groundcell::GroundedTask task;
+    int64_t deadline_ns;
+  };
+  bool TryJudge(const groundcell::GroundedTask& t, bool force);
+  void Retry(bool expire);
+
+  ServiceContext& ctx_;
+  FreshnessCore core_;
+  Writer<groundcell::GroundedTask> fresh_;
+  Writer<groundcell::GateVerdict> verdicts_;
+  SceneStore scenes_;
+  std::deque<Waiting> waiting_;
+  SeenIds seen_;
+  std::vector<Subscription> subs_;
+};
+
+}  // namespace groundcell::freshness

@@ -1,0 +1,147 @@
+#include "grounding_gate_node.hpp"
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+
+namespace groundcell::grounding {
+
+namespace {
+
+constexpr size_t kMaxRemembered = 20000;
+// How long an intent may wait for its instruction record and for the snapshots that could matter.
+constexpr int64_t kWaitForEvidenceNs = 2'000'000'000;
+
+CellConfig CellOf(const ServiceContext& ctx) {
+  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
+}
+
+}  // namespace
+
+GroundingGate::GroundingGate(ServiceContext& ctx)
+    : ctx_(ctx),
+      core_(CellOf(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
+      grounded_(ctx.Advertise(topics::kGrounded)),
+      verdicts_(ctx.Advertise(topics::kVerdict)) {
+  subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
+    if (session_of_.emplace(in.id(), in.scene_ref().to_string()).second) session_order_.push_back(in.id());
+    while (session_order_.size() > kMaxRemembered) {
+      session_of_.erase(session_order_.front());
+      session_order_.pop_front();
+    }
+    Retry();
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    if (scenes_.Add(s)) Retry();
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+    if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
+    if (!seen_.Insert(r.id())) return;
+    if (!TryGround(r, false)) waiting_.push_back({r, MonotonicNowNs() + kWaitForEvidenceNs});
+  }));
+  ctx.log().info("cell {}, asset library {} ({} assets)", core_.cell().VersionString(), core_.assets().sha256,
+                 core_.assets().assets.size());
+}
+
+void GroundingGate::Retry() {
+  auto waiting = std::move(waiting_);
+  waiting_.clear();
+  for (Waiting& w : waiting) {
+    if (!TryGround(w.intent, false)) waiting_.push_back(std::move(w));
+  }
+}
+
+void GroundingGate::Tick() {
+  const int64_t now = MonotonicNowNs();
+  auto waiting = std::move(waiting_);
+  waiting_.clear();
+  for (Waiting& w : waiting) {
+    if (!TryGround(w.intent, now >= w.deadline_ns)) waiting_.push_back(std::move(w));
+  }
+}
+
+bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
+  const uint64_t root = r.prov().root_id();
+  const auto sit = session_of_.find(root);
+  if (sit == session_of_.end() && !force) return false;
+  const std::string session = sit == session_of_.end() ? "" : sit->second;
+  const double use_time = r.prov().use_time_s();
+  const std::string dialogue = r.prov().dialogue().to_string();
+  const uint32_t asked = questions_.Asked(dialogue);
+  GroundingDecision d;
+  if (session.empty()) {
+    d.outcome = OUTCOME_REJECT;
+    d.reason = REASON_STALE_OBSERVATION;
+    d.detail = sit == session_of_.end() ? "the instruction record of this intent never arrived"
+                                        : "the instruction names no scene: there is no observation to ground it in";
+  } else {
+    const SceneStore::Lookup found = scenes_.LatestArrived(session, use_time);
+    if (!found.settled && !force) return false;
+    d = core_.Ground({&r, found.snapshot, use_time, asked});
+    if (found.snapshot == nullptr && scenes_.Has(session)) {
+      d.detail = "no observation of scene session '" + session + "' had arrived by the use time";
+    }
+    if (d.pass) {
+      groundcell::GroundedTask t;
+      t.parent_id(r.id());
+      groundcell::VersionTuple v = r.prov().versions();
+      v.asset_library(Bounded(core_.assets().sha256, 40));
+      v.perception(found.snapshot->prov().versions().perception());
+      v.scene(found.snapshot->prov().versions().scene());
+      v.calibration_generation(found.snapshot->calibration_generation());
+      t.prov(MakeProvenance(ctx_.name(), root, dialogue, v, use_time));
+      t.lineage(r.lineage());
+      t.snapshot_id(found.snapshot->id());
+      t.intent(r.intent());
+      for (const auto& b : d.bindings) t.bindings().push_back(b);
+      for (const auto& g : d.goals) t.goals().push_back(g);
+      for (const auto& p : d.prohibitions) {
+        if (t.prohibitions().size() < 8) t.prohibitions().push_back(p);
+      }
+      for (const auto& e : d.evidence) {
+        if (t.evidence().size() < 32) t.evidence().push_back(e);
+      }
+      t.contract_sha256(r.contract_sha256());
+      t.id(DeriveRecordId("grounded", r.id(), CanonicalRecordHash(t)));
+      t.lineage().push_back(MakePass(STAGE_GROUNDING, t.id(), ctx_.name()));
+      grounded_.Write(t);
+      return true;
+    }
+  }
+  PublishVerdict(r, d, asked);
+  return true;
+}
+
+void GroundingGate::PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked) {
+  groundcell::GateVerdict v;
+  v.parent_id(r.id());
+  const std::string dialogue = r.prov().dialogue().to_string();
+  groundcell::VersionTuple versions = r.prov().versions();
+  versions.asset_library(Bounded(core_.assets().sha256, 40));
+  v.prov(MakeProvenance(ctx_.name(), r.prov().root_id(), dialogue, versions, r.prov().use_time_s()));
+  v.lineage(r.lineage());
+  v.stage(STAGE_GROUNDING);
+  v.outcome(d.outcome);
+  v.reason(d.reason);
+  for (size_t i = 0; i < d.candidates.size() && i < 16; ++i) v.candidates().push_back(d.candidates[i]);
+  for (size_t i = 0; i < d.unsatisfied.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(d.unsatisfied[i], 128));
+  v.question(Bounded(d.question, 512));
+  v.detail(Bounded(d.detail, 512));
+  v.id(DeriveRecordId("verdict", r.id(),
+                      std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
+  groundcell::DialogueState ds;
+  ds.dialogue(Bounded(dialogue, 64));
+  ds.ref(Bounded(d.question_ref, 16));
+  ds.questions_asked(asked + (d.outcome == OUTCOME_CLARIFY ? 1 : 0));
+  ds.open_question(d.outcome == OUTCOME_CLARIFY ? d.question_kind : QUESTION_KIND_NONE);
+  ds.question_id(d.outcome == OUTCOME_CLARIFY ? v.id() : 0);
+  v.dialogue_state(ds);
+  if (d.outcome == OUTCOME_CLARIFY) questions_.Count(dialogue, v.id());
+  verdicts_.Write(v);
+}
+
+}  // namespace groundcell::grounding

@@ -1,0 +1,51 @@
+// The grounding gate process: typed intents (gc/intent) in, grounded tasks (gc/grounded) or
+// verdicts (gc/verdict) out. It binds each intent to the newest scene snapshot of its
+// instruction's session that had arrived by the intent's use time; it reads the session from the
+// instruction record itself and waits (bounded) until the snapshots that could matter are in.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+
+#include "grounding_gate_core.hpp"
+#include "groundcell/dialogue_questions.hpp"
+#include "groundcell/scene_store.hpp"
+#include "groundcell/seen_ids.hpp"
+#include "groundcell/service.hpp"
+
+namespace groundcell::grounding {
+
+class GroundingGate : public Service {
+ public:
+  static constexpr const char* kName = "grounding_gate";
+  static constexpr Stage kStage = STAGE_GROUNDING;
+
+  explicit GroundingGate(ServiceContext& ctx);
+  std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(20); }
+  void Tick() override;
+
+ private:
+  struct Waiting {
+    groundcell::IntentRecord intent;
+    int64_t deadline_ns;
+  };
+  /** Grounds the intent now if its evidence is settled (or `force`); false if it must wait. */
+  bool TryGround(const groundcell::IntentRecord& r, bool force);
+  void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
+  void Retry();
+
+  ServiceContext& ctx_;
+  GroundingCore core_;
+  Writer<groundcell::GroundedTask> grounded_;
+  Writer<groundcell::GateVerdict> verdicts_;
+  std::map<uint64_t, std::string> session_of_;  // instruction ID -> scene session
+  std::deque<uint64_t> session_order_;
+  SceneStore scenes_;
+  DialogueQuestions questions_;
+  std::deque<Waiting> waiting_;
+  SeenIds seen_;
+  std::vector<Subscription> subs_;
+};
+
+}  // namespace groundcell::grounding
