@@ -8,3 +8,7 @@ target_link_libraries(gc_freshness_gate_node PUBLIC gc_freshness_gate_core groun
 
 add_executable(gc-freshness_gate main.cpp)
 target_link_libraries(gc-freshness_gate PRIVATE gc_freshness_gate_node)
+
+add_executable(freshness_gate_test test/freshness_gate_core_test.cc)
+target_link_libraries(freshness_gate_test PRIVATE gc_freshness_gate_node GTest::gtest_main)
+gtest_discover_tests(freshness_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,140 @@
+// The freshness gate's logic without DDS: grounded tasks with evidence links against the default
+// cell's limits (instance 1.0 s, fixture 2.0 s, gripper 0.5 s) and later snapshots.
+#include "freshness_gate_core.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/scene_store.hpp"
+
+namespace groundcell::freshness {
+namespace {
+
+const FreshnessCore& Core() {
+  static const FreshnessCore core(LoadCell(DefaultCellFile()));
+  return core;
+}
+
+groundcell::SceneSnapshot Snap(uint64_t id, uint32_t frame, double at, double x, uint32_t generation = 1) {
+  groundcell::SceneSnapshot s;
+  s.id(id);
+  s.scene("session-1");
+  s.camera("cam-1");
+  s.frame_index(frame);
+  s.frame_count(2);
+  s.event_time_s(at);
+  s.arrival_time_s(at + 0.05);
+  s.calibrated(true);
+  s.calibration_generation(generation);
+  groundcell::SceneInstance in;
+  in.instance_id(1);
+  in.label("inst-1");
+  groundcell::Pose3 p;
+  p.valid(true);
+  p.position({x, 0.1, 0.02});
+  in.pose(p);
+  in.last_verified_s(at);
+  s.instances().push_back(in);
+  return s;
+}
+
+groundcell::EvidenceLink Link(EvidenceKind kind, const groundcell::SceneSnapshot& s, uint32_t entity) {
+  groundcell::EvidenceLink e;
+  e.field(kind == EVIDENCE_KIND_INSTANCE ? "bindings[0]" : "snapshot");
+  e.kind(kind);
+  e.source(s.id());
+  e.entity(entity);
+  e.event_time_s(s.event_time_s());
+  e.arrival_time_s(s.arrival_time_s());
+  e.calibration_generation(s.calibration_generation());
+  return e;
+}
+
+groundcell::GroundedTask Task(const groundcell::SceneSnapshot& s) {
+  groundcell::GroundedTask t;
+  t.snapshot_id(s.id());
+  groundcell::Binding b;
+  b.ref("o1");
+  b.instance_id(1);
+  b.instance_label("inst-1");
+  t.bindings().push_back(b);
+  t.evidence().push_back(Link(EVIDENCE_KIND_SCENE_SNAPSHOT, s, 0));
+  t.evidence().push_back(Link(EVIDENCE_KIND_CALIBRATION, s, 0));
+  t.evidence().push_back(Link(EVIDENCE_KIND_INSTANCE, s, 1));
+  return t;
+}
+
+TEST(FreshnessCore, FreshEvidencePassesWithItsUseTime) {
+  const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
+  const groundcell::GroundedTask t = Task(s);
+  const FreshnessDecision d = Core().Evaluate({&t, &s, {&s}, 0.3});
+  EXPECT_TRUE(d.pass) << d.detail;
+  ASSERT_EQ(d.evidence.size(), 3u);
+  EXPECT_DOUBLE_EQ(d.evidence[2].use_time_s(), 0.3);
+  EXPECT_DOUBLE_EQ(d.max_age_s, 0.3);
+}
+
+TEST(FreshnessCore, AnObservationOlderThanItsLimitIsStale) {
+  const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
+  const groundcell::GroundedTask t = Task(s);
+  const FreshnessDecision d = Core().Evaluate({&t, &s, {&s}, 1.5});
+  EXPECT_FALSE(d.pass);
+  EXPECT_EQ(d.reason, REASON_STALE_OBSERVATION);
+  // scene_snapshot and instance are both over their 1.0 s limits
+  ASSERT_EQ(d.stale.size(), 2u);
+  EXPECT_NE(d.stale[0].find("age 1.500 s exceeds the scene_snapshot limit of 1.000 s"), std::string::npos) << d.stale[0];
+  EXPECT_NE(d.stale[1].find("instance 1"), std::string::npos) << d.stale[1];
+}
+
+TEST(FreshnessCore, EvidenceThatArrivedAfterItsUseIsStale) {
+  const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
+  const groundcell::GroundedTask t = Task(s);
+  const FreshnessDecision d = Core().Evaluate({&t, &s, {&s}, 0.02});
+  EXPECT_FALSE(d.pass);
+  EXPECT_NE(d.detail.find("arrived at 0.050 s, after its use at 0.020 s"), std::string::npos) << d.detail;
+}
+
+TEST(FreshnessCore, AnOlderCalibrationGenerationIsStale) {
+  const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40, 0);
+  const groundcell::GroundedTask t = Task(s);
+  const FreshnessDecision d = Core().Evaluate({&t, &s, {&s}, 0.3});
+  EXPECT_FALSE(d.pass);
+  EXPECT_EQ(d.detail, "calibration generation 0 is older than the cell's generation 1");
+}
+
+TEST(FreshnessCore, ANewerObservationThatMovedTheBoundInstanceMakesTheBindingStale) {
+  const groundcell::SceneSnapshot s0 = Snap(10, 0, 0.0, 0.40);
+  const groundcell::SceneSnapshot s1 = Snap(11, 1, 0.5, 0.58);
+  const groundcell::GroundedTask t = Task(s0);
+  const FreshnessDecision d = Core().Evaluate({&t, &s0, {&s0, &s1}, 0.52});
+  EXPECT_FALSE(d.pass);
+  EXPECT_NE(d.detail.find("inst-1 moved 0.180 m in the observation at 0.500 s"), std::string::npos) << d.detail;
+  // the same instance a few millimetres away (noise) is no move
+  const groundcell::SceneSnapshot s2 = Snap(12, 1, 0.5, 0.405);
+  EXPECT_TRUE(Core().Evaluate({&t, &s0, {&s0, &s2}, 0.52}).pass);
+}
+
+TEST(SceneStore, LatestArrivedWaitsUntilLaterFramesCannotMatter) {
+  SceneStore store;
+  store.Add(Snap(10, 0, 0.0, 0.40));
+  // frame 1 of 2 not in yet: whether it arrived by 0.6 s is unknown
+  SceneStore::Lookup l = store.LatestArrived("session-1", 0.6);
+  EXPECT_EQ(l.snapshot->id(), 10u);
+  EXPECT_FALSE(l.settled);
+  store.Add(Snap(11, 1, 0.5, 0.58));
+  l = store.LatestArrived("session-1", 0.52);  // frame 1 arrives at 0.55
+  EXPECT_EQ(l.snapshot->id(), 10u);
+  EXPECT_TRUE(l.settled);
+  l = store.LatestArrived("session-1", 0.6);
+  EXPECT_EQ(l.snapshot->id(), 11u);
+  EXPECT_TRUE(l.settled);
+  bool settled = false;
+  EXPECT_EQ(store.ObservedBy("session-1", 0.52, &settled).size(), 2u);
+  EXPECT_TRUE(settled);
+  EXPECT_FALSE(store.Add(Snap(11, 1, 0.5, 0.58)));
+  EXPECT_EQ(store.ById(11)->frame_index(), 1u);
+  EXPECT_EQ(store.ById(99), nullptr);
+}
+
+}  // namespace
+}  // namespace groundcell::freshness
