@@ -12,3 +12,8 @@ target_link_libraries(gc-grounding_gate PRIVATE gc_grounding_gate_node)
 add_executable(grounding_gate_test test/grounding_gate_core_test.cc)
 target_link_libraries(grounding_gate_test PRIVATE gc_grounding_gate_node groundcell::language_proposer_core GTest::gtest_main)
 gtest_discover_tests(grounding_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+add_executable(grounding_chain_test test/grounding_chain_node_test.cc)
+target_link_libraries(grounding_chain_test PRIVATE gc_grounding_gate_node gc_freshness_gate_node gc_schema_gate_node
+                      gc_language_proposer_node GTest::gtest_main)
+gtest_discover_tests(grounding_chain_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

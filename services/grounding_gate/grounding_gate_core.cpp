@@ -349,6 +349,16 @@ GroundingDecision Grounder::Reject(Reason reason, const std::string& detail) con
 }
 
 GroundingDecision Grounder::Run() {
+  // goals act in the robot base frame: without calibration every such quantity is missing
+  if (!sc_.snap.calibrated() && !intent_.goals().empty()) {
+    const std::string ref = intent_.goals().front().subject().to_string();
+    return Clarify(REASON_FRAME_MISSING, QUESTION_KIND_WHICH_VIEWPOINT, ref,
+                   "This recording has no camera-to-robot calibration, so where " + Desc(ref) +
+                       " is in the robot base frame is unknown. Can the cell be calibrated and the scene observed again?",
+                   "calibration missing: base-frame poses of the bound objects are unknown");
+  }
+
+
   // refs that must denote exactly one thing: goal subjects and targets
   std::set<std::string> needed;
   for (const auto& g : intent_.goals()) {
@@ -425,15 +435,6 @@ GroundingDecision Grounder::Run() {
   for (const auto& g : intent_.goals()) {
     if (auto d = part_check(S(g.subject()), S(g.subject_part()))) return *d;
     if (auto d = part_check(S(g.target()), S(g.target_part()))) return *d;
-  }
-
-  // goals act in the robot base frame: without calibration every such quantity is missing
-  if (!sc_.snap.calibrated() && !intent_.goals().empty()) {
-    const std::string ref = intent_.goals().front().subject().to_string();
-    return Clarify(REASON_FRAME_MISSING, QUESTION_KIND_WHICH_VIEWPOINT, ref,
-                   "This recording has no camera-to-robot calibration, so where " + Desc(ref) +
-                       " is in the robot base frame is unknown. Can the cell be calibrated and the scene observed again?",
-                   "calibration missing: base-frame poses of the bound objects are unknown");
   }
 
   GroundingDecision d;
