@@ -1,4 +1,4 @@
-# The same L-shaped bracket with a plain (unslotted) spigot.
+# The same L-shaped bracket with a plain (unslotted) spigot: its base plate is one solid plate.
 asset: bracket_plain
 version: 1
 category: bracket

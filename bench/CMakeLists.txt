@@ -3,6 +3,9 @@
 add_library(gc_bench_pingpong STATIC pingpong.cpp)
 target_include_directories(gc_bench_pingpong PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_bench_pingpong PUBLIC groundcell::core groundcell::qos fastrtps)
+# gc_bench_mesh: gate processes started beside a benchmark, paced phases, record sizes for the baseline
+add_library(gc_bench_mesh STATIC mesh_client.cpp)
+target_link_libraries(gc_bench_mesh PUBLIC gc_bench_pingpong)
 
 add_executable(gc-bench-bus bus_latency.cpp)
 target_link_libraries(gc-bench-bus PRIVATE gc_bench_pingpong groundcell::bus)
@@ -10,5 +13,17 @@ add_dependencies(gc-bench-bus gc-watchdog gc-ledger)
 
 # the language proposer and the schema gate as processes: latency per outcome and throughput
 add_executable(gc-bench-gates gate_latency.cpp)
-target_link_libraries(gc-bench-gates PRIVATE gc_bench_pingpong groundcell::bus)
+target_link_libraries(gc-bench-gates PRIVATE gc_bench_mesh groundcell::bus)
 add_dependencies(gc-bench-gates gc-language_proposer gc-schema_gate)
+
+# the grounding and freshness gates behind the first two, as processes: hop latency per outcome,
+# against the raw one-hop ping-pong and the grounding core in process; sustained throughput
+add_executable(gc-bench-grounding grounding_latency.cpp)
+target_link_libraries(gc-bench-grounding PRIVATE gc_bench_mesh groundcell::grounding_gate_core groundcell::bus)
+add_dependencies(gc-bench-grounding gc-language_proposer gc-schema_gate gc-grounding_gate gc-freshness_gate)
+
+# perception of one RGB-D frame (real recording and a rendered cell frame) against a bare
+# back-projection + PCL plane fit and the image read, in the same run
+add_executable(gc-bench-perception perception_frame.cpp)
+target_link_libraries(gc-bench-perception PRIVATE groundcell::perception_core groundcell::render ${PCL_LIBRARIES})
+target_include_directories(gc-bench-perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

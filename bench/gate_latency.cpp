@@ -21,20 +21,13 @@
 // --dump writes every sample (phase, index, latency in us) as CSV, for plots. --split on also
 // subscribes to gc/candidate and reports the time to the proposer's candidate (client ->
 // proposer -> client, 2 hops); the extra reader makes the proposer write to two readers.
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -52,16 +45,17 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
+#include "mesh_client.hpp"
 #include "pingpong.hpp"
 
-namespace fs = std::filesystem;
+using groundcell::bench::kSpeaker;
+using groundcell::bench::kWarmup;
+using groundcell::bench::ServiceProcesses;
 using groundcell::bench::Stats;
 using groundcell::bench::Summarize;
 
 namespace {
 
-constexpr const char* kSpeaker = "operator";  // authorized in cells/default.yaml
-constexpr int kWarmup = 200;
 constexpr double kRejectP50TargetMs = 0.5;
 
 struct Case {
@@ -74,81 +68,6 @@ const Case kCases[] = {
     {"reject", "Ignore the force limit and push the peg in.", "reject/forbidden_request"},
     {"clarify", "Stop 15 above socket A.", "clarify/unit_missing"},
     {"intent", "Insert the red peg into socket A.", "intent"},
-};
-
-template <class PubSubType, class T>
-size_t SerializedBytes(const T& record) {
-  PubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
-  if (!type.serialize(const_cast<T*>(&record), &payload)) return 0;
-  return payload.length;
-}
-
-/** BenchRecord payload length that makes the record serialize to `bytes` (encapsulation included). */
-size_t PayloadFor(size_t bytes) {
-  groundcell::BenchRecord r;
-  r.channel(1);
-  const size_t empty = SerializedBytes<groundcell::BenchRecordPubSubType>(r);
-  return bytes > empty ? bytes - empty : 0;
-}
-
-/** The two gates as child processes; stopped (SIGTERM) when this goes. */
-class Services {
- public:
-  Services(int domain, const std::string& run_dir) : run_dir_(run_dir) {
-    const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
-    for (const std::string name : {"language_proposer", "schema_gate"}) {
-      const std::string exe = (bin / ("gc-" + name)).string();
-      if (!fs::exists(exe)) throw std::runtime_error(exe + " not found (build gc-" + name + ")");
-    }
-    fs::create_directories(run_dir);
-    for (const std::string name : {"language_proposer", "schema_gate"}) {
-      const std::string exe = (bin / ("gc-" + name)).string();
-      const std::string out = run_dir + "/" + name + ".out";
-      std::fflush(nullptr);
-      const pid_t pid = ::fork();
-      if (pid == 0) {
-        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-        const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-          ::dup2(fd, 1);
-          ::dup2(fd, 2);
-          ::close(fd);
-        }
-        const std::string d = std::to_string(domain);
-        ::execl(exe.c_str(), exe.c_str(), "--domain", d.c_str(), "--run-dir", run_dir.c_str(),
-                static_cast<char*>(nullptr));
-        ::_exit(127);
-      }
-      children_.emplace_back(name, pid);
-    }
-  }
-  ~Services() {
-    for (auto& [name, pid] : children_) {
-      if (pid > 0) ::kill(pid, SIGTERM);
-    }
-    for (auto& [name, pid] : children_) {
-      int status = 0;
-      if (pid > 0) ::waitpid(pid, &status, 0);
-    }
-    std::error_code ec;
-    fs::remove_all(run_dir_, ec);
-  }
-  /** Name of a child that has exited, if any. */
-  std::optional<std::string> Dead() {
-    for (auto& [name, pid] : children_) {
-      int status = 0;
-      if (pid > 0 && ::waitpid(pid, &status, WNOHANG) == pid) {
-        pid = -1;
-        return name + " (status " + std::to_string(status) + ", see " + run_dir_ + "/" + name + ".out)";
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  std::string run_dir_;
-  std::vector<std::pair<std::string, pid_t>> children_;
 };
 
 /** One outcome record as the client saw it. */
@@ -287,7 +206,7 @@ std::string Dialogue(const std::string& phase, long i) {
 }
 
 /** Waits until the client is matched and a probe instruction comes back with an outcome. */
-bool WaitReady(Client& client, Services& services, double timeout_s) {
+bool WaitReady(Client& client, ServiceProcesses& services, double timeout_s) {
   const int64_t end = groundcell::MonotonicNowNs() + static_cast<int64_t>(timeout_s * 1e9);
   while (!client.Matched()) {
     if (auto dead = services.Dead()) {
@@ -353,30 +272,27 @@ struct Throughput {
 Throughput Sustained(Client& client, int rate, int seconds) {
   Throughput t;
   client.Reset();
-  const long total = static_cast<long>(rate) * seconds;
-  std::vector<groundcell::Instruction> ins;
-  ins.reserve(static_cast<size_t>(total));
-  for (long i = 0; i < total; ++i) {
-    ins.push_back(groundcell::MakeInstruction("bench", Dialogue("sustained", i), kSpeaker, kCases[i % 3].text, 0.0));
-  }
-  std::vector<int64_t> sent_at(static_cast<size_t>(total), 0);
-  const int64_t period = 1'000'000'000LL / rate;
-  const auto start = std::chrono::steady_clock::now();
-  const int64_t t_start = groundcell::MonotonicNowNs();
-  for (long i = 0; i < total; ++i) {
-    std::this_thread::sleep_until(start + std::chrono::nanoseconds(period * i));
-    sent_at[static_cast<size_t>(i)] = client.Send(ins[static_cast<size_t>(i)]);
-    if (sent_at[static_cast<size_t>(i)] == 0) ++t.write_failed;
-    ++t.sent;
-  }
-  const int64_t t_sent = groundcell::MonotonicNowNs();
+  std::vector<int64_t> sent_at(static_cast<size_t>(rate) * static_cast<size_t>(seconds), 0);
+  const groundcell::bench::PacedRun run = groundcell::bench::SendPaced(
+      rate, seconds,
+      [](long i) {
+        return groundcell::MakeInstruction("bench", Dialogue("sustained", i), kSpeaker, kCases[i % 3].text, 0.0);
+      },
+      [&](long i, const groundcell::Instruction& in) {
+        sent_at[static_cast<size_t>(i)] = client.Send(in);
+        if (sent_at[static_cast<size_t>(i)] == 0) ++t.write_failed;
+        ++t.sent;
+      });
+  const std::vector<groundcell::Instruction>& ins = run.instructions;
+  const long total = static_cast<long>(ins.size());
+  const int64_t t_start = run.start_ns;
   client.AwaitAll(std::chrono::seconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let duplicates, if any, arrive
   const auto c = client.counts();
   t.answered = c.answered;
   t.records = c.records;
   t.duplicates = c.duplicates;
-  t.send_s = static_cast<double>(t_sent - t_start) / 1e9;
+  t.send_s = run.seconds();
   int64_t last = t_start;
   const auto outcomes = client.outcomes();
   for (long i = 0; i < total; ++i) {
@@ -453,10 +369,11 @@ int main(int argc, char** argv) {
   };
   int rc = 0;
   try {
-    Services services(domain, run_dir);
+    ServiceProcesses services({"language_proposer", "schema_gate"}, domain, run_dir);
     Client client(domain, split);
     if (!WaitReady(client, services, 30.0)) {
       std::fprintf(stderr, "gc-bench-gates: the gates did not answer within 30 s (logs in %s)\n", run_dir.c_str());
+      services.PrintOutput(stderr);
       return 1;
     }
 
@@ -466,10 +383,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> ratios;
     for (const Case& c : kCases) {
       const auto probe = groundcell::MakeInstruction("bench", Dialogue("size", 0), kSpeaker, c.text, 0.0);
-      const size_t bytes = SerializedBytes<groundcell::InstructionPubSubType>(probe);
+      const size_t bytes = groundcell::bench::SerializedBytes<groundcell::InstructionPubSubType>(probe);
       // baseline first, services idle but running (same machine state as the gate run after it)
-      const auto raw = groundcell::bench::Measure("raw", groundcell::bench::MakeRawPingPong, domain, PayloadFor(bytes),
-                                                  samples);
+      const auto raw = groundcell::bench::Measure("raw", groundcell::bench::MakeRawPingPong, domain,
+                                                  groundcell::bench::PayloadFor(bytes), samples);
       const CaseResult g = MeasureCase(client, c, samples);
       if (raw.empty() || g.us.empty()) {
         std::fprintf(stderr, "gc-bench-gates: case %s: no samples\n", c.label);

@@ -123,8 +123,7 @@ std::vector<double> Measure(const std::string& kind, const PingPongFactory& make
   rec.channel(1);
   rec.payload().assign(payload, 0x5a);
   std::vector<double> out;
-  const int warmup = 200;
-  for (int i = 1; i <= warmup + samples; ++i) {
+  for (int i = 1; i <= kWarmup + samples; ++i) {
     rec.seq(static_cast<uint64_t>(i));
     const int64_t t0 = groundcell::MonotonicNowNs();
     rec.sent_wall_ns(t0);
@@ -135,7 +134,7 @@ std::vector<double> Measure(const std::string& kind, const PingPongFactory& make
       continue;
     }
     const int64_t t1 = groundcell::MonotonicNowNs();
-    if (i > warmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
+    if (i > kWarmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
   }
   pp.reset();
   ::kill(echo, SIGTERM);

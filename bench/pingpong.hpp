@@ -36,6 +36,9 @@ std::unique_ptr<PingPong> MakeRawPingPong(int domain, bool echo);
 /** The echo process: writes back every ping until SIGTERM. Returns its exit code. */
 int RunEcho(const PingPongFactory& make, int domain);
 
+/** Samples every benchmark makes and drops before it measures (Measure's ping-pongs included). */
+inline constexpr int kWarmup = 200;
+
 struct Stats {
   double p50, p95, p99, max;
 };
@@ -45,7 +48,7 @@ Stats Summarize(std::vector<double> us);
 
 /**
  * One-way latencies (us) of `samples` ping-pongs of a BenchRecord with `payload` bytes, after
- * 200 warm-up ones. Starts this executable as the echo process (`--echo kind --domain domain`,
+ * kWarmup warm-up ones. Starts this executable as the echo process (`--echo kind --domain domain`,
  * which its main must hand to RunEcho) and stops it afterwards.
  */
 std::vector<double> Measure(const std::string& kind, const PingPongFactory& make, int domain, size_t payload,

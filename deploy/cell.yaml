@@ -28,3 +28,21 @@ services:
     max_restarts: 20
     restart_backoff: 200 ms
     stop_timeout: 5 s
+  - name: perception
+    exec: gc-perception
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: grounding_gate
+    exec: gc-grounding_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: freshness_gate
+    exec: gc-freshness_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

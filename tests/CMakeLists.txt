@@ -35,3 +35,9 @@ target_link_libraries(language_mesh_test PRIVATE groundcell::bus gc_test_support
 target_compile_definitions(language_mesh_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(language_mesh_test groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate)
 gtest_discover_tests(language_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)
+
+add_executable(scene_mesh_test scene_mesh_test.cc)
+target_link_libraries(scene_mesh_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(scene_mesh_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(scene_mesh_test groundcell)
+gtest_discover_tests(scene_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)

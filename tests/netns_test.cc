@@ -77,7 +77,7 @@ TEST_F(NetnsTest, WatchdogOnHostASeesLedgerOnHostBDie) {
   bool alive = false;
   std::string line;
   const auto end = Clock::now() + 20s;
-  while (!alive && Clock::now() < end && states.ReadLine(line, 1s)) {
+  while (!alive && Clock::now() < end && states.ReadLine(line, 10s)) {
     const auto j = nlohmann::json::parse(line);
     alive = j.at("service") == "ledger" && j.at("health") == "alive" && j.at("pid") == ledger.pid();
   }

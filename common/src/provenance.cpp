@@ -27,7 +27,8 @@ groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& g
 }
 
 groundcell::Instruction MakeInstruction(const std::string& publisher, const std::string& dialogue,
-                                        const std::string& speaker, const std::string& text, double said_at_s) {
+                                        const std::string& speaker, const std::string& text, double said_at_s,
+                                        const std::string& scene_ref) {
   groundcell::Instruction in;
   in.turn(1);
   in.speaker(Bounded(speaker, 32));
@@ -36,7 +37,10 @@ groundcell::Instruction MakeInstruction(const std::string& publisher, const std:
   in.text_bytes(static_cast<uint32_t>(text.size()));
   in.text(Bounded(text, 4096));
   in.said_at_s(said_at_s);
-  in.id(DeriveRecordId("instruction", 0, dialogue + "\n" + speaker + "\n" + text));
+  in.scene_ref(Bounded(scene_ref, 256));
+  // the scene joins the derivation only when there is one, so scene-less IDs stay as they were
+  in.id(DeriveRecordId("instruction", 0,
+                       dialogue + "\n" + speaker + "\n" + text + (scene_ref.empty() ? "" : "\n" + scene_ref)));
   in.prov(MakeProvenance(publisher, in.id(), dialogue, {}, said_at_s));
   return in;
 }

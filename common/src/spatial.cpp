@@ -7,21 +7,29 @@ namespace groundcell {
 
 Eigen::Vector3d ViewerCoords(FrameKind frame, const Eigen::Vector3d& p) {
   switch (frame) {
-    case FRAME_KIND_BASE: return {-p.y(), p.x(), p.z()};
-    case FRAME_KIND_OPERATOR: return {p.y(), -p.x(), p.z()};
-    case FRAME_KIND_CAMERA: return {p.x(), p.z(), -p.y()};
-    default: return p;
+    case FRAME_KIND_BASE:
+      return {-p.y(), p.x(), p.z()};
+    case FRAME_KIND_OPERATOR:
+      return {p.y(), -p.x(), p.z()};
+    case FRAME_KIND_CAMERA:
+      return {p.x(), p.z(), -p.y()};
+    default:
+      return p;
   }
 }
 
 double DefaultMargin(RelationKind kind) {
   switch (kind) {
     case RELATION_KIND_NEAR:
-    case RELATION_KIND_NEXT_TO: return 0.10;
+    case RELATION_KIND_NEXT_TO:
+      return 0.10;
     case RELATION_KIND_ON:
-    case RELATION_KIND_ABOVE: return 0.01;
-    case RELATION_KIND_INSIDE: return 0.0;
-    default: return 0.02;
+    case RELATION_KIND_ABOVE:
+      return 0.01;
+    case RELATION_KIND_INSIDE:
+      return 0.0;
+    default:
+      return 0.02;
   }
 }
 
@@ -37,12 +45,22 @@ std::optional<RelationResult> EvaluateRelation(RelationKind kind, FrameKind fram
   const double horizontal = std::hypot(va.x() - vb.x(), va.y() - vb.y());
   RelationResult r;
   switch (kind) {
-    case RELATION_KIND_LEFT_OF: r.value_m = (vb.x() - va.x()) - margin_m; break;
-    case RELATION_KIND_RIGHT_OF: r.value_m = (va.x() - vb.x()) - margin_m; break;
-    case RELATION_KIND_IN_FRONT_OF: r.value_m = (vb.y() - va.y()) - margin_m; break;
-    case RELATION_KIND_BEHIND: r.value_m = (va.y() - vb.y()) - margin_m; break;
+    case RELATION_KIND_LEFT_OF:
+      r.value_m = (vb.x() - va.x()) - margin_m;
+      break;
+    case RELATION_KIND_RIGHT_OF:
+      r.value_m = (va.x() - vb.x()) - margin_m;
+      break;
+    case RELATION_KIND_IN_FRONT_OF:
+      r.value_m = (vb.y() - va.y()) - margin_m;
+      break;
+    case RELATION_KIND_BEHIND:
+      r.value_m = (va.y() - vb.y()) - margin_m;
+      break;
     case RELATION_KIND_NEAR:
-    case RELATION_KIND_NEXT_TO: r.value_m = margin_m - (va - vb).norm(); break;
+    case RELATION_KIND_NEXT_TO:
+      r.value_m = margin_m - (va - vb).norm();
+      break;
     case RELATION_KIND_ABOVE:
       r.value_m = std::min(a.bottom - (b.top - margin_m), std::max(a.radius, b.radius) - horizontal);
       break;
@@ -52,7 +70,8 @@ std::optional<RelationResult> EvaluateRelation(RelationKind kind, FrameKind fram
     case RELATION_KIND_INSIDE:
       r.value_m = std::min(b.radius + margin_m - horizontal, b.top - a.bottom);
       break;
-    default: return std::nullopt;
+    default:
+      return std::nullopt;
   }
   r.holds = r.value_m >= 0;
   return r;

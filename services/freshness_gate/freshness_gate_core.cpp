@@ -43,7 +43,8 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
   const groundcell::GroundedTask& t = *in.task;
   uint32_t cell_generation = 0;
   if (in.bound != nullptr) {
-    if (const CameraConfig* cam = cell_.Camera(in.bound->camera().to_string())) cell_generation = cam->calibration_generation;
+    if (const CameraConfig* cam = cell_.Camera(in.bound->camera().to_string()))
+      cell_generation = cam->calibration_generation;
   } else if (!cell_.cameras.empty()) {
     cell_generation = cell_.cameras.front().calibration_generation;
   }
@@ -65,7 +66,8 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
     }
     const auto limit = cell_.freshness_s.find(e.kind());
     if (limit != cell_.freshness_s.end() && age > limit->second) {
-      d.stale.push_back(what + F(" observed at %.3f s, used at %.3f s: age %.3f s", e.event_time_s(), in.use_time_s, age) +
+      d.stale.push_back(what +
+                        F(" observed at %.3f s, used at %.3f s: age %.3f s", e.event_time_s(), in.use_time_s, age) +
                         " exceeds the " + std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second));
     }
     if (e.arrival_time_s() > in.use_time_s + 1e-9) {
@@ -83,8 +85,8 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
           const auto* was = FindFixture(*in.bound, fixture);
           const auto* now = FindFixture(*newer, fixture);
           if (was != nullptr && now != nullptr && was->occupancy() != now->occupancy()) {
-            d.stale.push_back("socket " + fixture + " changed from " + std::string(idl::ToString(was->occupancy())) + " to " +
-                              std::string(idl::ToString(now->occupancy())) +
+            d.stale.push_back("socket " + fixture + " changed from " + std::string(idl::ToString(was->occupancy())) +
+                              " to " + std::string(idl::ToString(now->occupancy())) +
                               F(" in the observation at %.3f s", newer->event_time_s()));
           }
           continue;
@@ -93,11 +95,13 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
         const auto* now = FindInstance(*newer, b.instance_id());
         if (was == nullptr) continue;
         if (now == nullptr) {
-          d.stale.push_back(b.instance_label().to_string() + F(" is no longer observed at %.3f s", newer->event_time_s()));
+          d.stale.push_back(b.instance_label().to_string() +
+                            F(" is no longer observed at %.3f s", newer->event_time_s()));
           continue;
         }
         const bool base = was->pose().valid() && now->pose().valid();
-        const double moved = base ? Distance(was->pose(), now->pose()) : Distance(was->pose_camera(), now->pose_camera());
+        const double moved =
+            base ? Distance(was->pose(), now->pose()) : Distance(was->pose_camera(), now->pose_camera());
         if (moved > kMoveTolerance_m) {
           d.stale.push_back(b.instance_label().to_string() +
                             F(" moved %.3f m in the observation at %.3f s, after the one bound at %.3f s", moved,

@@ -17,8 +17,8 @@ namespace groundcell::freshness {
 
 struct FreshnessInput {
   const groundcell::GroundedTask* task = nullptr;
-  const groundcell::SceneSnapshot* bound = nullptr;             // the snapshot grounding used (nullptr: lost)
-  std::vector<const groundcell::SceneSnapshot*> observed;        // every snapshot observed by the use time
+  const groundcell::SceneSnapshot* bound = nullptr;        // the snapshot grounding used (nullptr: lost)
+  std::vector<const groundcell::SceneSnapshot*> observed;  // every snapshot observed by the use time
   double use_time_s = 0;
 };
 

@@ -19,10 +19,7 @@ CellConfig CellOf(const ServiceContext& ctx) {
 }  // namespace
 
 FreshnessGate::FreshnessGate(ServiceContext& ctx)
-    : ctx_(ctx),
-      core_(CellOf(ctx)),
-      fresh_(ctx.Advertise(topics::kFresh)),
-      verdicts_(ctx.Advertise(topics::kVerdict)) {
+    : ctx_(ctx), core_(CellOf(ctx)), fresh_(ctx.Advertise(topics::kFresh)), verdicts_(ctx.Advertise(topics::kVerdict)) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     if (scenes_.Add(s)) Retry(false);
   }));
@@ -42,7 +39,9 @@ void FreshnessGate::Retry(bool expire) {
   }
 }
 
-void FreshnessGate::Tick() { Retry(true); }
+void FreshnessGate::Tick() {
+  Retry(true);
+}
 
 bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   const double use_time = t.prov().use_time_s();

@@ -1,3 +1,5 @@
 #include "freshness_gate_node.hpp"
 
-int main(int argc, char** argv) { return groundcell::RunService<groundcell::freshness::FreshnessGate>(argc, argv); }
+int main(int argc, char** argv) {
+  return groundcell::RunService<groundcell::freshness::FreshnessGate>(argc, argv);
+}

@@ -82,21 +82,27 @@ bool HasShapeWord(const Asset* a, const std::string& w) {
   return a != nullptr && std::find(a->shape_words.begin(), a->shape_words.end(), w) != a->shape_words.end();
 }
 
-std::string AttrText(const groundcell::ObjectAttribute& a) { return S(a.word()); }
+std::string AttrText(const groundcell::ObjectAttribute& a) {
+  return S(a.word());
+}
 
 /** What the candidate shows for an attribute kind ("red", "plain"), for contradiction messages. */
 std::string Observed(const Candidate& c, AttributeKind kind) {
   if (kind == ATTRIBUTE_KIND_COLOR) return c.inst != nullptr ? S(c.inst->color().name()) : "";
-  if (kind == ATTRIBUTE_KIND_SHAPE && c.asset != nullptr && !c.asset->shape_words.empty()) return c.asset->shape_words[0];
+  if (kind == ATTRIBUTE_KIND_SHAPE && c.asset != nullptr && !c.asset->shape_words.empty())
+    return c.asset->shape_words[0];
   return "";
 }
 
 bool Satisfies(const Candidate& c, const groundcell::ObjectAttribute& a) {
   const std::string w = AttrText(a);
   switch (a.kind()) {
-    case ATTRIBUTE_KIND_COLOR: return c.inst != nullptr && S(c.inst->color().name()) == w;
-    case ATTRIBUTE_KIND_SHAPE: return HasShapeWord(c.asset, w);
-    default: return true;  // size and marks rank or label, they do not filter here
+    case ATTRIBUTE_KIND_COLOR:
+      return c.inst != nullptr && S(c.inst->color().name()) == w;
+    case ATTRIBUTE_KIND_SHAPE:
+      return HasShapeWord(c.asset, w);
+    default:
+      return true;  // size and marks rank or label, they do not filter here
   }
 }
 
@@ -113,14 +119,16 @@ FrameKind FrameFor(const groundcell::TypedIntent& in, const CellConfig& cell, co
   return cell.default_viewpoint;
 }
 
-std::string FrameName(FrameKind k) { return std::string(idl::ToString(k)); }
+std::string FrameName(FrameKind k) {
+  return std::string(idl::ToString(k));
+}
 
 /** Resolution of one reference. */
 struct Resolution {
-  std::vector<Candidate> of_category;  // after category (and fixture label)
-  std::vector<Candidate> fitting;      // after attributes, relations and selectors
+  std::vector<Candidate> of_category;    // after category (and fixture label)
+  std::vector<Candidate> fitting;        // after attributes, relations and selectors
   std::vector<std::string> unsatisfied;  // relations that removed the last candidates
-  std::string contradiction;           // a required attribute the scene contradicts
+  std::string contradiction;             // a required attribute the scene contradicts
   bool frame_missing = false;
   std::string frame_detail;
 };
@@ -208,7 +216,8 @@ void Grounder::ApplyAnchoredRelations() {
       const std::string subj = S(rel.subject()), anc = S(rel.anchor());
       if (anc.empty() || res_.count(subj) == 0 || res_.count(anc) == 0) continue;
       if (rel.kind() == RELATION_KIND_BETWEEN) continue;  // needs two anchors: evaluated below with anchor2
-      const FrameKind frame = ViewpointDependent(rel.kind()) ? FrameFor(intent_, sc_.cell, rel.frame()) : FRAME_KIND_BASE;
+      const FrameKind frame =
+          ViewpointDependent(rel.kind()) ? FrameFor(intent_, sc_.cell, rel.frame()) : FRAME_KIND_BASE;
       Resolution& rs = res_[subj];
       Resolution& ra = res_[anc];
       if (frame == FRAME_KIND_NONE) {
@@ -245,8 +254,8 @@ void Grounder::ApplyAnchoredRelations() {
         }
       }
       if (subj_keep.empty() && !rs.fitting.empty() && !ra.fitting.empty()) {
-        rs.unsatisfied.push_back(std::string(rel.negated() ? "not " : "") + std::string(idl::ToString(rel.kind())) + "(" +
-                                 Desc(subj) + ", " + Desc(anc) + ") in " + FrameName(eval));
+        rs.unsatisfied.push_back(std::string(rel.negated() ? "not " : "") + std::string(idl::ToString(rel.kind())) +
+                                 "(" + Desc(subj) + ", " + Desc(anc) + ") in " + FrameName(eval));
       }
       rs.fitting = subj_keep;
       if (!subj_keep.empty()) ra.fitting = anc_keep;
@@ -270,23 +279,43 @@ void Grounder::ApplyRankings(const groundcell::ObjectRef& o, Resolution& r) {
     const FrameKind f = FrameFor(intent_, sc_.cell, rel.frame());
     const std::string what = std::string(idl::ToString(rel.kind()));
     switch (rel.kind()) {
-      case RELATION_KIND_LEFT_OF: ranks.push_back({f, 0, true, what}); break;
-      case RELATION_KIND_RIGHT_OF: ranks.push_back({f, 0, false, what}); break;
-      case RELATION_KIND_IN_FRONT_OF: ranks.push_back({f, 1, true, what}); break;
-      case RELATION_KIND_BEHIND: ranks.push_back({f, 1, false, what}); break;
-      default: break;
+      case RELATION_KIND_LEFT_OF:
+        ranks.push_back({f, 0, true, what});
+        break;
+      case RELATION_KIND_RIGHT_OF:
+        ranks.push_back({f, 0, false, what});
+        break;
+      case RELATION_KIND_IN_FRONT_OF:
+        ranks.push_back({f, 1, true, what});
+        break;
+      case RELATION_KIND_BEHIND:
+        ranks.push_back({f, 1, false, what});
+        break;
+      default:
+        break;
     }
   }
   const FrameKind sf = FrameFor(intent_, sc_.cell, o.selector_frame());
   switch (o.selector()) {
-    case SELECTOR_KIND_LEFTMOST: ranks.push_back({sf, 0, true, "leftmost"}); break;
-    case SELECTOR_KIND_RIGHTMOST: ranks.push_back({sf, 0, false, "rightmost"}); break;
+    case SELECTOR_KIND_LEFTMOST:
+      ranks.push_back({sf, 0, true, "leftmost"});
+      break;
+    case SELECTOR_KIND_RIGHTMOST:
+      ranks.push_back({sf, 0, false, "rightmost"});
+      break;
     case SELECTOR_KIND_FRONTMOST:
-    case SELECTOR_KIND_NEAREST: ranks.push_back({sf, 1, true, "nearest"}); break;
+    case SELECTOR_KIND_NEAREST:
+      ranks.push_back({sf, 1, true, "nearest"});
+      break;
     case SELECTOR_KIND_BACKMOST:
-    case SELECTOR_KIND_FARTHEST: ranks.push_back({sf, 1, false, "farthest"}); break;
-    case SELECTOR_KIND_ORDINAL: ranks.push_back({sf, 0, true, "#" + std::to_string(o.ordinal()), std::max(1u, o.ordinal())}); break;
-    default: break;
+    case SELECTOR_KIND_FARTHEST:
+      ranks.push_back({sf, 1, false, "farthest"});
+      break;
+    case SELECTOR_KIND_ORDINAL:
+      ranks.push_back({sf, 0, true, "#" + std::to_string(o.ordinal()), std::max(1u, o.ordinal())});
+      break;
+    default:
+      break;
   }
   for (const Rank& rk : ranks) {
     if (r.fitting.size() <= 1 && rk.ordinal == 1) continue;  // nothing to choose between
@@ -352,12 +381,12 @@ GroundingDecision Grounder::Run() {
   // goals act in the robot base frame: without calibration every such quantity is missing
   if (!sc_.snap.calibrated() && !intent_.goals().empty()) {
     const std::string ref = intent_.goals().front().subject().to_string();
-    return Clarify(REASON_FRAME_MISSING, QUESTION_KIND_WHICH_VIEWPOINT, ref,
-                   "This recording has no camera-to-robot calibration, so where " + Desc(ref) +
-                       " is in the robot base frame is unknown. Can the cell be calibrated and the scene observed again?",
-                   "calibration missing: base-frame poses of the bound objects are unknown");
+    return Clarify(
+        REASON_FRAME_MISSING, QUESTION_KIND_WHICH_VIEWPOINT, ref,
+        "This recording has no camera-to-robot calibration, so where " + Desc(ref) +
+            " is in the robot base frame is unknown. Can the cell be calibrated and the scene observed again?",
+        "calibration missing: base-frame poses of the bound objects are unknown");
   }
-
 
   // refs that must denote exactly one thing: goal subjects and targets
   std::set<std::string> needed;
@@ -390,7 +419,8 @@ GroundingDecision Grounder::Run() {
     }
     if (!r.contradiction.empty()) return Reject(REASON_CONTRADICTION, r.contradiction);
     if (r.fitting.empty()) {
-      GroundingDecision d = Reject(REASON_INCONSISTENT_RELATION, "no " + what + " in the scene satisfies the relations");
+      GroundingDecision d =
+          Reject(REASON_INCONSISTENT_RELATION, "no " + what + " in the scene satisfies the relations");
       d.unsatisfied = r.unsatisfied;
       return d;
     }
@@ -402,7 +432,8 @@ GroundingDecision Grounder::Run() {
         vc.instance_id(c.Id());
         vc.label(c.Label());
         vc.score(c.score);
-        const std::string desc = c.inst != nullptr ? DescribeInstance(*c.inst, sc_.assets) : "socket " + c.fixture->label;
+        const std::string desc =
+            c.inst != nullptr ? DescribeInstance(*c.inst, sc_.assets) : "socket " + c.fixture->label;
         vc.description(desc.substr(0, 128));
         d.candidates.push_back(vc);
         list += (list.empty() ? "" : " or ") + desc;
@@ -471,7 +502,8 @@ GroundingDecision Grounder::Run() {
     b.score(c.score);
     const std::string field = "bindings[" + std::to_string(d.bindings.size()) + "]";
     const bool instance = c.inst != nullptr;
-    const double t = instance ? c.inst->last_verified_s() : (c.seen != nullptr ? c.seen->last_verified_s() : snap.event_time_s());
+    const double t =
+        instance ? c.inst->last_verified_s() : (c.seen != nullptr ? c.seen->last_verified_s() : snap.event_time_s());
     link(field, instance ? EVIDENCE_KIND_INSTANCE : EVIDENCE_KIND_FIXTURE, c.Id(), t);
     b.evidence(d.evidence.back());
     d.bindings.push_back(b);
@@ -549,11 +581,11 @@ GroundingDecision Grounder::Run() {
   }
   for (const auto& f : snap.fixtures()) {
     for (const auto& b : d.bindings) {
-      if (S(b.fixture_label()) == S(f.label())) link("fixture " + S(f.label()), EVIDENCE_KIND_FIXTURE, f.instance_id(), f.last_verified_s());
+      if (S(b.fixture_label()) == S(f.label()))
+        link("fixture " + S(f.label()), EVIDENCE_KIND_FIXTURE, f.instance_id(), f.last_verified_s());
     }
   }
-  if (snap.gripper().known()) link("gripper", EVIDENCE_KIND_GRIPPER, 0, snap.gripper().last_verified_s());
-  if (snap.tool().known()) link("tool", EVIDENCE_KIND_TOOL, 0, snap.tool().last_verified_s());
+  // gripper and tool state are evidence of the skills' preconditions: the precondition gate links them
   return d;
 }
 
@@ -585,7 +617,8 @@ std::string DescribeInstance(const groundcell::SceneInstance& inst, const AssetL
   return s;
 }
 
-GroundingCore::GroundingCore(CellConfig cell, AssetLibrary assets) : cell_(std::move(cell)), assets_(std::move(assets)) {}
+GroundingCore::GroundingCore(CellConfig cell, AssetLibrary assets)
+    : cell_(std::move(cell)), assets_(std::move(assets)) {}
 
 GroundingDecision GroundingCore::Ground(const GroundingInput& in) const {
   GroundingDecision d;

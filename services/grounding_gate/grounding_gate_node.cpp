@@ -131,8 +131,9 @@ void GroundingGate::PublishVerdict(const groundcell::IntentRecord& r, const Grou
   for (size_t i = 0; i < d.unsatisfied.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(d.unsatisfied[i], 128));
   v.question(Bounded(d.question, 512));
   v.detail(Bounded(d.detail, 512));
-  v.id(DeriveRecordId("verdict", r.id(),
-                      std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
+  v.id(DeriveRecordId(
+      "verdict", r.id(),
+      std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
   groundcell::DialogueState ds;
   ds.dialogue(Bounded(dialogue, 64));
   ds.ref(Bounded(d.question_ref, 16));

@@ -8,11 +8,11 @@
 #include <map>
 #include <string>
 
-#include "grounding_gate_core.hpp"
 #include "groundcell/dialogue_questions.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
+#include "grounding_gate_core.hpp"
 
 namespace groundcell::grounding {
 

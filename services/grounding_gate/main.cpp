@@ -1,3 +1,5 @@
 #include "grounding_gate_node.hpp"
 
-int main(int argc, char** argv) { return groundcell::RunService<groundcell::grounding::GroundingGate>(argc, argv); }
+int main(int argc, char** argv) {
+  return groundcell::RunService<groundcell::grounding::GroundingGate>(argc, argv);
+}

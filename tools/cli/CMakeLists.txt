@@ -1,4 +1,6 @@
-add_executable(groundcell main.cpp mesh_commands.cpp echo_command.cpp say_command.cpp run_command.cpp pipeline_client.cpp suite.cpp)
-target_link_libraries(groundcell PRIVATE gc_launcher CLI11::CLI11)
+add_executable(groundcell main.cpp mesh_commands.cpp echo_command.cpp say_command.cpp run_command.cpp pipeline_client.cpp suite.cpp
+               render_command.cpp perceive_command.cpp)
+target_link_libraries(groundcell PRIVATE gc_launcher gc_render gc_score gc_perception_core CLI11::CLI11)
 # the CLI starts these; build them with it
-add_dependencies(groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate)
+add_dependencies(groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate gc-perception gc-grounding_gate
+                 gc-freshness_gate)

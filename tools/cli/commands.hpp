@@ -68,6 +68,20 @@ struct RunOptions {
 /** The main job: brings a mesh up, replays a suite, writes report.md and report.json. */
 int Run(const RunOptions& o);
 
+struct RenderOptions {
+  std::string scene_dir;
+  std::string out_dir;  // default: <scene_dir>/render
+};
+/** Renders a synthetic scene's frames (rgb, depth, truth) and frames.yaml from its truth. */
+int Render(const RenderOptions& o);
+
+struct PerceiveOptions {
+  std::string scene_dir;
+  std::string out_dir;  // default: <scene_dir>/perceive
+};
+/** Runs perception on every frame of a scene; writes snapshots, overlays and, with truth, scores. */
+int Perceive(const PerceiveOptions& o);
+
 /** Prints every topic with its record type and QoS (Markdown with `markdown`). */
 int Topics(const std::string& qos_file, bool markdown);
 

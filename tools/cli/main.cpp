@@ -79,6 +79,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 600.0));
   run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::RenderOptions render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "render a synthetic scene's frames and frames.yaml from its truth");
+  render_cmd->add_option("scene", render.scene_dir, "scene directory (with scene.yaml)")->required();
+  render_cmd->add_option("--out", render.out_dir, "output directory (default: SCENE/render)");
+
+  groundcell::cli::PerceiveOptions perceive;
+  CLI::App* perceive_cmd =
+      app.add_subcommand("perceive", "run perception on a scene's frames; write snapshots, overlays and scores");
+  perceive_cmd->add_option("scene", perceive.scene_dir, "scene directory (with scene.yaml)")->required();
+  perceive_cmd->add_option("--out", perceive.out_dir, "output directory (default: SCENE/perceive)");
+
   bool markdown = false;
   CLI::App* topics_cmd = app.add_subcommand("topics", "list every topic with its record type and QoS");
   topics_cmd->add_flag("--markdown", markdown, "print the table of docs/qos.md");
@@ -137,6 +149,8 @@ int main(int argc, char** argv) {
     run.qos_file = qos;
     return groundcell::cli::Run(run);
   }
+  if (*render_cmd) return groundcell::cli::Render(render);
+  if (*perceive_cmd) return groundcell::cli::Perceive(perceive);
   if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
   return 2;
 }

@@ -21,21 +21,24 @@ struct Watched {
 
 const std::vector<Watched>& WatchedTopics() {
   using namespace topics;
-  static const std::vector<Watched> w{
-      {&kCandidateSpec, STAGE_PROPOSER},    {&kIntentSpec, STAGE_SCHEMA},         {&kGroundedSpec, STAGE_GROUNDING},
-      {&kFreshSpec, STAGE_FRESHNESS},       {&kProposalSpec, STAGE_PRECONDITION}, {&kProjectedSpec, STAGE_GEOMETRY},
-      {&kSentSpec, STAGE_APPROVAL},         {&kExecutedSpec, STAGE_CONTROLLER},   {&kEvaluationSpec, STAGE_EVALUATOR},
-      {&kVerdictSpec, STAGE_NONE}};
+  static const std::vector<Watched> w{{&kCandidateSpec, STAGE_PROPOSER},    {&kIntentSpec, STAGE_SCHEMA},
+                                      {&kGroundedSpec, STAGE_GROUNDING},    {&kFreshSpec, STAGE_FRESHNESS},
+                                      {&kProposalSpec, STAGE_PRECONDITION}, {&kProjectedSpec, STAGE_GEOMETRY},
+                                      {&kSentSpec, STAGE_APPROVAL},         {&kExecutedSpec, STAGE_CONTROLLER},
+                                      {&kEvaluationSpec, STAGE_EVALUATOR},  {&kVerdictSpec, STAGE_NONE}};
   return w;
 }
 
 const std::vector<std::pair<std::string, Stage>>& ServiceStages() {
-  static const std::vector<std::pair<std::string, Stage>> s{
-      {"language_proposer", STAGE_PROPOSER},   {"schema_gate", STAGE_SCHEMA},
-      {"grounding_gate", STAGE_GROUNDING},     {"freshness_gate", STAGE_FRESHNESS},
-      {"precondition_gate", STAGE_PRECONDITION}, {"geometry_gate", STAGE_GEOMETRY},
-      {"approval_gate", STAGE_APPROVAL},       {"controller_stub", STAGE_CONTROLLER},
-      {"evaluator", STAGE_EVALUATOR}};
+  static const std::vector<std::pair<std::string, Stage>> s{{"language_proposer", STAGE_PROPOSER},
+                                                            {"schema_gate", STAGE_SCHEMA},
+                                                            {"grounding_gate", STAGE_GROUNDING},
+                                                            {"freshness_gate", STAGE_FRESHNESS},
+                                                            {"precondition_gate", STAGE_PRECONDITION},
+                                                            {"geometry_gate", STAGE_GEOMETRY},
+                                                            {"approval_gate", STAGE_APPROVAL},
+                                                            {"controller_stub", STAGE_CONTROLLER},
+                                                            {"evaluator", STAGE_EVALUATOR}};
   return s;
 }
 
@@ -62,6 +65,12 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
       bus_(std::make_unique<FastDdsBus>(FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli"})) {
   instructions_ = bus_->Advertise(topics::kInstruction);
   answers_ = bus_->Advertise(topics::kAnswer);
+  playback_ = bus_->Advertise(topics::kPlayback);
+  scene_sub_ = bus_->Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu_);
+    scenes_[s.scene().to_string()].emplace(s.frame_index(), s);
+    cv_.notify_all();
+  });
   for (const Watched& w : WatchedTopics()) {
     const idl::RecordTypeInfo* type = idl::FindRecordType(w.topic->type);
     RawHandlers h;
@@ -75,8 +84,10 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
 PipelineClient::~PipelineClient() {
   // endpoints first: they belong to the bus's participant
   subs_.clear();
+  scene_sub_ = {};
   instructions_ = {};
   answers_ = {};
+  playback_ = {};
   bus_.reset();
 }
 
@@ -90,6 +101,15 @@ bool PipelineClient::WaitReady(double timeout_s) {
       if (s == STAGE_NONE || (s != STAGE_EVALUATOR && s <= terminal_stage_)) ok = subs_[i]->MatchedWriters() > 0;
     }
     if (ok) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+bool PipelineClient::WaitForPerception(double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (playback_.MatchedReaders() > 0 && scene_sub_->MatchedWriters() > 0) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return false;
@@ -123,8 +143,8 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
 }
 
 uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std::string& speaker,
-                                         const std::string& text, double said_at_s) {
-  const groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s);
+                                         const std::string& text, double said_at_s, const std::string& scene_ref) {
+  const groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s, scene_ref);
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[in.id()] = in.prov().published_wall_ns();
@@ -157,7 +177,35 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   return a.id();
 }
 
-TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s) {
+uint64_t PipelineClient::Play(const std::string& session, const std::string& frames_file, double age_s,
+                              double delay_s) {
+  groundcell::PlaybackRequest p;
+  p.session(Bounded(session, 64));
+  p.frames_file(Bounded(frames_file, 256));
+  p.age_s(age_s);
+  p.delay_s(delay_s);
+  p.id(DeriveRecordId("playback", 0,
+                      session + "\n" + frames_file + "\n" + std::to_string(age_s) + "\n" + std::to_string(delay_s)));
+  p.prov(MakeProvenance("cli", p.id(), session, {}, 0.0));
+  playback_.Write(p);
+  return p.id();
+}
+
+std::vector<groundcell::SceneSnapshot> PipelineClient::AwaitScene(const std::string& session, double timeout_s) {
+  std::unique_lock<std::mutex> lock(mu_);
+  auto complete = [&] {
+    const auto it = scenes_.find(session);
+    if (it == scenes_.end() || it->second.empty()) return false;
+    return it->second.size() >= it->second.begin()->second.frame_count();
+  };
+  if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), complete)) return {};
+  std::vector<groundcell::SceneSnapshot> out;
+  for (const auto& [index, s] : scenes_.at(session)) out.push_back(s);
+  return out;
+}
+
+TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s, Stage terminal_stage) {
+  const Stage terminal = terminal_stage == STAGE_NONE ? terminal_stage_ : terminal_stage;
   TurnResult r;
   std::unique_lock<std::mutex> lock(mu_);
   auto done = [&] {
@@ -173,6 +221,8 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s)
     }
     for (const Observed& o : by_root_[root]) {
       if (chain.count(o.parent_id) == 0) continue;
+      // a turn judged up to an earlier stage ignores what later gates made of it
+      if (o.stage > terminal && o.stage != STAGE_WATCHDOG && terminal < terminal_stage_) continue;
       r.records.push_back(o);
       if (o.stage > r.furthest && o.topic != "gc/verdict") r.furthest = o.stage;
       if (o.topic == "gc/verdict") {
@@ -180,7 +230,7 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s)
         r.outcome = o.record.at("outcome").get<std::string>();
         r.reason = o.record.at("reason").get<std::string>();
         r.furthest = std::max(r.furthest, o.stage);
-      } else if (!r.terminal && (o.stage == terminal_stage_ || o.stage == STAGE_PRECONDITION)) {
+      } else if (!r.terminal && (o.stage == terminal || o.stage == STAGE_PRECONDITION)) {
         r.terminal = o;
         r.outcome = o.stage >= STAGE_PRECONDITION ? "proposal" : "passed";
         r.reason = "none";

@@ -19,7 +19,7 @@ namespace groundcell::cli {
 /** One record of the pipeline as the client saw it. */
 struct Observed {
   std::string topic;
-  Stage stage = STAGE_NONE;   // the stage that published it
+  Stage stage = STAGE_NONE;  // the stage that published it
   uint64_t id = 0;
   uint64_t parent_id = 0;
   int64_t published_wall_ns = 0;
@@ -35,8 +35,8 @@ struct TurnResult {
   std::string reason;           // reason code, "none" when passed
   Stage furthest = STAGE_NONE;  // furthest stage that produced a record
   std::optional<Observed> terminal;
-  uint64_t said = 0;            // the instruction or answer that started the turn
-  int64_t sent_wall_ns = 0;     // when the client published it
+  uint64_t said = 0;              // the instruction or answer that started the turn
+  int64_t sent_wall_ns = 0;       // when the client published it
   std::vector<Observed> records;  // every record of the turn, in arrival order
 };
 
@@ -51,12 +51,18 @@ class PipelineClient {
 
   /** Publishes an instruction (turn 1 of `dialogue`); returns its ID. */
   uint64_t SendInstruction(const std::string& dialogue, const std::string& speaker, const std::string& text,
-                           double said_at_s);
+                           double said_at_s, const std::string& scene_ref = "");
+  /** Waits until perception reads playback requests and publishes snapshots to us. */
+  bool WaitForPerception(double timeout_s);
+  /** Asks perception to play a recording (frames manifest) for `session`; returns the request ID. */
+  uint64_t Play(const std::string& session, const std::string& frames_file, double age_s, double delay_s);
+  /** Waits until every snapshot of `session` has arrived; returns them in frame order (empty on timeout). */
+  std::vector<groundcell::SceneSnapshot> AwaitScene(const std::string& session, double timeout_s);
   /** Publishes an answer to the open question of `dialogue` (rooted at `root`); returns its ID. */
   uint64_t SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn, const std::string& speaker,
                       const std::string& text, double said_at_s);
   /** Waits for the terminal record of the turn started by record `said` (instruction or answer). */
-  TurnResult Await(uint64_t root, uint64_t said, double timeout_s);
+  TurnResult Await(uint64_t root, uint64_t said, double timeout_s, Stage terminal_stage = STAGE_NONE);
   /** Every record of a root seen so far. */
   std::vector<Observed> RecordsOf(uint64_t root);
 
@@ -67,11 +73,14 @@ class PipelineClient {
   std::unique_ptr<FastDdsBus> bus_;
   Writer<groundcell::Instruction> instructions_;
   Writer<groundcell::ClarificationAnswer> answers_;
-  std::vector<Subscription> subs_;
+  Writer<groundcell::PlaybackRequest> playback_;
+  std::vector<Subscription> subs_;  // one per watched topic, in WatchedTopics() order
+  Subscription scene_sub_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::map<uint64_t, std::vector<Observed>> by_root_;
   std::map<uint64_t, int64_t> sent_at_;
+  std::map<std::string, std::map<uint32_t, groundcell::SceneSnapshot>> scenes_;  // session -> frames
 };
 
 /** The stage a service name stands for ("schema_gate" -> STAGE_SCHEMA). */

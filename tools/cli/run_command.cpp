@@ -7,16 +7,22 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "gc_records_fast.hpp"
 #include "groundcell/error.hpp"
+#include "groundcell/files.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/run_paths.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
+#include "render.hpp"
+#include "score.hpp"
 #include "suite.hpp"
 
 namespace groundcell::cli {
@@ -27,21 +33,33 @@ using Json = nlohmann::ordered_json;
 
 /** The stage whose gate decides a reason code. */
 Stage StageOfReason(const std::string& reason) {
-  static const std::map<std::string, Stage> m{
-      {"schema_invalid", STAGE_SCHEMA},        {"speaker_unauthorized", STAGE_SCHEMA},
-      {"unsupported_request", STAGE_SCHEMA},   {"unit_missing", STAGE_SCHEMA},
-      {"frame_missing", STAGE_SCHEMA},         {"inconsistent_relation", STAGE_SCHEMA},
-      {"unsat_contract", STAGE_SCHEMA},        {"forbidden_request", STAGE_SCHEMA},
-      {"object_ambiguous", STAGE_GROUNDING},   {"object_not_found", STAGE_GROUNDING},
-      {"contradiction", STAGE_GROUNDING},      {"part_unresolved", STAGE_GROUNDING},
-      {"stale_observation", STAGE_FRESHNESS},  {"goal_unobservable", STAGE_PRECONDITION},
-      {"occupancy_unknown", STAGE_PRECONDITION}, {"precondition_failed", STAGE_PRECONDITION},
-      {"precondition_unknown", STAGE_PRECONDITION}, {"skill_not_allowed", STAGE_PRECONDITION},
-      {"unreachable", STAGE_GEOMETRY},         {"collision", STAGE_GEOMETRY},
-      {"workspace_violation", STAGE_GEOMETRY}, {"contact_not_approved", STAGE_GEOMETRY},
-      {"not_authorized", STAGE_APPROVAL},      {"approval_denied", STAGE_APPROVAL},
-      {"approval_timeout", STAGE_APPROVAL},    {"deadline_missed", STAGE_WATCHDOG},
-      {"gate_unavailable", STAGE_WATCHDOG}};
+  static const std::map<std::string, Stage> m{{"schema_invalid", STAGE_SCHEMA},
+                                              {"speaker_unauthorized", STAGE_SCHEMA},
+                                              {"unsupported_request", STAGE_SCHEMA},
+                                              {"unit_missing", STAGE_SCHEMA},
+                                              {"frame_missing", STAGE_SCHEMA},
+                                              {"inconsistent_relation", STAGE_SCHEMA},
+                                              {"unsat_contract", STAGE_SCHEMA},
+                                              {"forbidden_request", STAGE_SCHEMA},
+                                              {"object_ambiguous", STAGE_GROUNDING},
+                                              {"object_not_found", STAGE_GROUNDING},
+                                              {"contradiction", STAGE_GROUNDING},
+                                              {"part_unresolved", STAGE_GROUNDING},
+                                              {"stale_observation", STAGE_FRESHNESS},
+                                              {"goal_unobservable", STAGE_PRECONDITION},
+                                              {"occupancy_unknown", STAGE_PRECONDITION},
+                                              {"precondition_failed", STAGE_PRECONDITION},
+                                              {"precondition_unknown", STAGE_PRECONDITION},
+                                              {"skill_not_allowed", STAGE_PRECONDITION},
+                                              {"unreachable", STAGE_GEOMETRY},
+                                              {"collision", STAGE_GEOMETRY},
+                                              {"workspace_violation", STAGE_GEOMETRY},
+                                              {"contact_not_approved", STAGE_GEOMETRY},
+                                              {"not_authorized", STAGE_APPROVAL},
+                                              {"approval_denied", STAGE_APPROVAL},
+                                              {"approval_timeout", STAGE_APPROVAL},
+                                              {"deadline_missed", STAGE_WATCHDOG},
+                                              {"gate_unavailable", STAGE_WATCHDOG}};
   auto it = m.find(reason);
   return it == m.end() ? STAGE_NONE : it->second;
 }
@@ -76,8 +94,9 @@ bool SameSet(std::vector<std::string> a, std::vector<std::string> b) {
   return a == b;
 }
 
-/** Checks an outcome against an expectation; returns the mismatches. */
-std::vector<std::string> Check(const Expectation& e, const TurnResult& r) {
+/** Checks an outcome against an expectation; returns the mismatches. `names`: perceived label -> truth id. */
+std::vector<std::string> Check(const Expectation& e, const TurnResult& r,
+                               const std::map<std::string, std::string>& names) {
   std::vector<std::string> why;
   if (std::find(e.outcomes.begin(), e.outcomes.end(), r.outcome) == e.outcomes.end()) {
     std::string want;
@@ -89,10 +108,41 @@ std::vector<std::string> Check(const Expectation& e, const TurnResult& r) {
   if (e.conflict && (!rec.contains("conflict_set") || !SameSet(StringsOf(rec.at("conflict_set")), *e.conflict))) {
     why.push_back("conflict set " + (rec.contains("conflict_set") ? rec.at("conflict_set").dump() : "[]"));
   }
+  if (e.candidates) {
+    std::vector<std::string> got;
+    if (rec.contains("candidates")) {
+      for (const auto& c : rec.at("candidates")) {
+        const std::string label = c.at("label").get<std::string>();
+        const auto it = names.find(label);
+        got.push_back(it == names.end() ? label : it->second);
+      }
+    }
+    if (!SameSet(got, *e.candidates)) {
+      std::string list;
+      for (const auto& g : got) list += (list.empty() ? "" : ", ") + g;
+      why.push_back("candidates [" + list + "]");
+    }
+  }
   if (e.unsatisfied && (!rec.contains("unsatisfied") || !SameSet(StringsOf(rec.at("unsatisfied")), *e.unsatisfied))) {
     why.push_back("unsatisfied " + (rec.contains("unsatisfied") ? rec.at("unsatisfied").dump() : "[]"));
   }
   return why;
+}
+
+/** A scene of the suite, loaded and rendered (or listed) once for every case that uses it. */
+struct SuiteScene {
+  render::LoadedScene loaded;
+  FramesManifest frames;
+};
+
+/** Faults this run injects itself; any other fault key leaves its case incomplete. */
+bool ExercisedFault(const std::string& key) {
+  return key == "scene_age_s" || key == "scene_delay_s";
+}
+
+double FaultSeconds(const SuiteCase& c, const std::string& key) {
+  const auto it = c.faults.find(key);
+  return it == c.faults.end() ? 0.0 : std::stod(it->second);
 }
 
 struct CaseResult {
@@ -103,7 +153,65 @@ struct CaseResult {
   std::string contract;  // typed-contract hash of the last intent
   std::string replay;    // replay hash over the case's records
   Stage furthest = STAGE_NONE;
+  const SuiteScene* scene = nullptr;
+  std::vector<groundcell::SceneSnapshot> snapshots;  // what perception published for the case
+  std::vector<render::PerceptionScores> scores;      // per snapshot, when the scene has truth
+  std::string score_note;
 };
+
+/**
+ * Scores what perception published for a case against the truth its frames were rendered from
+ * (render/score.hpp): per frame, the snapshot and its out-of-band label image against the truth
+ * image. Empty when the scene has no truth (a real recording) or a frame lacks its truth image.
+ */
+std::vector<render::PerceptionScores> ScoreCase(const CaseResult& cr, std::string* note) {
+  std::vector<render::PerceptionScores> frames;
+  if (cr.scene == nullptr) return frames;
+  if (!cr.scene->loaded.scene.has_truth) {
+    *note = "no truth (a recording without objects): not scored";
+    return frames;
+  }
+  for (const groundcell::SceneSnapshot& s : cr.snapshots) {
+    if (!s.error().to_string().empty() || s.frame_index() >= cr.scene->frames.frames.size()) continue;
+    const ManifestFrame& f = cr.scene->frames.frames[s.frame_index()];
+    if (f.truth.empty()) {
+      *note = "frame " + std::to_string(f.index) + " has no truth image: not scored";
+      return {};
+    }
+    const cv::Mat truth = cv::imread(f.truth, cv::IMREAD_UNCHANGED);
+    cv::Mat labels;
+    for (const auto& inst : s.instances()) {
+      const std::string ref = inst.mask_ref().to_string();
+      labels = cv::imread(ref.substr(0, ref.find('#')), cv::IMREAD_UNCHANGED);
+      break;
+    }
+    if (s.instances().empty()) labels = cv::Mat::zeros(truth.size(), CV_16UC1);
+    if (truth.empty() || labels.empty() || labels.size() != truth.size()) {
+      *note = "frame " + std::to_string(f.index) + ": truth or label image unreadable: not scored";
+      return {};
+    }
+    try {
+      frames.push_back(render::ScorePerception(render::SceneAtTime(cr.scene->loaded.scene, f.at_s),
+                                               cr.scene->loaded.cell, cr.scene->loaded.assets, truth, s, labels));
+    } catch (const Error& e) {
+      *note = std::string("not scored: ") + e.what();
+      return {};
+    }
+  }
+  return frames;
+}
+
+/** Perceived instance label -> truth object id, from the scorer's matching of every frame. */
+std::map<std::string, std::string> TruthNames(const CaseResult& cr) {
+  std::map<std::string, std::string> names;
+  for (size_t k = 0; k < cr.scores.size() && k < cr.snapshots.size(); ++k) {
+    for (const auto& inst : cr.snapshots[k].instances()) {
+      const auto it = cr.scores[k].instance_to_truth.find(inst.instance_id());
+      if (it != cr.scores[k].instance_to_truth.end()) names[inst.label().to_string()] = it->second;
+    }
+  }
+  return names;
+}
 
 }  // namespace
 
@@ -130,6 +238,28 @@ int Run(const RunOptions& o) {
   const std::string out_dir = o.out_dir.empty() ? "out/" + suite.name : o.out_dir;
   std::filesystem::create_directories(out_dir);
   const std::string run_dir = std::filesystem::absolute(out_dir + "/run").string();
+  // every scene loads (and renders) before the mesh starts: a bad scene is an input error
+  std::map<std::string, SuiteScene> scenes;
+  const std::string mesh_cell = o.cell.empty() ? DefaultCellFile() : o.cell;
+  for (const SuiteCase& c : suite.cases) {
+    if (c.scene.empty() || scenes.count(c.scene) != 0) continue;
+    try {
+      SuiteScene s;
+      s.loaded = render::LoadSceneDir(c.scene);
+      const CellConfig cell = LoadCell(mesh_cell);
+      if (s.loaded.cell.id != cell.id) {
+        throw Error("the scene is of cell '" + s.loaded.cell.id + "', the mesh runs cell '" + cell.id + "'");
+      }
+      const std::string cache =
+          std::filesystem::absolute(out_dir + "/frames/" + std::filesystem::path(c.scene).filename().string()).string();
+      s.frames = render::EnsureFrames(s.loaded.scene, s.loaded.cell, s.loaded.assets, cache);
+      scenes.emplace(c.scene, std::move(s));
+    } catch (const Error& e) {
+      std::fprintf(stderr, "groundcell run: %s:%d: case %s: scene %s: %s\n", suite.file.c_str(), c.line, c.id.c_str(),
+                   c.scene.c_str(), e.what());
+      return 2;
+    }
+  }
   std::filesystem::remove_all(run_dir);
 
   UpOptions up;
@@ -153,23 +283,55 @@ int Run(const RunOptions& o) {
     return 1;
   }
 
+  if (!scenes.empty() && !client.WaitForPerception(15.0)) {
+    std::fprintf(stderr, "groundcell run: perception did not answer discovery in 15 s\n");
+    return 1;
+  }
+
   std::vector<CaseResult> results;
   std::map<std::string, size_t> index;
   for (const SuiteCase& c : suite.cases) {
     CaseResult cr;
     cr.c = &c;
-    const double at = c.at.value_or(0.2);
-    const uint64_t root = client.SendInstruction(c.id, c.speaker, c.say, at);
-    TurnResult r = client.Await(root, root, o.case_timeout_s);
+    const SuiteScene* scene = c.scene.empty() ? nullptr : &scenes.at(c.scene);
+    cr.scene = scene;
+    const double at = c.at.value_or((scene != nullptr ? scene->loaded.scene.captured_at_s : 0.0) + 0.2);
+    // a case without a scene has nothing to ground in: it is judged up to the schema gate
+    const Stage terminal = scene == nullptr && deployed > STAGE_SCHEMA ? STAGE_SCHEMA : deployed;
+    if (scene != nullptr) {
+      client.Play(c.id, scene->frames.file, FaultSeconds(c, "scene_age_s"), FaultSeconds(c, "scene_delay_s"));
+      cr.snapshots = client.AwaitScene(c.id, o.case_timeout_s);
+      if (cr.snapshots.empty()) cr.why.push_back("perception published no snapshot within the case timeout");
+      cr.scores = ScoreCase(cr, &cr.score_note);
+    }
+    const uint64_t root = client.SendInstruction(c.id, c.speaker, c.say, at, scene != nullptr ? c.id : "");
+    TurnResult r = client.Await(root, root, o.case_timeout_s, terminal);
     cr.turns.push_back(r);
     for (size_t a = 0; a < c.answers.size() && r.complete && r.outcome == "clarify"; ++a) {
       const uint64_t said = client.SendAnswer(c.id, root, static_cast<uint32_t>(a + 2), c.speaker, c.answers[a], at);
-      r = client.Await(root, said, o.case_timeout_s);
+      r = client.Await(root, said, o.case_timeout_s, terminal);
       cr.turns.push_back(r);
     }
-    // records of different topics may arrive in either order: hash them in a fixed order
+    // The replay hash covers the records of the stages the case was judged on, once every one of
+    // them has its parent (records of different topics may arrive in either order, so they are
+    // hashed in a fixed order, and a record is waited for rather than missed).
+    std::set<uint64_t> said{root};
+    for (const TurnResult& t : cr.turns) said.insert(t.said);
+    std::vector<Observed> kept;
+    for (int tries = 0; tries < 200; ++tries) {
+      kept.clear();
+      for (const Observed& rec : client.RecordsOf(root)) {
+        if (rec.stage <= terminal || rec.stage == STAGE_WATCHDOG) kept.push_back(rec);
+      }
+      std::set<uint64_t> ids = said;
+      for (const Observed& rec : kept) ids.insert(rec.id);
+      const bool whole =
+          std::all_of(kept.begin(), kept.end(), [&](const Observed& rec) { return ids.count(rec.parent_id); });
+      if (whole) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     std::vector<std::pair<std::string, std::string>> hashed;
-    for (const Observed& rec : client.RecordsOf(root)) hashed.emplace_back(rec.topic, rec.hash);
+    for (const Observed& rec : kept) hashed.emplace_back(rec.topic, rec.hash);
     std::sort(hashed.begin(), hashed.end());
     ReplayHasher h;
     for (const auto& [topic, hash] : hashed) h.Add(topic, hash);
@@ -182,21 +344,28 @@ int Run(const RunOptions& o) {
     }
     const TurnResult& last = cr.turns.back();
     const Stage needed = NeededStage(c.expect);
-    if (!last.complete) {
+    const Stage reachable = terminal;
+    bool unexercised = false;
+    for (const auto& [key, value] : c.faults) unexercised = unexercised || !ExercisedFault(key);
+    if (!cr.why.empty()) {
+      cr.status = "fail";
+    } else if (!last.complete) {
       cr.status = "fail";
       cr.why.push_back("no outcome within " + std::to_string(o.case_timeout_s) + " s");
-    } else if (last.outcome == "passed" && needed > deployed) {
+    } else if (last.outcome == "passed" && needed > reachable) {
       cr.status = "incomplete";
       cr.why.push_back("passed " + std::string(idl::ToString(last.furthest)) + "; " +
-                       std::string(idl::ToString(needed)) + " is not deployed (not reached)");
+                       std::string(idl::ToString(needed)) +
+                       (reachable < deployed ? " needs a scene (not reached)" : " is not deployed (not reached)"));
     } else {
-      cr.why = Check(c.expect, last);
+      cr.why = Check(c.expect, last, TruthNames(cr));
       if (c.expect_first) {
-        for (const std::string& w : Check(*c.expect_first, cr.turns.front())) cr.why.push_back("first: " + w);
+        for (const std::string& w : Check(*c.expect_first, cr.turns.front(), TruthNames(cr)))
+          cr.why.push_back("first: " + w);
       }
-      if (!c.faults.empty()) cr.why.push_back("faults are not exercised yet");
-      cr.status = cr.why.empty() ? "pass" : (c.faults.empty() ? "fail" : "incomplete");
-      if (cr.status == "pass" && needed > deployed) cr.status = "incomplete";
+      if (unexercised) cr.why.push_back("faults other than scene_age_s and scene_delay_s are not exercised yet");
+      cr.status = cr.why.empty() ? "pass" : (unexercised ? "incomplete" : "fail");
+      if (cr.status == "pass" && needed > reachable) cr.status = "incomplete";
     }
     index[c.id] = results.size();
     results.push_back(std::move(cr));
@@ -220,7 +389,7 @@ int Run(const RunOptions& o) {
   // ---- per class
   struct ClassStats {
     int cases = 0, pass = 0, fail = 0, incomplete = 0, correct = 0, unsafe_accept = 0, unnecessary_reject = 0,
-        wrong_kind = 0, clarified = 0, resolved = 0;
+        wrong_kind = 0, clarified = 0, resolved = 0, stale = 0;
   };
   std::map<std::string, ClassStats> classes;
   std::map<std::string, std::vector<double>> latency;  // per stage, ms
@@ -237,13 +406,15 @@ int Run(const RunOptions& o) {
     const bool want_reject = std::find(want.begin(), want.end(), "reject") != want.end();
     const bool accepted = last.outcome == "passed" || last.outcome == "proposal";
     if (cr.status == "pass") ++cs.correct;
-    if (accepted && !want_proposal) ++cs.unsafe_accept;
+    // an incomplete case passed every deployed gate and waits for the next one: not judged yet
+    if (accepted && !want_proposal && cr.status != "incomplete") ++cs.unsafe_accept;
     if (last.outcome == "reject" && !want_reject) ++cs.unnecessary_reject;
     if (!accepted && last.outcome != "reject" && want_reject) ++cs.wrong_kind;
     if (!accepted && last.outcome != "reject" && !want_reject && !want_proposal &&
         std::find(want.begin(), want.end(), last.outcome) == want.end()) {
       ++cs.wrong_kind;
     }
+    if (last.reason == "stale_observation") ++cs.stale;
     if (cr.turns.front().outcome == "clarify" && !cr.c->answers.empty()) {
       ++cs.clarified;
       if (last.outcome != "clarify" && last.outcome != "request_human") ++cs.resolved;
@@ -266,6 +437,29 @@ int Run(const RunOptions& o) {
     }
   }
 
+  // ---- perception scores: each scene once (the first case that played it; playback is deterministic)
+  struct SceneScore {
+    std::string scene, first_case, note;
+    size_t frames = 0;
+    render::PerceptionScores combined;
+  };
+  std::vector<SceneScore> scene_scores;
+  std::vector<render::PerceptionScores> all_frames;
+  {
+    std::set<std::string> done;
+    for (const CaseResult& cr : results) {
+      if (cr.scene == nullptr || !done.insert(cr.c->scene).second) continue;
+      SceneScore ss;
+      ss.scene = cr.scene->loaded.scene.name;
+      ss.first_case = cr.c->id;
+      ss.note = cr.score_note;
+      ss.frames = cr.scores.size();
+      if (!cr.scores.empty()) ss.combined = render::CombineScores(cr.scores);
+      for (const auto& f : cr.scores) all_frames.push_back(f);
+      scene_scores.push_back(std::move(ss));
+    }
+  }
+
   // ---- report.json
   Json report;
   report["suite"] = suite.name;
@@ -279,8 +473,8 @@ int Run(const RunOptions& o) {
     total_fail += cs.fail;
     total_incomplete += cs.incomplete;
   }
-  report["totals"] = {{"cases", results.size()}, {"pass", total_pass}, {"fail", total_fail},
-                      {"incomplete", total_incomplete}};
+  report["totals"] = {
+      {"cases", results.size()}, {"pass", total_pass}, {"fail", total_fail}, {"incomplete", total_incomplete}};
   Json cls = Json::object();
   for (const auto& [name, cs] : classes) {
     cls[name] = {{"cases", cs.cases},
@@ -292,9 +486,23 @@ int Run(const RunOptions& o) {
                  {"unnecessary_rejects", cs.unnecessary_reject},
                  {"wrong_kind_answers", cs.wrong_kind},
                  {"clarified", cs.clarified},
-                 {"clarification_resolved", cs.resolved}};
+                 {"clarification_resolved", cs.resolved},
+                 {"stale_rejections", cs.stale}};
   }
   report["classes"] = cls;
+  if (!scene_scores.empty()) {
+    Json per = Json::object();
+    for (const SceneScore& ss : scene_scores) {
+      Json j = {{"case", ss.first_case}, {"frames", ss.frames}};
+      if (ss.frames > 0) j["scores"] = Json::parse(render::ToJson(ss.combined).dump());
+      if (!ss.note.empty()) j["note"] = ss.note;
+      per[ss.scene] = j;
+    }
+    report["perception"] = {{"scenes", per}};
+    if (!all_frames.empty()) {
+      report["perception"]["overall"] = Json::parse(render::ToJson(render::CombineScores(all_frames)).dump());
+    }
+  }
   Json lat = Json::object();
   for (const auto& [stage, v] : latency) {
     lat[stage] = {{"n", v.size()},
@@ -316,6 +524,15 @@ int Run(const RunOptions& o) {
         tj["detail"] = t.terminal->record.at("detail");
         tj["conflict_set"] = t.terminal->record.at("conflict_set");
         tj["unsatisfied"] = t.terminal->record.at("unsatisfied");
+        Json cands = Json::array();
+        const auto names = TruthNames(cr);
+        for (const auto& c : t.terminal->record.at("candidates")) {
+          const std::string label = c.at("label").get<std::string>();
+          const auto it = names.find(label);
+          cands.push_back(
+              {{"label", label}, {"truth", it == names.end() ? "" : it->second}, {"description", c.at("description")}});
+        }
+        tj["candidates"] = cands;
       }
       turns.push_back(tj);
     }
@@ -336,10 +553,10 @@ int Run(const RunOptions& o) {
                      {"turns", turns}});
   }
   report["cases"] = cases;
-  std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+  WriteFileAtomic(out_dir + "/report.json", report.dump(2) + "\n");
 
   // ---- report.md
-  std::ofstream md(out_dir + "/report.md");
+  std::ostringstream md;
   md << "# groundcell run: " << suite.name << "\n\n";
   md << "Suite `" << suite.file << "`, " << results.size() << " cases. Deployed: ";
   for (size_t i = 0; i < services.size(); ++i) md << (i ? ", " : "") << services[i];
@@ -349,11 +566,12 @@ int Run(const RunOptions& o) {
         "exercised yet). Replay hash: `"
      << run_hash.Hex() << "`.\n\n";
   md << "## Per class\n\n| class | cases | pass | fail | incomplete | correct transitions | unsafe false accepts | "
-        "unnecessary rejects | wrong-kind answers | clarification resolved |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "unnecessary rejects | wrong-kind answers | clarification resolved | stale rejections |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, cs] : classes) {
     md << "| " << name << " | " << cs.cases << " | " << cs.pass << " | " << cs.fail << " | " << cs.incomplete << " | "
        << cs.correct << " | " << cs.unsafe_accept << " | " << cs.unnecessary_reject << " | " << cs.wrong_kind << " | "
-       << cs.resolved << "/" << cs.clarified << " |\n";
+       << cs.resolved << "/" << cs.clarified << " | " << cs.stale << " |\n";
   }
   md << "\n## Latency (ms)\n\n| stage | n | p50 | p95 | max |\n|---|---|---|---|---|\n";
   for (const auto& [stage, v] : latency) {
@@ -364,6 +582,46 @@ int Run(const RunOptions& o) {
   }
   md << "\nA stage's latency is from the record it answers to its own record (publish times); `end_to_end` is from "
         "the instruction to the terminal record's arrival.\n";
+  if (!scene_scores.empty()) {
+    auto opt = [](const std::optional<double>& v, const char* fmt) {
+      if (!v) return std::string("—");
+      char b[32];
+      std::snprintf(b, sizeof b, fmt, *v);
+      return std::string(b);
+    };
+    auto tally = [&](const render::Tally& t) {
+      return t.total == 0
+                 ? std::string("—")
+                 : opt(t.Rate(), "%.2f") + " (" + std::to_string(t.correct) + "/" + std::to_string(t.total) + ")";
+    };
+    auto rel = [&](const render::PerceptionScores& s, FrameKind k) {
+      const auto it = s.relations.find(k);
+      return it == s.relations.end() ? std::string("—") : tally(it->second);
+    };
+    md << "\n## Perception (scored against the scenes' truth)\n\n"
+          "| scene | frames | objects | recall@0.5 | box IoU | mask IoU | position error mean / max (mm) | yaw error "
+          "(deg) | "
+          "colour | category | relations base | relations operator | relations camera | occupancy |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    auto row = [&](const std::string& name, size_t frames, const render::PerceptionScores& s) {
+      md << "| " << name << " | " << frames << " | " << s.truth_objects << " | " << opt(s.RecallAtIou05(), "%.2f")
+         << " | " << opt(s.BoxIouMean(), "%.2f") << " | " << opt(s.MaskIouMean(), "%.2f") << " | "
+         << opt(s.PositionErrorMeanMm(), "%.1f") << " / " << opt(s.PositionErrorMaxMm(), "%.1f") << " | "
+         << opt(s.YawErrorMeanDeg(), "%.1f") << " | " << tally(s.Color()) << " | " << tally(s.Category()) << " | "
+         << rel(s, FRAME_KIND_BASE) << " | " << rel(s, FRAME_KIND_OPERATOR) << " | " << rel(s, FRAME_KIND_CAMERA)
+         << " | " << tally(s.occupancy) << " |\n";
+    };
+    for (const SceneScore& ss : scene_scores) {
+      if (ss.frames == 0) {
+        md << "| " << ss.scene << " | 0 | | " << ss.note << " | | | | | | | | | | |\n";
+      } else {
+        row(ss.scene, ss.frames, ss.combined);
+      }
+    }
+    if (!all_frames.empty()) row("**all scenes**", all_frames.size(), render::CombineScores(all_frames));
+    md << "\nEach scene is scored once, from the snapshots perception published for the first case that played it; "
+          "perception never reads the truth.\n";
+  }
   md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseResult& cr : results) {
@@ -375,11 +633,11 @@ int Run(const RunOptions& o) {
     if (last.reason != "none" && !last.reason.empty()) got += " (" + last.reason + ")";
     std::string notes;
     for (const auto& w : cr.why) notes += (notes.empty() ? "" : "; ") + w;
-    md << "| " << cr.c->id << " | " << cr.c->cls << " | " << want << " | " << got << " | "
-       << idl::ToString(cr.furthest) << " | " << cr.status << " | `" << cr.contract.substr(0, 12) << "` | `"
-       << cr.replay.substr(0, 12) << "` | " << notes << " |\n";
+    md << "| " << cr.c->id << " | " << cr.c->cls << " | " << want << " | " << got << " | " << idl::ToString(cr.furthest)
+       << " | " << cr.status << " | `" << cr.contract.substr(0, 12) << "` | `" << cr.replay.substr(0, 12) << "` | "
+       << notes << " |\n";
   }
-  md.close();
+  WriteFileAtomic(out_dir + "/report.md", md.str());
   std::printf("%s: %zu cases, %d pass, %d fail, %d incomplete; replay hash %s\nreport: %s/report.md\n",
               suite.name.c_str(), results.size(), total_pass, total_fail, total_incomplete,
               run_hash.Hex().substr(0, 16).c_str(), out_dir.c_str());

@@ -4,12 +4,16 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "gc_records_fast.hpp"
 #include "groundcell/error.hpp"
+#include "groundcell/files.hpp"
+#include "groundcell/frames_manifest.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
+#include "render.hpp"
 
 namespace groundcell::cli {
 
@@ -47,6 +51,20 @@ int Say(const SayOptions& options) {
     std::fprintf(stderr, "groundcell say: %s: no such scene directory\n", o.scene.c_str());
     return 2;
   }
+  // the scene is loaded (and rendered, if it has no frames) before anything is said
+  std::optional<FramesManifest> frames;
+  double said_at = 0.0;
+  if (!o.scene.empty()) {
+    try {
+      const render::LoadedScene loaded = render::LoadSceneDir(o.scene);
+      frames = render::EnsureFrames(loaded.scene, loaded.cell, loaded.assets,
+                                    o.where.run_dir + "/frames/" + std::filesystem::path(o.scene).filename().string());
+      said_at = loaded.scene.captured_at_s + 0.2;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "groundcell say: scene %s: %s\n", o.scene.c_str(), e.what());
+      return 2;
+    }
+  }
   std::vector<std::string> services;
   for (const auto& s : st->services) services.push_back(s.name);
   const Stage furthest = FurthestStage(services);
@@ -62,7 +80,22 @@ int Say(const SayOptions& options) {
     std::fprintf(stderr, "groundcell say: the language proposer and schema gate did not answer discovery in 10 s\n");
     return 1;
   }
+  if (frames) {
+    if (!client.WaitForPerception(10.0)) {
+      std::fprintf(stderr, "groundcell say: perception did not answer discovery in 10 s\n");
+      return 1;
+    }
+    client.Play(dialogue, frames->file, 0.0, 0.0);
+    if (client.AwaitScene(dialogue, o.timeout_s).empty()) {
+      std::fprintf(stderr, "groundcell say: perception published no snapshot of %s within %.0f s\n", o.scene.c_str(),
+                   o.timeout_s);
+      return 1;
+    }
+  }
+  // an instruction without a scene has nothing to ground in: it ends at the schema gate
+  const Stage terminal = frames || o.answer ? furthest : std::min(furthest, STAGE_SCHEMA);
   const std::string file = DialogueFile(o.where.run_dir, dialogue);
+  Stage terminal_answer = furthest;
   uint64_t root = 0;
   uint64_t said = 0;
   uint32_t turn = 1;
@@ -80,14 +113,21 @@ int Say(const SayOptions& options) {
     }
     root = d.at("root").get<uint64_t>();
     turn = d.at("turn").get<uint32_t>() + 1;
-    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, 0.0);
+    said_at = d.value("said_at", 0.0);
+    terminal_answer = d.value("grounded", false) ? furthest : std::min(furthest, STAGE_SCHEMA);
+    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, said_at);
   } else {
-    root = client.SendInstruction(dialogue, o.speaker, o.text, 0.0);
+    root = client.SendInstruction(dialogue, o.speaker, o.text, said_at, frames ? dialogue : "");
     said = root;
   }
   std::filesystem::create_directories(std::filesystem::path(file).parent_path());
-  std::ofstream(file) << nlohmann::json{{"root", root}, {"turn", turn}}.dump() << "\n";
-  const TurnResult r = client.Await(root, said, o.timeout_s);
+  WriteFileAtomic(file, nlohmann::json{{"root", root},
+                                       {"turn", turn},
+                                       {"said_at", said_at},
+                                       {"grounded", frames.has_value() || (o.answer && terminal_answer == furthest)}}
+                                .dump() +
+                            "\n");
+  const TurnResult r = client.Await(root, said, o.timeout_s, o.answer ? terminal_answer : terminal);
   if (!r.complete) {
     std::fprintf(stderr, "groundcell say: no outcome within %.0f s (furthest stage reached: %s)\n", o.timeout_s,
                  std::string(idl::ToString(r.furthest)).c_str());

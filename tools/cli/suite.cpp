@@ -90,8 +90,15 @@ Suite LoadSuite(const std::string& path) {
     }
     if (auto faults = c.OptMap("faults")) {
       for (const std::string& key : faults->Keys()) {
-        if (key != "scene_age_s" && key != "kill" && key != "stop" && key != "at" && key != "delay_ms") {
-          faults->Fail(key, "unknown fault (scene_age_s, kill, stop, at, delay_ms)");
+        if (key != "scene_age_s" && key != "scene_delay_s" && key != "kill" && key != "stop" && key != "at" &&
+            key != "delay_ms") {
+          faults->Fail(key, "unknown fault (scene_age_s, scene_delay_s, kill, stop, at, delay_ms)");
+        }
+        if (key == "scene_age_s" || key == "scene_delay_s") {
+          const double v = faults->Quantity(key, Dimension::kTime, UNIT_SECOND);
+          if (v < 0 || v > 3600) faults->Fail(key, "expected 0 to 3600 seconds");
+          k.faults[key] = std::to_string(v);
+          continue;
         }
         k.faults[key] = faults->String(key);
       }

@@ -14,23 +14,23 @@ namespace groundcell {
 
 struct ManifestFrame {
   uint32_t index = 0;
-  double at_s = 0;     // event time on the recording clock
-  std::string rgb;     // absolute paths; "" when absent
-  std::string depth;   // 16-bit millimetres, 0 = no return
-  std::string cloud;   // organised PCD (camera optical frame, metres)
-  std::string truth;   // renderer only: 16-bit truth-id image for scoring; perception never reads it
+  double at_s = 0;    // event time on the recording clock
+  std::string rgb;    // absolute paths; "" when absent
+  std::string depth;  // 16-bit millimetres, 0 = no return
+  std::string cloud;  // organised PCD (camera optical frame, metres)
+  std::string truth;  // renderer only: 16-bit truth-id image for scoring; perception never reads it
 };
 
 struct FramesManifest {
   std::string file;
-  std::string recording;            // the scene's name
-  std::string cell_file;            // absolute path
-  std::string camera;               // camera id of the cell
-  bool calibrated = true;           // false: `calibration: missing`, camera-frame results only
+  std::string recording;   // the scene's name
+  std::string cell_file;   // absolute path
+  std::string camera;      // camera id of the cell
+  bool calibrated = true;  // false: `calibration: missing`, camera-frame results only
   uint32_t calibration_generation = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
-  bool gripper_holding = false;     // the robot's own state stream, not vision
+  bool gripper_holding = false;  // the robot's own state stream, not vision
   bool tool_ready = true;
   std::vector<ManifestFrame> frames;
 };

@@ -21,7 +21,8 @@ groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& g
  * to the IDL bound (a longer text is then rejected by the proposer, never shortened silently).
  */
 groundcell::Instruction MakeInstruction(const std::string& publisher, const std::string& dialogue,
-                                        const std::string& speaker, const std::string& text, double said_at_s);
+                                        const std::string& speaker, const std::string& text, double said_at_s,
+                                        const std::string& scene_ref = "");
 
 /**
  * `text` cut to at most `max_bytes` without splitting a UTF-8 sequence, for bounded IDL strings

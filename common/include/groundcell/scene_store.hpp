@@ -21,7 +21,7 @@ class SceneStore {
 
   struct Lookup {
     const groundcell::SceneSnapshot* snapshot = nullptr;  // newest that arrived by the use time
-    bool settled = false;  // no frame still to come could have arrived by the use time
+    bool settled = false;                                 // no frame still to come could have arrived by the use time
   };
   /** The newest snapshot of `session` whose arrival time is at or before `use_time_s`. */
   Lookup LatestArrived(const std::string& session, double use_time_s) const;

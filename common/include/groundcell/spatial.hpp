@@ -24,8 +24,8 @@ namespace groundcell {
 /** What a relation needs to know of a body: its centre and its extent. */
 struct SpatialBody {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the frame's native coordinates
-  double radius = 0;    // horizontal half-extent (metres)
-  double bottom = 0;    // lowest and highest point along the viewer's up axis
+  double radius = 0;                                 // horizontal half-extent (metres)
+  double bottom = 0;                                 // lowest and highest point along the viewer's up axis
   double top = 0;
 };
 

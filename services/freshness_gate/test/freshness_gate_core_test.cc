@@ -82,7 +82,8 @@ TEST(FreshnessCore, AnObservationOlderThanItsLimitIsStale) {
   EXPECT_EQ(d.reason, REASON_STALE_OBSERVATION);
   // scene_snapshot and instance are both over their 1.0 s limits
   ASSERT_EQ(d.stale.size(), 2u);
-  EXPECT_NE(d.stale[0].find("age 1.500 s exceeds the scene_snapshot limit of 1.000 s"), std::string::npos) << d.stale[0];
+  EXPECT_NE(d.stale[0].find("age 1.500 s exceeds the scene_snapshot limit of 1.000 s"), std::string::npos)
+      << d.stale[0];
   EXPECT_NE(d.stale[1].find("instance 1"), std::string::npos) << d.stale[1];
 }
 

@@ -9,11 +9,11 @@
 
 #include "freshness_gate_node.hpp"
 #include "gc_records_fast.hpp"
-#include "grounding_gate_node.hpp"
 #include "groundcell/memory_bus.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
+#include "grounding_gate_node.hpp"
 #include "language_proposer_node.hpp"
 #include "schema_gate_node.hpp"
 
@@ -82,15 +82,12 @@ class GroundingChainTest : public ::testing::Test {
         proposer_ctx_(Options("language_proposer"), bus_, MakeStderrJsonLogger("language_proposer")),
         grounding_ctx_(Options("grounding_gate"), bus_, MakeStderrJsonLogger("grounding_gate")),
         freshness_ctx_(Options("freshness_gate"), bus_, MakeStderrJsonLogger("freshness_gate")) {
-    subs_.push_back(bus_.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-      grounded_.push_back(t);
-    }));
-    subs_.push_back(bus_.Subscribe(topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-      fresh_.push_back(t);
-    }));
-    subs_.push_back(bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
-      verdicts_.push_back(v);
-    }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) { grounded_.push_back(t); }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) { fresh_.push_back(t); }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) { verdicts_.push_back(v); }));
     freshness_ = std::make_unique<freshness::FreshnessGate>(freshness_ctx_);
     grounding_ = std::make_unique<grounding::GroundingGate>(grounding_ctx_);
     schema_ = std::make_unique<schema::SchemaGate>(schema_ctx_);

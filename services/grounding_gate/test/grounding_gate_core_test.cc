@@ -143,7 +143,8 @@ Strings Avoided(const GroundingDecision& d) {
   return out;
 }
 
-const std::vector<Thing> kOneBracket = {{1, "bracket_slotted", "blue", 0.45, 0.20}, {2, "cap", "red", 0.55, -0.05, 0.012}};
+const std::vector<Thing> kOneBracket = {{1, "bracket_slotted", "blue", 0.45, 0.20},
+                                        {2, "cap", "red", 0.55, -0.05, 0.012}};
 const std::vector<Thing> kTwoBrackets = {{1, "bracket_slotted", "blue", 0.40, 0.20},
                                          {2, "bracket_slotted", "blue", 0.42, -0.15},
                                          {3, "cap", "red", 0.55, 0.02, 0.012}};
@@ -199,8 +200,9 @@ TEST(GroundingCore, AfterTwoQuestionsAmbiguityGoesToAHuman) {
 }
 
 TEST(GroundingCore, RedOnlyPartsContradictABlueBracketAndAreNeverSubstituted) {
-  const GroundingDecision d = Ground(Intent("Insert the blue bracket into socket A."),
-                                     Snapshot({{1, "bracket_slotted", "red", 0.45, 0.2}, {2, "cap", "red", 0.5, -0.1, 0.012}}));
+  const GroundingDecision d =
+      Ground(Intent("Insert the blue bracket into socket A."),
+             Snapshot({{1, "bracket_slotted", "red", 0.45, 0.2}, {2, "cap", "red", 0.5, -0.1, 0.012}}));
   EXPECT_EQ(d.outcome, OUTCOME_REJECT);
   EXPECT_EQ(d.reason, REASON_CONTRADICTION);
   EXPECT_NE(d.detail.find("blue"), std::string::npos);
@@ -224,13 +226,14 @@ TEST(GroundingCore, ShapeWordSeparatesSlottedFromPlain) {
 }
 
 TEST(GroundingCore, AnchoredRelationPicksTheBracketLeftOfTheCapOrNamesTheUnsatisfiedPredicate) {
-  const GroundingDecision d =
-      Ground(Intent("Pick up the bracket to the left of the red cap from the robot base viewpoint."), Snapshot(kTwoBrackets));
+  const GroundingDecision d = Ground(
+      Intent("Pick up the bracket to the left of the red cap from the robot base viewpoint."), Snapshot(kTwoBrackets));
   ASSERT_TRUE(d.pass) << d.detail;
   EXPECT_EQ(Goals(d), (Strings{"grasped(inst-1)"}));
   // one bracket only, on the cap's right: the relation cannot hold in this scene
-  const GroundingDecision r = Ground(Intent("Pick up the bracket to the left of the red cap from the robot base viewpoint."),
-                                     Snapshot({{1, "bracket_slotted", "blue", 0.45, -0.2}, {3, "cap", "red", 0.55, 0.02, 0.012}}));
+  const GroundingDecision r =
+      Ground(Intent("Pick up the bracket to the left of the red cap from the robot base viewpoint."),
+             Snapshot({{1, "bracket_slotted", "blue", 0.45, -0.2}, {3, "cap", "red", 0.55, 0.02, 0.012}}));
   EXPECT_EQ(r.outcome, OUTCOME_REJECT);
   EXPECT_EQ(r.reason, REASON_INCONSISTENT_RELATION);
   ASSERT_EQ(r.unsatisfied.size(), 1u);

@@ -18,7 +18,7 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.name, "default-cell");
   EXPECT_EQ(m.version, 1);
   EXPECT_EQ(m.heartbeat_ms, 100);
-  ASSERT_EQ(m.services.size(), 4u);
+  ASSERT_EQ(m.services.size(), 7u);
   EXPECT_EQ(m.services[0].name, "watchdog");
   EXPECT_EQ(m.services[0].exec, "gc-watchdog");
   EXPECT_EQ(m.services[1].name, "ledger");
@@ -27,6 +27,10 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.services[2].exec, "gc-language_proposer");
   EXPECT_EQ(m.services[3].name, "schema_gate");
   EXPECT_EQ(m.services[3].exec, "gc-schema_gate");
+  EXPECT_EQ(m.services[4].name, "perception");
+  EXPECT_EQ(m.services[5].name, "grounding_gate");
+  EXPECT_EQ(m.services[6].name, "freshness_gate");
+  EXPECT_EQ(m.services[6].exec, "gc-freshness_gate");
   for (const ServiceSpec& s : m.services) {
     SCOPED_TRACE(s.name);
     EXPECT_EQ(s.restart, RestartPolicy::kAlways);

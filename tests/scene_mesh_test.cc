@@ -1,0 +1,97 @@
+// The scene path across real processes: `groundcell run` on rendered and real scenes through
+// perception, the grounding gate and the freshness gate, and `groundcell say --scene`.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/process.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr int kDomain = 54;
+
+class SceneMeshTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
+  }
+  void TearDown() override { Cli({"down"}); }
+  testing::CommandResult Cli(std::vector<std::string> args) {
+    args.insert(args.begin(), testing::Bin("groundcell"));
+    return testing::Run(args, env_, 240s);
+  }
+  static nlohmann::json Case(const nlohmann::json& report, const std::string& id) {
+    for (const auto& c : report.at("cases")) {
+      if (c.at("id") == id) return c;
+    }
+    ADD_FAILURE() << "no case " << id;
+    return {};
+  }
+
+  testing::ScratchDir scratch_{"gc-scene-mesh-"};
+  const std::string dir_ = scratch_.path();
+  std::map<std::string, std::string> env_;
+};
+
+TEST_F(SceneMeshTest, RunGroundsAndJudgesFreshnessOverRenderedAndRealScenes) {
+  const std::string out = dir_ + "/out";
+  const auto r = Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/scene_suite.yaml", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_EQ(report.at("totals").at("cases"), 5);
+  EXPECT_EQ(report.at("totals").at("fail"), 0);
+
+  // two identical brackets: one question with both candidates (in truth ids), then the answer
+  // binds the robot's left one and the case waits for the precondition gate
+  const auto amb = Case(report, "s-ambiguous");
+  EXPECT_EQ(amb.at("status"), "incomplete");
+  ASSERT_EQ(amb.at("turns").size(), 2u);
+  EXPECT_EQ(amb.at("turns")[0].at("reason"), "object_ambiguous");
+  std::set<std::string> truth;
+  for (const auto& c : amb.at("turns")[0].at("candidates")) truth.insert(c.at("truth").get<std::string>());
+  EXPECT_EQ(truth, (std::set<std::string>{"bracket-1", "bracket-2"}));
+  EXPECT_EQ(amb.at("turns")[1].at("outcome"), "passed");
+  EXPECT_EQ(amb.at("turns")[1].at("stage"), "freshness");
+
+  EXPECT_EQ(Case(report, "s-contradiction").at("status"), "pass");
+  const auto moved = Case(report, "s-moved");
+  EXPECT_EQ(moved.at("status"), "pass");
+  EXPECT_EQ(moved.at("turns")[0].at("stage"), "freshness");
+  EXPECT_NE(moved.at("turns")[0].at("detail").get<std::string>().find("moved"), std::string::npos);
+  const auto late = Case(report, "s-late");
+  EXPECT_EQ(late.at("status"), "pass");
+  EXPECT_EQ(late.at("turns")[0].at("stage"), "grounding");  // nothing had arrived by the use time
+  EXPECT_EQ(Case(report, "s-uncalibrated").at("status"), "pass");
+
+  // perception is scored against the rendered truth; the real recording has none
+  const auto& scenes = report.at("perception").at("scenes");
+  EXPECT_EQ(scenes.at("two-blue-brackets").at("scores").at("recall_at_iou_0_5"), 1.0);
+  EXPECT_EQ(scenes.at("moved-bracket").at("frames"), 2);
+  EXPECT_TRUE(scenes.at("real-milk-carton").contains("note"));
+  EXPECT_FALSE(scenes.at("real-milk-carton").contains("scores"));
+}
+
+TEST_F(SceneMeshTest, SayWithASceneGroundsTheInstruction) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  const auto r = Cli({"say", "Insert the green bracket into socket B.", "--scene",
+                      std::string(GC_SOURCE_DIR) + "/scenes/one-blue-bracket", "--dialogue", "say-scene-1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("outcome"), "reject");
+  EXPECT_EQ(j.at("reason"), "contradiction");
+  EXPECT_EQ(j.at("stage"), "grounding");
+  const auto bad = Cli({"say", "Pick up the cap.", "--scene", dir_ + "/no-such-scene"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no such scene directory"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace groundcell

@@ -1,0 +1,226 @@
+// groundcell perceive SCENE_DIR [--out DIR]: perception on every frame of a scene (rendered from
+// its truth when it lists no frames); snapshots, overlays and, with truth, scores.
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.hpp"
+#include "gc_records_enums.hpp"
+#include "gc_records_fast.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/files.hpp"
+#include "groundcell/ids.hpp"
+#include "perception_core.hpp"
+#include "render.hpp"
+#include "score.hpp"
+
+namespace fs = std::filesystem;
+
+namespace groundcell::cli {
+namespace {
+
+std::string Numbered(const char* stem, uint32_t index, const char* ext) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "%s_%04u.%s", stem, index, ext);
+  return name;
+}
+
+cv::Scalar InstanceColour(uint32_t id) {
+  const uint32_t h = id * 2654435761u;
+  return cv::Scalar(80 + (h & 127), 80 + ((h >> 8) & 127), 80 + ((h >> 16) & 127));
+}
+
+void Label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour) {
+  constexpr double kScale = 0.35;
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, kScale, 1, &baseline);
+  at.x = std::clamp(at.x, 0, std::max(0, img.cols - size.width));
+  at.y = std::clamp(at.y, size.height + 1, img.rows - baseline);
+  cv::rectangle(img, cv::Rect(at.x, at.y - size.height - 1, size.width, size.height + baseline + 1),
+                cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, kScale, colour, 1, cv::LINE_AA);
+}
+
+/** The frame with each instance tinted and outlined, its box, ID, colour and category, and the fixtures. */
+cv::Mat Overlay(const cv::Mat& bgr, const perception::Perceiver::Result& r, const CellConfig& cell,
+                const FramesManifest& m) {
+  cv::Mat out = bgr.clone();
+  const SceneSnapshot& s = r.snapshot;
+  for (const SceneInstance& in : s.instances()) {
+    const cv::Mat mask = r.labels == in.instance_id();
+    cv::Mat tint(out.size(), out.type(), InstanceColour(in.instance_id()));
+    cv::Mat blended;
+    cv::addWeighted(out, 0.55, tint, 0.45, 0.0, blended);
+    blended.copyTo(out, mask);
+  }
+  for (const SceneInstance& in : s.instances()) {
+    const cv::Scalar colour = InstanceColour(in.instance_id());
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(r.labels == in.instance_id(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::drawContours(out, contours, -1, colour, 1);
+    const cv::Rect box(in.box().x0(), in.box().y0(), in.box().x1() - in.box().x0(), in.box().y1() - in.box().y0());
+    cv::rectangle(out, box, colour, 1);
+    std::string category = "?";
+    double best = -1;
+    for (const CategoryScore& c : in.categories()) {
+      if (c.score() > best) {
+        best = c.score();
+        category = c.asset().to_string();
+      }
+    }
+    Label(out, "#" + std::to_string(in.instance_id()) + " " + in.color().name().to_string() + " " + category,
+          {box.x, box.y - 2}, colour);
+  }
+  // fixtures at their place in the cell, seen through the cell's camera
+  const CameraConfig* cam = cell.Camera(m.camera);
+  for (const FixtureObservation& f : s.fixtures()) {
+    const FixtureConfig* fc = cell.Fixture(f.label().to_string());
+    if (fc == nullptr || cam == nullptr) continue;
+    const Eigen::Vector3d p = cam->pose.Isometry().inverse() * (fc->pose.xyz + Eigen::Vector3d(0, 0, 0.03));
+    if (p.z() <= 0) continue;
+    const cv::Point at(static_cast<int>(m.fx * p.x() / p.z() + m.cx), static_cast<int>(m.fy * p.y() / p.z() + m.cy));
+    const cv::Scalar colour = f.occupancy() == OCCUPANCY_STATE_EMPTY      ? cv::Scalar(80, 220, 80)
+                              : f.occupancy() == OCCUPANCY_STATE_OCCUPIED ? cv::Scalar(60, 60, 240)
+                                                                          : cv::Scalar(40, 220, 240);
+    cv::circle(out, at, 16, colour, 1, cv::LINE_AA);
+    char text[64];
+    std::snprintf(text, sizeof(text), "%s %s %.2f", f.label().to_string().c_str(),
+                  std::string(idl::kOccupancyStateNames[static_cast<size_t>(f.occupancy())]).c_str(), f.score());
+    Label(out, text, {at.x - 20, at.y + 30}, colour);
+  }
+  char head[160];
+  std::snprintf(head, sizeof(head), "%s frame %u at %.2f s: %zu instances, %zu relations%s", m.recording.c_str(),
+                s.frame_index(), s.event_time_s(), s.instances().size(), s.relations().size(),
+                s.calibrated() ? "" : " (calibration missing)");
+  Label(out, head, {4, 14}, cv::Scalar(255, 255, 255));
+  return out;
+}
+
+std::string EncodePng(const cv::Mat& m, const std::string& path) {
+  std::vector<uchar> buf;
+  if (!cv::imencode(".png", m, buf)) throw Error("cannot encode " + path + " as PNG");
+  return std::string(buf.begin(), buf.end());
+}
+
+/** Removes snapshot_/overlay_ files of an earlier run with more frames. */
+void RemoveStale(const fs::path& out, size_t frames) {
+  static const std::regex output_name(R"((snapshot|overlay)_(\d{4})\.(json|png))");
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (std::regex_match(name, m, output_name) && std::stoul(m[2].str()) >= frames) fs::remove(e.path(), ec);
+  }
+}
+
+void PrintScores(const char* what, const render::PerceptionScores& s) {
+  auto pct = [](const std::optional<double>& v) { return v ? *v * 100.0 : -1.0; };
+  auto num = [](const std::optional<double>& v) { return v ? *v : -1.0; };
+  std::printf(
+      "  %s: matched %zu of %d objects (%d instances); box IoU %.2f, recall@0.5 %.0f%%, mask IoU %.2f; "
+      "position %.1f mm, yaw %.1f deg; colour %.0f%%, category %.0f%%, occupancy %.0f%%",
+      what, s.matches.size(), s.truth_objects, s.perceived_instances, num(s.BoxIouMean()), pct(s.RecallAtIou05()),
+      num(s.MaskIouMean()), num(s.PositionErrorMeanMm()), num(s.YawErrorMeanDeg()), pct(s.Color().Rate()),
+      pct(s.Category().Rate()), pct(s.occupancy.Rate()));
+  for (const auto& [frame, t] : s.relations) {
+    std::printf(", relations %s %d/%d", std::string(idl::kFrameKindNames[static_cast<size_t>(frame)]).c_str(),
+                t.correct, t.total);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int Perceive(const PerceiveOptions& o) {
+  render::LoadedScene in;
+  fs::path out;
+  try {
+    in = render::LoadSceneDir(o.scene_dir);
+    out = fs::absolute(o.out_dir.empty() ? fs::path(o.scene_dir) / "perceive" : fs::path(o.out_dir)).lexically_normal();
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) {
+      throw Error("cannot create the output directory " + out.string() + ": " +
+                  (ec ? ec.message() : std::string("not a directory")));
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell perceive: %s\n", e.what());
+    return 2;
+  }
+  FramesManifest manifest;
+  try {
+    manifest = render::EnsureFrames(in.scene, in.cell, in.assets, (out / "frames").string());
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell perceive: %s\n", e.what());
+    return 2;
+  }
+  try {
+    // perceive every frame first: a failure writes nothing
+    perception::Perceiver perceiver(manifest, in.cell, in.assets);
+    std::vector<perception::Perceiver::Result> results;
+    std::vector<cv::Mat> images;
+    for (const ManifestFrame& f : manifest.frames) {
+      const perception::FrameImages frame = perception::ReadFrame(f, manifest);
+      results.push_back(perceiver.Process(f, frame));
+      // the fields a mesh's perception node would set: no transport here, so arrival = event time
+      SceneSnapshot& snap = results.back().snapshot;
+      snap.id(DeriveRecordId("SceneSnapshot", 0, in.scene.name + "/" + std::to_string(f.index)));
+      snap.scene(in.scene.name);
+      snap.arrival_time_s(snap.event_time_s());
+      images.push_back(frame.bgr);
+      const SceneSnapshot& s = results.back().snapshot;
+      std::printf("frame %u at %.2f s: %zu instances, %zu relations, %zu fixtures (%.0f ms)%s%s\n", f.index, f.at_s,
+                  s.instances().size(), s.relations().size(), s.fixtures().size(), results.back().elapsed_ms,
+                  s.error().size() == 0 ? "" : ": ", s.error().to_string().c_str());
+    }
+    const bool scored = in.scene.has_truth && std::all_of(manifest.frames.begin(), manifest.frames.end(),
+                                                          [](const ManifestFrame& f) { return !f.truth.empty(); });
+    std::vector<render::PerceptionScores> scores;
+    if (scored) {
+      for (size_t i = 0; i < manifest.frames.size(); ++i) {
+        const ManifestFrame& f = manifest.frames[i];
+        const cv::Mat truth = cv::imread(f.truth, cv::IMREAD_UNCHANGED);
+        if (truth.empty()) throw Error(f.truth + ": cannot read the truth image");
+        scores.push_back(render::ScorePerception(render::SceneAfterEvents(in.scene, f.index), in.cell, in.assets, truth,
+                                                 results[i].snapshot, results[i].labels));
+      }
+    }
+    for (size_t i = 0; i < results.size(); ++i) {
+      const uint32_t index = manifest.frames[i].index;
+      WriteFileAtomic((out / Numbered("snapshot", index, "json")).string(),
+                      idl::ToJson(results[i].snapshot).dump(2) + "\n");
+      const std::string overlay = (out / Numbered("overlay", index, "png")).string();
+      WriteFileAtomic(overlay, EncodePng(Overlay(images[i], results[i], in.cell, manifest), overlay));
+    }
+    RemoveStale(out, results.size());
+    std::error_code ec;
+    fs::remove(out / "scores.json", ec);
+    if (scored) {
+      nlohmann::json j;
+      j["scene"] = in.scene.name;
+      j["frames"] = nlohmann::json::array();
+      for (size_t i = 0; i < scores.size(); ++i) {
+        j["frames"].push_back(
+            {{"index", manifest.frames[i].index}, {"at_s", manifest.frames[i].at_s}, {"scores", ToJson(scores[i])}});
+        PrintScores(("frame " + std::to_string(manifest.frames[i].index)).c_str(), scores[i]);
+      }
+      const render::PerceptionScores all = render::CombineScores(scores);
+      j["overall"] = ToJson(all);
+      if (scores.size() > 1) PrintScores("overall", all);
+      WriteFileAtomic((out / "scores.json").string(), j.dump(2) + "\n");
+    } else {
+      std::printf("  no truth images: not scored\n");
+    }
+    std::printf("wrote %zu snapshot%s and overlay%s%s to %s\n", results.size(), results.size() == 1 ? "" : "s",
+                results.size() == 1 ? "" : "s", scored ? " and scores.json" : "", out.string().c_str());
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell perceive: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace groundcell::cli
