@@ -77,6 +77,12 @@ TEST_F(SceneMeshTest, RunGroundsAndJudgesFreshnessOverRenderedAndRealScenes) {
   EXPECT_EQ(scenes.at("moved-bracket").at("frames"), 2);
   EXPECT_TRUE(scenes.at("real-milk-carton").contains("note"));
   EXPECT_FALSE(scenes.at("real-milk-carton").contains("scores"));
+
+  // the same suite from another output directory (frames cached elsewhere) replays to the same hash
+  const std::string again = dir_ + "/again";
+  ASSERT_EQ(Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/scene_suite.yaml", "--out", again}).exit_code, 0);
+  std::ifstream in2(again + "/report.json");
+  EXPECT_EQ(nlohmann::json::parse(in2).at("replay_hash"), report.at("replay_hash"));
 }
 
 TEST_F(SceneMeshTest, SayWithASceneGroundsTheInstruction) {

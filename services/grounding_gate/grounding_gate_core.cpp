@@ -592,8 +592,13 @@ GroundingDecision Grounder::Run() {
 }  // namespace
 
 const Asset* BestAsset(const groundcell::SceneInstance& inst, const AssetLibrary& assets, const std::string& category) {
+  double top = 0;
+  for (const auto& c : inst.categories()) {
+    const Asset* a = assets.Find(S(c.asset()));
+    if (a != nullptr && !a->fixture) top = std::max(top, c.score());
+  }
   const Asset* best = nullptr;
-  double best_score = kCategoryMinScore;
+  double best_score = std::max(kCategoryMinScore, kCategoryRelative * top);
   for (const auto& c : inst.categories()) {
     const Asset* a = assets.Find(S(c.asset()));
     if (a == nullptr || a->fixture) continue;

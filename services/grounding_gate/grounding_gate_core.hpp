@@ -41,8 +41,14 @@ struct GroundingDecision {
 /** At most this many questions in one dialogue; the next one becomes request_human. */
 inline constexpr uint32_t kMaxQuestions = 2;
 
-/** Minimum score for an instance to count as of a category (its best asset of that category). */
-inline constexpr double kCategoryMinScore = 0.3;
+/**
+ * An instance counts as of a category when its best asset of that category scores at least
+ * kCategoryMinScore and at least kCategoryRelative times the instance's best score over every
+ * asset. Perception's scores are likelihoods, not probabilities: the floor keeps objects of no
+ * known model (they score about 0) out, the ratio keeps a weak second reading out.
+ */
+inline constexpr double kCategoryMinScore = 0.02;
+inline constexpr double kCategoryRelative = 0.5;
 
 class GroundingCore {
  public:

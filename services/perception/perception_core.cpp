@@ -2,8 +2,11 @@
 //   table plane (RANSAC on a pixel grid) -> points 1.5-60 cm above it (the lower bound adapts to
 //   the depth noise in a calibrated cell) minus the cell's fixtures -> Euclidean clustering on the
 //   organised grid (exact at 2 cm on every 2nd pixel, then every pixel joins its nearest grid
-//   point) -> per instance box, mask, footprint, pose, covariance, size, colour, categories,
-//   visibility -> tracking -> socket occupancy -> relations.
+//   point) -> per instance box, mask, footprint, pose, covariance, size, colour, visibility ->
+//   [calibrated cell: thin parts grown below the cut, fragments merged when together they fit an
+//   asset] -> socket occupancy -> categories, axes in the best asset's frame -> tracking ->
+//   relations. Uncalibrated recordings keep the reference parameters (1.5 cm, 500 points) and
+//   skip the bracketed steps, which rely on the cell's asset library.
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
@@ -110,8 +113,9 @@ double PrimitiveTop(const Primitive& prim) {
 struct AssetShape {
   std::string name;
   double length = 0, width = 0, height = 0;
-  int bw = 0, bh = 0;            // top-down height map at 1 mm, bw along the length
-  std::vector<uint8_t> level;    // row-major, bh rows: index into tops, 0 = nothing there
+  bool x_long = true;             // the asset frame's x is along the length
+  int bw = 0, bh = 0;             // top-down height map at 1 mm, bw along the length
+  std::vector<uint8_t> level;     // row-major, bh rows: index into tops, 0 = nothing there
   std::vector<double> tops{0.0};  // distinct top heights
 
   /**
@@ -144,6 +148,17 @@ struct AssetShape {
     }
     return cells > 0 ? covered / cells : 1.0;
   }
+
+  /** The highest top in cell (i, j) of an nx x ny grid over the footprint rectangle. */
+  double CellTop(int nx, int ny, int i, int j) const {
+    const int x0 = i * bw / nx, x1 = std::max(x0 + 1, (i + 1) * bw / nx);
+    const int y0 = j * bh / ny, y1 = std::max(y0 + 1, (j + 1) * bh / ny);
+    double top = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) top = std::max(top, tops[level[static_cast<size_t>(y) * bw + x]]);
+    }
+    return top;
+  }
 };
 
 AssetShape ShapeOf(const Asset& a) {
@@ -152,6 +167,7 @@ AssetShape ShapeOf(const Asset& a) {
   const Eigen::AlignedBox3d b = a.Bounds();
   const Eigen::Vector3d size = b.sizes();
   const bool x_long = size.x() >= size.y();
+  s.x_long = x_long;
   s.length = std::max(size.x(), size.y());
   s.width = std::min(size.x(), size.y());
   s.height = b.max().z();  // assets stand on their frame's z = 0
@@ -177,7 +193,8 @@ AssetShape ShapeOf(const Asset& a) {
       if (top <= 0) continue;
       auto it = std::find_if(s.tops.begin(), s.tops.end(), [&](double t) { return std::abs(t - top) < 1e-6; });
       if (it == s.tops.end()) it = s.tops.insert(s.tops.end(), top);
-      s.level[static_cast<size_t>(j) * s.bw + i] = static_cast<uint8_t>(std::min<std::ptrdiff_t>(255, it - s.tops.begin()));
+      s.level[static_cast<size_t>(j) * s.bw + i] =
+          static_cast<uint8_t>(std::min<std::ptrdiff_t>(255, it - s.tops.begin()));
     }
   }
   return s;
@@ -222,9 +239,10 @@ struct Obs {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of the estimated box, camera frame
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();     // position, camera frame
   double fill = 1;
-  int fill_nx = 1, fill_ny = 1;           // the grid the fill was measured on
-  std::vector<uint8_t> fill_seen;         // its cells that had points
+  int fill_nx = 1, fill_ny = 1;             // the grid the fill was measured on
+  std::vector<uint8_t> fill_seen;           // its cells that had points
   double fill_solid_h = 0, fill_sigma = 0;  // and the height a point needed, under this noise
+  std::vector<float> fill_top;              // the highest point of each cell
   ColorName color;
   double visibility = 0;
   std::vector<std::pair<std::string, double>> categories;
@@ -289,6 +307,7 @@ struct Perceiver::Impl {
   void Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl, double h_min, double bright) const;
   void GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const Plane& pl, double h_min) const;
   void Categorise(Obs& o) const;
+  void AlignToAsset(Obs& o) const;
   void MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
                       double h_min, double bright) const;
   void AssignIds(std::vector<Obs>& obs);
@@ -352,8 +371,11 @@ Perceiver::Impl::Impl(const FramesManifest& m, const CellConfig& cell, const Ass
   const double px_per_m2 = (m.fx / far) * (m.fy / far);
   double smallest = 1e9;
   for (const AssetShape& s : shapes) {
-    smallest =
-        std::min(smallest, (s.length * s.width * s.ExpectedFill(8, 8, 0.0, 1e-4, std::vector<uint8_t>(64, 1), false, false) * sin_e + s.length * s.height * cos_e) * px_per_m2);
+    smallest = std::min(
+        smallest,
+        (s.length * s.width * s.ExpectedFill(8, 8, 0.0, 1e-4, std::vector<uint8_t>(64, 1), false, false) * sin_e +
+         s.length * s.height * cos_e) *
+            px_per_m2);
   }
   if (smallest < 1e9) min_points = static_cast<uint32_t>(std::clamp(0.3 * smallest, 30.0, 500.0));
 }
@@ -723,6 +745,7 @@ void Perceiver::Impl::Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr,
   o.fill_ny = std::clamp(static_cast<int>(std::ceil(o.width / cell)), 1, 256);
   const int nx = o.fill_nx, ny = o.fill_ny;
   std::vector<int> high(static_cast<size_t>(nx) * ny, 0), all(high.size(), 0);
+  o.fill_top.assign(high.size(), 0.f);
   const int margin = static_cast<int>(std::ceil(0.03 * f / std::max(z, 0.1)));
   const int u0 = std::max(0, o.x0 - margin), u1 = std::min(w, o.x1 + margin);
   const int v0 = std::max(0, o.y0 - margin), v1 = std::min(depth.rows, o.y1 + margin);
@@ -745,6 +768,7 @@ void Perceiver::Impl::Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr,
       const size_t c = static_cast<size_t>(i) * ny + j;
       all[c] += 1;
       high[c] += ht >= solid_h ? 1 : 0;
+      o.fill_top[c] = std::max(o.fill_top[c], static_cast<float>(ht));
     }
   }
   // inner cells only: the rim is where the view and the cell size blur any shape (ExpectedFill)
@@ -837,11 +861,11 @@ void Perceiver::Impl::Categorise(Obs& o) const {
     // the cells seen, the asset either way round: which end is which is not known yet
     double zf = 1e9;
     for (int flip = 0; flip < 4; ++flip) {
-      const double e = s.ExpectedFill(o.fill_nx, o.fill_ny, o.fill_solid_h, o.fill_sigma, o.fill_seen, flip & 1, flip & 2);
+      const double e =
+          s.ExpectedFill(o.fill_nx, o.fill_ny, o.fill_solid_h, o.fill_sigma, o.fill_seen, flip & 1, flip & 2);
       zf = std::min(zf, std::abs(o.fill - e) / 0.08);
     }
     o.categories.emplace_back(s.name, std::exp(-0.5 * (zh * zh + zl * zl + zw * zw + zf * zf)));
-    if (getenv("GC_PERC_DEBUG") && s.name.rfind("bracket", 0) == 0) fprintf(stderr, "%s: h %.4f l %.4f w %.4f zh %.2f zl %.2f zw %.2f zf %.2f (fill %.2f vs %.2f on %dx%d)\n", s.name.c_str(), height, o.length, o.width, zh, zl, zw, zf, o.fill, 0.0, o.fill_nx, o.fill_ny);
   }
   std::stable_sort(o.categories.begin(), o.categories.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -894,7 +918,8 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
         const Obs& greater = best(A) <= best(B) ? B : A;
         const bool better = best(u) > best(greater);
         const bool absorbed = best(lesser) < 0.3 && lesser.pixels.size() < greater.pixels.size() &&
-                              best(u) >= 0.7 * best(greater) && u.categories.front().first == greater.categories.front().first;
+                              best(u) >= 0.7 * best(greater) &&
+                              u.categories.front().first == greater.categories.front().first;
         if (best(u) < 0.3 || !(better || absorbed)) continue;
         for (int px : B.pixels) labels.at<uint16_t>(px / w, px % w) = static_cast<uint16_t>(a + 1);
         obs[a] = std::move(u);
@@ -920,6 +945,41 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
   }
   Remap(labels, remap);
   obs = std::move(kept);
+}
+
+/**
+ * Turns an instance's axes into its best asset's frame: x along the asset's x (a quarter turn when
+ * the asset is longer in y), and end for end when the seen heights of the footprint cells match
+ * the asset better that way (a bracket's flange marks its +x end). A shape that looks the same
+ * both ways keeps the axis with the smaller yaw.
+ */
+void Perceiver::Impl::AlignToAsset(Obs& o) const {
+  const std::string best = o.BestCategory();
+  auto it = std::find_if(shapes.begin(), shapes.end(), [&](const AssetShape& s) { return s.name == best; });
+  if (it == shapes.end() || o.fill_seen.size() != static_cast<size_t>(o.fill_nx) * o.fill_ny) return;
+  const AssetShape& s = *it;
+  double sse[2] = {0, 0};
+  for (int i = 0; i < o.fill_nx; ++i) {
+    for (int j = 0; j < o.fill_ny; ++j) {
+      const size_t c = static_cast<size_t>(i) * o.fill_ny + j;
+      if (!o.fill_seen[c]) continue;
+      for (int turn = 0; turn < 2; ++turn) {
+        const double e = turn == 0 ? s.CellTop(o.fill_nx, o.fill_ny, i, j)
+                                   : s.CellTop(o.fill_nx, o.fill_ny, o.fill_nx - 1 - i, o.fill_ny - 1 - j);
+        sse[turn] += (o.fill_top[c] - e) * (o.fill_top[c] - e);
+      }
+    }
+  }
+  if (sse[1] < 0.7 * sse[0]) {
+    o.a1 = -o.a1;
+    o.a2 = -o.a2;
+  }
+  if (!s.x_long) {  // the asset's x is across: x' = -y, y' = x
+    const Eigen::Vector3d a1 = o.a1;
+    o.a1 = -o.a2;
+    o.a2 = a1;
+    std::swap(o.length, o.width);
+  }
 }
 
 void Perceiver::Impl::AssignIds(std::vector<Obs>& obs) {
@@ -1171,7 +1231,10 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
     for (const FixtureModel& f : fixtures)
       snap.fixtures().push_back(ObserveFixture(f, depth, res.labels, pl.sigma, obs));
   }
-  for (Obs& o : obs) Categorise(o);
+  for (Obs& o : obs) {
+    Categorise(o);
+    AlignToAsset(o);
+  }
   AssignIds(obs);
   {
     std::vector<uint16_t> remap(obs.size() + 1, 0);

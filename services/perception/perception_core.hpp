@@ -9,10 +9,11 @@
 //   so d < 0 for a table in front of the camera and the height of a point p is n.p - d. (PCL's
 //   ax + by + cz + e = 0 form of the same plane has the same n and e = -d.)
 // - instance pose / pose_camera: the centre of the estimated box (footprint rectangle on the
-//   plane, from its bottom to its top), z axis = table normal, x axis = principal axis of the
-//   footprint; size = (length along x, width along y, height). The far side is never seen from
-//   one view, so shape_estimated is always true. pose_covariance (6x6 row-major over x y z roll
-//   pitch yaw) is in the frame of `pose` when it is valid, else of `pose_camera`.
+//   plane, from its bottom to its top), z axis = table normal, x axis = the footprint's long
+//   axis, turned into the best-fitting asset's frame when one fits (its x, and which end is +x);
+//   size = (extent along x, along y, height). The far side is never seen from one view, so
+//   shape_estimated is always true. pose_covariance (6x6 row-major over x y z roll pitch yaw) is
+//   in the frame of `pose` when it is valid, else of `pose_camera`.
 // - fixtures (calibrated only): instance_id = kFixtureIdBase + 1 + index in the cell's fixtures.
 #pragma once
 
@@ -45,7 +46,7 @@ FrameImages ReadFrame(const ManifestFrame& frame, const FramesManifest& manifest
 /** Fixture observations use instance IDs above every perceived instance's: kFixtureIdBase + 1 + k. */
 inline constexpr uint32_t kFixtureIdBase = 60000;
 
-/** The perception of one recording: frames in order, instance IDs stable across its frames. */
+/** The perception of one recording: frames in order, instance IDs stable across its frames. Not thread-safe. */
 class Perceiver {
  public:
   /** Throws Error when a calibrated manifest names a camera the cell does not have. */

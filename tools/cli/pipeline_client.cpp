@@ -177,15 +177,15 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   return a.id();
 }
 
-uint64_t PipelineClient::Play(const std::string& session, const std::string& frames_file, double age_s,
-                              double delay_s) {
+uint64_t PipelineClient::Play(const std::string& session, const std::string& recording, const std::string& frames_file,
+                              double age_s, double delay_s) {
   groundcell::PlaybackRequest p;
   p.session(Bounded(session, 64));
   p.frames_file(Bounded(frames_file, 256));
   p.age_s(age_s);
   p.delay_s(delay_s);
   p.id(DeriveRecordId("playback", 0,
-                      session + "\n" + frames_file + "\n" + std::to_string(age_s) + "\n" + std::to_string(delay_s)));
+                      session + "\n" + recording + "\n" + std::to_string(age_s) + "\n" + std::to_string(delay_s)));
   p.prov(MakeProvenance("cli", p.id(), session, {}, 0.0));
   playback_.Write(p);
   return p.id();

@@ -54,8 +54,13 @@ class PipelineClient {
                            double said_at_s, const std::string& scene_ref = "");
   /** Waits until perception reads playback requests and publishes snapshots to us. */
   bool WaitForPerception(double timeout_s);
-  /** Asks perception to play a recording (frames manifest) for `session`; returns the request ID. */
-  uint64_t Play(const std::string& session, const std::string& frames_file, double age_s, double delay_s);
+  /**
+   * Asks perception to play a recording (frames manifest) for `session`; returns the request ID,
+   * derived from the session, the recording's name and the faults (not from where the frames
+   * happen to be cached, so replays from any directory give the same IDs).
+   */
+  uint64_t Play(const std::string& session, const std::string& recording, const std::string& frames_file, double age_s,
+                double delay_s);
   /** Waits until every snapshot of `session` has arrived; returns them in frame order (empty on timeout). */
   std::vector<groundcell::SceneSnapshot> AwaitScene(const std::string& session, double timeout_s);
   /** Publishes an answer to the open question of `dialogue` (rooted at `root`); returns its ID. */

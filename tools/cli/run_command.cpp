@@ -299,7 +299,7 @@ int Run(const RunOptions& o) {
     // a case without a scene has nothing to ground in: it is judged up to the schema gate
     const Stage terminal = scene == nullptr && deployed > STAGE_SCHEMA ? STAGE_SCHEMA : deployed;
     if (scene != nullptr) {
-      client.Play(c.id, scene->frames.file, FaultSeconds(c, "scene_age_s"), FaultSeconds(c, "scene_delay_s"));
+      client.Play(c.id, scene->frames.recording, scene->frames.file, FaultSeconds(c, "scene_age_s"), FaultSeconds(c, "scene_delay_s"));
       cr.snapshots = client.AwaitScene(c.id, o.case_timeout_s);
       if (cr.snapshots.empty()) cr.why.push_back("perception published no snapshot within the case timeout");
       cr.scores = ScoreCase(cr, &cr.score_note);

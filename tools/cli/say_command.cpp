@@ -85,7 +85,7 @@ int Say(const SayOptions& options) {
       std::fprintf(stderr, "groundcell say: perception did not answer discovery in 10 s\n");
       return 1;
     }
-    client.Play(dialogue, frames->file, 0.0, 0.0);
+    client.Play(dialogue, frames->recording, frames->file, 0.0, 0.0);
     if (client.AwaitScene(dialogue, o.timeout_s).empty()) {
       std::fprintf(stderr, "groundcell say: perception published no snapshot of %s within %.0f s\n", o.scene.c_str(),
                    o.timeout_s);

@@ -268,6 +268,31 @@ TEST(GroundingCore, AnAmbiguousAvoidedEntityIsAvoidedInEveryInstance) {
   EXPECT_EQ(Avoided(d), (Strings{"avoid_contact(inst-2)", "avoid_contact(inst-3)"}));
 }
 
+TEST(GroundingCore, CategoryIsTheBestReadingAboveAFloorNeverAWeakSecondOne) {
+  auto inst = [](std::vector<std::pair<std::string, double>> scores) {
+    groundcell::SceneInstance in;
+    for (const auto& [asset, score] : scores) {
+      groundcell::CategoryScore c;
+      c.asset(asset);
+      c.score(score);
+      in.categories().push_back(c);
+    }
+    return in;
+  };
+  const AssetLibrary& lib = Core().assets();
+  // a low likelihood that is still the best reading counts
+  const Asset* peg = BestAsset(inst({{"peg_round", 0.06}, {"block", 0.0}}), lib, "peg");
+  ASSERT_NE(peg, nullptr);
+  EXPECT_EQ(peg->name, "peg_round");
+  // a weak second reading (under half the best) does not make a block a bracket
+  EXPECT_EQ(BestAsset(inst({{"block", 0.77}, {"bracket_plain", 0.05}}), lib, "bracket"), nullptr);
+  // an object of no known model scores about 0 everywhere: it is of no category
+  EXPECT_EQ(BestAsset(inst({{"peg_round", 0.001}, {"block", 0.0}}), lib, ""), nullptr);
+  // within a category the better model wins (slotted over plain)
+  EXPECT_EQ(BestAsset(inst({{"bracket_slotted", 0.65}, {"bracket_plain", 0.15}}), lib, "bracket")->name,
+            "bracket_slotted");
+}
+
 TEST(GroundingCore, NoObservationIsStale) {
   const groundcell::IntentRecord r = Intent("Pick up the blue bracket.");
   const GroundingDecision d = Core().Ground({&r, nullptr, 0.2, 0});

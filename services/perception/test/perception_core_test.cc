@@ -879,7 +879,8 @@ TEST(PerceptionAssetsTest, SlottedAndPlainBracketsCapAndPeg) {
 }
 
 TEST(PerceptionAssetsTest, BracketsAreToldApartAtEveryYaw) {
-  // the slot is the only difference; from this camera it shows at every yaw, near and far
+  // the slot is the only difference; from this camera it shows at every yaw, near and far, and
+  // the flange tells which end is +x
   const CameraConfig& cam = *Cell().Camera("cam-1");
   FramesManifest m = SyntheticFrames().manifest;
   m.frames.resize(1);
@@ -887,17 +888,17 @@ TEST(PerceptionAssetsTest, BracketsAreToldApartAtEveryYaw) {
     for (double x : {0.35, 0.50}) {
       for (int yaw = -90; yaw < 90; yaw += 30) {
         SCOPED_TRACE(name + " at x " + std::to_string(x) + " yaw " + std::to_string(yaw));
-        const FrameImages img = Render(cam, AssetBodies(name, x, 0.1, yaw, kBlue), static_cast<uint32_t>(300 + yaw));
+        const FrameImages img = Render(cam, AssetBodies(name, x, 0.1, yaw, kBlue), static_cast<uint32_t>(100 + yaw));
         Perceiver p(m, Cell(), Assets());
         const auto r = p.Process(m.frames[0], img);
-        if (std::getenv("GC_PERCEPTION_DUMP") != nullptr) Dump(name, {m, img, r});
         ASSERT_EQ(r.snapshot.instances().size(), 1U);
         const auto& inst = r.snapshot.instances()[0];
         EXPECT_LT((Position(inst.pose()) - Eigen::Vector3d(x, 0.1, 0.0225)).norm(), 0.015);
         ASSERT_GE(inst.categories().size(), 2U);
         EXPECT_EQ(inst.categories()[0].asset().to_string(), name);
         EXPECT_GE(inst.categories()[0].score(), 0.3);
-        EXPECT_NEAR(AxisDiffDeg(YawDeg(inst.pose()), yaw), 0.0, 6.0);
+        // x towards the flange, as in the asset frame: the yaw has a direction
+        EXPECT_NEAR(std::remainder(YawDeg(inst.pose()) - yaw, 360.0), 0.0, 6.0);
       }
     }
   }
