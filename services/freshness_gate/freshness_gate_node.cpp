@@ -5,6 +5,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
 
 namespace groundcell::freshness {
 
@@ -12,14 +13,13 @@ namespace {
 
 constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
 
-CellConfig CellOf(const ServiceContext& ctx) {
-  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
-}
-
 }  // namespace
 
 FreshnessGate::FreshnessGate(ServiceContext& ctx)
-    : ctx_(ctx), core_(CellOf(ctx)), fresh_(ctx.Advertise(topics::kFresh)), verdicts_(ctx.Advertise(topics::kVerdict)) {
+    : ctx_(ctx),
+      core_(ServiceCell(ctx)),
+      fresh_(ctx.Advertise(topics::kFresh)),
+      verdicts_(ctx.Advertise(topics::kVerdict)) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     if (scenes_.Add(s)) Retry(false);
   }));

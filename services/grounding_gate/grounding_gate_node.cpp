@@ -5,6 +5,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
 
 namespace groundcell::grounding {
 
@@ -14,15 +15,11 @@ constexpr size_t kMaxRemembered = 20000;
 // How long an intent may wait for its instruction record and for the snapshots that could matter.
 constexpr int64_t kWaitForEvidenceNs = 2'000'000'000;
 
-CellConfig CellOf(const ServiceContext& ctx) {
-  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
-}
-
 }  // namespace
 
 GroundingGate::GroundingGate(ServiceContext& ctx)
     : ctx_(ctx),
-      core_(CellOf(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
+      core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
       grounded_(ctx.Advertise(topics::kGrounded)),
       verdicts_(ctx.Advertise(topics::kVerdict)) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {

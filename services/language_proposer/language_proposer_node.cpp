@@ -44,9 +44,8 @@ LanguageProposer::LanguageProposer(ServiceContext& ctx)
   subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
     if (seen_.Insert(a.id())) OnAnswer(a, false);
   }));
-  subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
-    OnVerdict(v);
-  }));
+  subs_.push_back(
+      ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) { OnVerdict(v); }));
   ctx.log().info("lexicon {} {} sha256 {}", lex_.name, lex_.version, lex_.sha256);
 }
 

@@ -4,8 +4,7 @@
 
 namespace groundcell::ledger {
 
-Ledger::Ledger(ServiceContext& ctx)
-    : ctx_(ctx), core_(ctx.Param("path", ctx.options().run_dir + "/ledger.jsonl")) {
+Ledger::Ledger(ServiceContext& ctx) : ctx_(ctx), core_(ctx.Param("path", ctx.options().run_dir + "/ledger.jsonl")) {
   const bool heartbeats = ctx.Param("heartbeats", "false") == "true";
   for (const TopicSpec* t : AllTopics()) {
     if (t->profile == "bench") continue;

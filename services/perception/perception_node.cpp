@@ -9,6 +9,7 @@
 #include "groundcell/frames_manifest.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
 #include "perception_core.hpp"
 
 namespace groundcell::perception {
@@ -26,15 +27,11 @@ std::string MaskDir(const ServiceContext& ctx, const std::string& session) {
   return root + "/masks/" + safe;
 }
 
-CellConfig CellOf(const ServiceContext& ctx) {
-  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
-}
-
 }  // namespace
 
 PerceptionService::PerceptionService(ServiceContext& ctx)
     : ctx_(ctx),
-      cell_(CellOf(ctx)),
+      cell_(ServiceCell(ctx)),
       assets_(LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
       scenes_(ctx.Advertise(topics::kScene)) {
   worker_ = std::thread([this] { Work(); });

@@ -5,6 +5,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
 
 namespace groundcell::schema {
 
@@ -13,15 +14,11 @@ namespace {
 constexpr size_t kMaxRemembered = 20000;
 constexpr int64_t kWaitForRecordNs = 1'000'000'000;
 
-CellConfig CellOf(const ServiceContext& ctx) {
-  return LoadCell(ctx.options().cell.empty() ? DefaultCellFile() : ctx.options().cell);
-}
-
 }  // namespace
 
 SchemaGate::SchemaGate(ServiceContext& ctx)
     : ctx_(ctx),
-      core_(CellOf(ctx), lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
+      core_(ServiceCell(ctx), lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
       intents_(ctx.Advertise(topics::kIntent)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
       security_(ctx.Advertise(topics::kSecurity)) {
@@ -31,15 +28,15 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
     Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id()});
   }));
   subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(), a.prov().root_id()});
+    Remember(a.id(),
+             {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(), a.prov().root_id()});
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
-  subs_.push_back(ctx.Subscribe(topics::kCandidate,
-                                [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
-                                  if (seen_.Insert(c.id())) OnCandidate(c, false);
-                                }));
+  subs_.push_back(ctx.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
+    if (seen_.Insert(c.id())) OnCandidate(c, false);
+  }));
   ctx.log().info("cell {} ({} speakers, default viewpoint {}), lexicon sha256 {}", core_.cell().VersionString(),
                  core_.cell().speakers.size(), idl::ToString(core_.cell().default_viewpoint), core_.lexicon().sha256);
 }
@@ -77,7 +74,8 @@ void SchemaGate::Tick() {
 
 void SchemaGate::OnCandidate(const groundcell::ProposerCandidate& c, bool late) {
   auto it = said_.find(c.parent_id());
-  if (it == said_.end() || it->second.root != c.prov().root_id() || it->second.dialogue != c.prov().dialogue().to_string()) {
+  if (it == said_.end() || it->second.root != c.prov().root_id() ||
+      it->second.dialogue != c.prov().dialogue().to_string()) {
     if (it == said_.end() && !late) {
       waiting_.emplace_back(c, MonotonicNowNs() + kWaitForRecordNs);
       return;
@@ -126,12 +124,14 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
   v.stage(STAGE_SCHEMA);
   v.outcome(d.outcome);
   v.reason(d.reason);
-  for (size_t i = 0; i < d.conflict_set.size() && i < 8; ++i) v.conflict_set().push_back(Bounded(d.conflict_set[i], 128));
+  for (size_t i = 0; i < d.conflict_set.size() && i < 8; ++i)
+    v.conflict_set().push_back(Bounded(d.conflict_set[i], 128));
   for (size_t i = 0; i < d.unsatisfied.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(d.unsatisfied[i], 128));
   v.question(Bounded(d.question, 512));
   v.detail(Bounded(d.detail, 512));
-  v.id(DeriveRecordId("verdict", c.id(),
-                      std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
+  v.id(DeriveRecordId(
+      "verdict", c.id(),
+      std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
   groundcell::DialogueState ds;
   ds.dialogue(Bounded(dialogue, 64));
   ds.ref(Bounded(d.question_ref, 16));
