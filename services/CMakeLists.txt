@@ -1,5 +1,6 @@
 # One folder per process. Each gate is <gate>_core (plain logic, no DDS) + a thin node + main.
 add_subdirectory(lexicon)
+add_subdirectory(skills)
 add_subdirectory(watchdog)
 add_subdirectory(ledger)
 add_subdirectory(language_proposer)
