@@ -132,15 +132,8 @@ FrameImages SyntheticFrame(const groundcell::CellConfig& cell, const groundcell:
   const groundcell::CameraConfig& cam = cell.cameras.front();
   m.recording = s.name;
   m.cell_file = cell.file;
-  m.camera = cam.id;
+  groundcell::UseCamera(m, cam);
   m.calibrated = true;
-  m.calibration_generation = cam.calibration_generation;
-  m.width = cam.width;
-  m.height = cam.height;
-  m.fx = cam.fx;
-  m.fy = cam.fy;
-  m.cx = cam.cx;
-  m.cy = cam.cy;
   m.frames.resize(1);
   const groundcell::render::RenderedFrame r = groundcell::render::RenderState(s, cell, assets, 0.0, 0);
   return {r.bgr, r.depth_mm};

@@ -23,6 +23,17 @@ std::string FrameFile(YamlMap& m, std::string_view key, const fs::path& dir) {
 
 }  // namespace
 
+void UseCamera(FramesManifest& m, const CameraConfig& cam) {
+  m.camera = cam.id;
+  m.calibration_generation = cam.calibration_generation;
+  m.width = cam.width;
+  m.height = cam.height;
+  m.fx = cam.fx;
+  m.fy = cam.fy;
+  m.cx = cam.cx;
+  m.cy = cam.cy;
+}
+
 FramesManifest LoadFramesManifest(const std::string& file) {
   YamlMap root(LoadYamlFile(file), file, "");
   const fs::path dir = fs::path(file).parent_path();
@@ -110,16 +121,8 @@ FramesManifest ManifestFromScene(const SceneConfig& scene, const CellConfig& cel
   m.cell_file = fs::absolute(scene.cell_file).lexically_normal().string();
   m.camera = scene.frames.front().camera;
   m.calibrated = scene.calibrated;
-  const CameraConfig* cam = cell.Camera(m.camera);
-  m.calibration_generation = scene.calibration_generation.value_or(cam != nullptr ? cam->calibration_generation : 0);
-  if (cam != nullptr) {
-    m.width = cam->width;
-    m.height = cam->height;
-    m.fx = cam->fx;
-    m.fy = cam->fy;
-    m.cx = cam->cx;
-    m.cy = cam->cy;
-  }
+  if (const CameraConfig* cam = cell.Camera(m.camera)) UseCamera(m, *cam);
+  if (scene.calibration_generation) m.calibration_generation = *scene.calibration_generation;
   if (scene.intrinsics) {
     m.fx = (*scene.intrinsics)[0];
     m.fy = (*scene.intrinsics)[1];

@@ -26,6 +26,18 @@ groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& g
   return g;
 }
 
+groundcell::DialogueState MakeDialogueState(const std::string& dialogue, Outcome outcome, QuestionKind kind,
+                                            const std::string& ref, uint32_t asked_before, uint64_t verdict_id) {
+  const bool clarify = outcome == OUTCOME_CLARIFY;
+  groundcell::DialogueState ds;
+  ds.dialogue(Bounded(dialogue, 64));
+  ds.ref(Bounded(ref, 16));
+  ds.questions_asked(asked_before + (clarify ? 1 : 0));
+  ds.open_question(clarify ? kind : QUESTION_KIND_NONE);
+  ds.question_id(clarify ? verdict_id : 0);
+  return ds;
+}
+
 groundcell::Instruction MakeInstruction(const std::string& publisher, const std::string& dialogue,
                                         const std::string& speaker, const std::string& text, double said_at_s,
                                         const std::string& scene_ref) {

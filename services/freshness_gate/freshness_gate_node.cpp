@@ -84,9 +84,7 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   for (size_t i = 0; i < d.stale.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(d.stale[i], 128));
   v.detail(Bounded(d.detail, 512));
   v.id(DeriveRecordId("verdict", t.id(), "reject/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
-  groundcell::DialogueState ds;
-  ds.dialogue(Bounded(dialogue, 64));
-  v.dialogue_state(ds);
+  v.dialogue_state(MakeDialogueState(dialogue, OUTCOME_REJECT, QUESTION_KIND_NONE, "", 0, 0));
   verdicts_.Write(v);
   return true;
 }

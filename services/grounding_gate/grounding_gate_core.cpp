@@ -135,8 +135,7 @@ struct Resolution {
 
 class Grounder {
  public:
-  Grounder(const GroundingCore& core, const GroundingInput& in, const Scene& sc)
-      : core_(core), in_(in), intent_(in.intent->intent()), sc_(sc) {}
+  Grounder(const GroundingInput& in, const Scene& sc) : in_(in), intent_(in.intent->intent()), sc_(sc) {}
 
   GroundingDecision Run();
 
@@ -151,7 +150,6 @@ class Grounder {
   GroundingDecision Reject(Reason reason, const std::string& detail) const;
   std::string Desc(const std::string& ref) const { return schema::Describe(intent_, ref); }
 
-  const GroundingCore& core_;
   const GroundingInput& in_;
   const groundcell::TypedIntent& intent_;
   const Scene& sc_;
@@ -637,7 +635,7 @@ GroundingDecision GroundingCore::Ground(const GroundingInput& in) const {
   Scene sc{*in.snapshot, cell_, assets_};
   const CameraConfig* cam = cell_.Camera(in.snapshot->camera().to_string());
   if (cam != nullptr) sc.cam_T_base = cam->pose.Isometry().inverse();
-  Grounder g(*this, in, sc);
+  Grounder g(in, sc);
   return g.Run();
 }
 

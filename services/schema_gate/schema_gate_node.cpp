@@ -132,13 +132,7 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
   v.id(DeriveRecordId(
       "verdict", c.id(),
       std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
-  groundcell::DialogueState ds;
-  ds.dialogue(Bounded(dialogue, 64));
-  ds.ref(Bounded(d.question_ref, 16));
-  ds.questions_asked(asked + (d.outcome == OUTCOME_CLARIFY ? 1 : 0));
-  ds.open_question(d.outcome == OUTCOME_CLARIFY ? d.question_kind : QUESTION_KIND_NONE);
-  ds.question_id(d.outcome == OUTCOME_CLARIFY ? v.id() : 0);
-  v.dialogue_state(ds);
+  v.dialogue_state(MakeDialogueState(dialogue, d.outcome, d.question_kind, d.question_ref, asked, v.id()));
   if (d.outcome == OUTCOME_CLARIFY) questions_.Count(dialogue, v.id());
   if (d.security != SECURITY_KIND_NONE) {
     groundcell::SecurityEvent e;

@@ -296,15 +296,9 @@ FramesManifest RenderedManifest(const SceneConfig& scene, const CellConfig& cell
   m.file = (dir / "frames.yaml").string();
   m.recording = scene.name;
   m.cell_file = fs::absolute(scene.cell_file).lexically_normal().string();
-  m.camera = cam.id;
+  UseCamera(m, cam);
   m.calibrated = scene.calibrated;
-  m.calibration_generation = scene.calibration_generation.value_or(cam.calibration_generation);
-  m.fx = cam.fx;
-  m.fy = cam.fy;
-  m.cx = cam.cx;
-  m.cy = cam.cy;
-  m.width = cam.width;
-  m.height = cam.height;
+  if (scene.calibration_generation) m.calibration_generation = *scene.calibration_generation;
   m.gripper_holding = scene.gripper_holding.has_value();
   m.tool_ready = scene.tool_ready;
   for (size_t i = 0; i < frames.size(); ++i) {

@@ -35,6 +35,9 @@ struct FramesManifest {
   std::vector<ManifestFrame> frames;
 };
 
+/** Takes camera id, image size, intrinsics and calibration generation from a cell camera. */
+void UseCamera(FramesManifest& manifest, const CameraConfig& camera);
+
 /** Loads <file>; every frame file must exist. Throws ConfigError naming file, line and key. */
 FramesManifest LoadFramesManifest(const std::string& file);
 

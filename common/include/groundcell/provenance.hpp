@@ -4,13 +4,20 @@
 #include <string>
 #include <string_view>
 
-#include "gcidl_fast/language.h"
+#include "gcidl_fast/pipeline.h"
 
 namespace groundcell {
 
 /** Provenance of a record published now by `publisher`. */
 groundcell::Provenance MakeProvenance(const std::string& publisher, uint64_t root_id, const std::string& dialogue,
                                       const groundcell::VersionTuple& versions, double use_time_s);
+
+/**
+ * The dialogue state a gate's verdict carries: a clarify opens `kind` about `ref` as question
+ * `verdict_id` and counts as one more question; any other outcome leaves no question open.
+ */
+groundcell::DialogueState MakeDialogueState(const std::string& dialogue, Outcome outcome, QuestionKind kind,
+                                            const std::string& ref, uint32_t asked_before, uint64_t verdict_id);
 
 /** A gate-pass entry for a lineage. */
 groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& gate);

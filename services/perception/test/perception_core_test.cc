@@ -596,15 +596,8 @@ const Synthetic& SyntheticFrames() {
     m.file = "synthetic";
     m.recording = "synthetic";
     m.cell_file = Cell().file;
-    m.camera = cam.id;
+    UseCamera(m, cam);
     m.calibrated = true;
-    m.calibration_generation = cam.calibration_generation;
-    m.fx = cam.fx;
-    m.fy = cam.fy;
-    m.cx = cam.cx;
-    m.cy = cam.cy;
-    m.width = cam.width;
-    m.height = cam.height;
     for (uint32_t k = 0; k < 2; ++k) {
       ManifestFrame f;
       f.index = k;
