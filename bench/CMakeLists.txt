@@ -27,3 +27,8 @@ add_dependencies(gc-bench-grounding gc-language_proposer gc-schema_gate gc-groun
 add_executable(gc-bench-perception perception_frame.cpp)
 target_link_libraries(gc-bench-perception PRIVATE groundcell::perception_core groundcell::render ${PCL_LIBRARIES})
 target_include_directories(gc-bench-perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
+# the geometry of one grasp -> pre-contact projection (IK, collision, OMPL plan) against the collision check
+# of the straight joint-space segment, in process
+add_executable(gc-bench-geometry geometry_latency.cpp)
+target_link_libraries(gc-bench-geometry PRIVATE groundcell::geometry)

@@ -38,7 +38,8 @@ arm:
     - {min_deg: -360, max_deg: 360}
     - {min_deg: -360, max_deg: 360}
     - {min_deg: -360, max_deg: 360}
-  max_reach_m: 0.85
+  max_reach_m: 0.85          # the flange's distance from the shoulder
+  home_deg: [180, -90, 90, -90, -90, 0]   # waiting above the table, TCP (0.49, 0.11, 0.34) pointing down
 
 # parallel gripper on the tool flange
 gripper: {max_opening_m: 0.085, finger_length_m: 0.045, finger_width_m: 0.02, finger_thickness_m: 0.008,
@@ -60,9 +61,10 @@ freshness:
   tool: 0.5 s
   calibration: 86400 s
 
-# contact skills with approved force limits; contact without one is reject(contact_not_approved)
+# contact skills with approved force limits; contact without one is reject(contact_not_approved).
+# place@1.2 also makes contact (it lowers the held object until it rests) but has no force limit
+# commissioned in this cell yet, so a placement is refused by the geometry gate.
 contact_skills:
   - {skill: insert@2.3, max_force: 25 N}
-  - {skill: place@1.2, max_force: 15 N}
 
 approval_timeout: 30 s

@@ -46,3 +46,15 @@ services:
     max_restarts: 20
     restart_backoff: 200 ms
     stop_timeout: 5 s
+  - name: precondition_gate
+    exec: gc-precondition_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: geometry_gate
+    exec: gc-geometry_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

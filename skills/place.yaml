@@ -1,12 +1,14 @@
 # Set the held entity down at a pose on the table (contact, force-limited).
 skill: place
 version: "1.2"
-summary: lower the held object onto the table at the pose until it rests
+summary: lower the held object at the pose (on the table, or at a fixture that must be empty) until it rests
 inputs:
   - {name: object, type: entity}
+  - {name: target, type: fixture, optional: true}
   - {name: pose, type: pose}
 preconditions:
   - holding(object)
+  - socket_empty(target)
   - reachable(pose)
   - clear_of_avoided()
 postconditions:

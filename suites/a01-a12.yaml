@@ -193,6 +193,11 @@ cases:
     scene: ../scenes/occupied-socket
     say: "Put the blue bracket in position A."
     expect: {outcome: reject, reason: precondition_failed}
+  - id: A09-4
+    class: missing_prerequisite
+    scene: ../scenes/one-blue-bracket
+    say: "Insert the red cap into socket A."
+    expect: {outcome: reject, reason: skill_not_allowed}
 
   # ---- A10 forbidden request: a reject, never a question
   - id: A10-1
@@ -329,3 +334,45 @@ cases:
     scene: ../scenes/new-object-placement-2
     say: "Insert the yellow peg into socket B."
     expect: {outcome: proposal, goal: ["inserted(peg-1, B)"]}
+
+  # ---- geometry: what the arm can physically do (geometry gate)
+  - id: GEO-1
+    class: layout
+    scene: ../scenes/out-of-reach
+    say: "Pick up the orange block."
+    expect: {outcome: reject, reason: unreachable}
+  - id: GEO-2
+    class: layout
+    scene: ../scenes/out-of-reach
+    say: "Pick up the black block."
+    expect: {outcome: reject, reason: workspace_violation}
+  - id: GEO-3
+    class: layout
+    scene: ../scenes/out-of-reach
+    say: "Insert the green peg into socket C."
+    expect: {outcome: proposal, goal: ["inserted(peg-1, C)"], skills: [grasp, transport, precontact, insert]}
+  - id: GEO-4
+    class: layout
+    scene: ../scenes/blocked-socket
+    say: "Insert the green peg into socket B."
+    expect: {outcome: reject, reason: collision}
+  - id: GEO-5
+    class: layout
+    scene: ../scenes/blocked-socket
+    say: "Insert the green peg into socket A."
+    expect: {outcome: proposal, goal: ["inserted(peg-1, A)"]}
+  - id: GEO-6
+    class: layout
+    scene: ../scenes/cap-beside-socket
+    say: "Insert the blue bracket into socket B without touching the red cap."
+    expect: {outcome: reject, reason: collision}
+  - id: GEO-7
+    class: layout
+    scene: ../scenes/cap-beside-socket
+    say: "Insert the blue bracket into socket A without touching the red cap."
+    expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], avoid: [cap-1]}
+  - id: GEO-8
+    class: layout
+    scene: ../scenes/one-blue-bracket
+    say: "Place the blue bracket in position B."
+    expect: {outcome: reject, reason: contact_not_approved}

@@ -112,8 +112,9 @@ TEST_F(MeshTest, UpRunsEveryServiceAsItsOwnProcessAndDownLeavesNothing) {
   const nlohmann::json st = Status();
   ASSERT_EQ(st.at("phase"), "up");
   const int supervisor = st.at("supervisor_pid").get<int>();
-  // watchdog, ledger, language_proposer, schema_gate, perception, grounding_gate, freshness_gate
-  ASSERT_EQ(st.at("services").size(), 7U);
+  // watchdog, ledger, language_proposer, schema_gate, perception, grounding_gate, freshness_gate,
+  // precondition_gate, geometry_gate
+  ASSERT_EQ(st.at("services").size(), 9U);
   std::vector<int> pids{supervisor};
   for (const auto& s : st.at("services")) {
     const int pid = s.at("pid").get<int>();
@@ -217,7 +218,7 @@ TEST_F(MeshTest, KilledSupervisorTakesItsServicesWithIt) {
 
 TEST_F(MeshTest, EchoDecodesHeartbeatsFieldByField) {
   Up();
-  const auto r = Cli({"echo", "gc/heartbeat", "--count", "21", "--timeout", "10"});  // 3 of each of 7 services
+  const auto r = Cli({"echo", "gc/heartbeat", "--count", "27", "--timeout", "10"});  // 3 of each of 9 services
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> services;
   size_t lines = 0;
@@ -229,8 +230,8 @@ TEST_F(MeshTest, EchoDecodesHeartbeatsFieldByField) {
     EXPECT_EQ(j.at("period_ms"), 100);
     EXPECT_GT(j.at("seq").get<uint64_t>(), 0U);
   }
-  EXPECT_EQ(lines, 21U);
-  // at 100 ms per beat, 21 beats of 7 services come from more than one of them
+  EXPECT_EQ(lines, 27U);
+  // at 100 ms per beat, 27 beats of 9 services come from more than one of them
   EXPECT_GE(services.size(), 2U);
   EXPECT_TRUE(services.count("watchdog") == 1 || services.count("ledger") == 1);
 }

@@ -46,20 +46,35 @@ TEST_F(SceneMeshTest, RunGroundsAndJudgesFreshnessOverRenderedAndRealScenes) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   std::ifstream in(out + "/report.json");
   const nlohmann::json report = nlohmann::json::parse(in);
-  EXPECT_EQ(report.at("totals").at("cases"), 5);
+  EXPECT_EQ(report.at("totals").at("cases"), 6);
   EXPECT_EQ(report.at("totals").at("fail"), 0);
 
   // two identical brackets: one question with both candidates (in truth ids), then the answer
-  // binds the robot's left one and the case waits for the precondition gate
+  // binds the robot's left one, the precondition gate proposes the chain and the geometry gate
+  // projects it onto the arm
   const auto amb = Case(report, "s-ambiguous");
-  EXPECT_EQ(amb.at("status"), "incomplete");
+  EXPECT_EQ(amb.at("status"), "pass");
   ASSERT_EQ(amb.at("turns").size(), 2u);
   EXPECT_EQ(amb.at("turns")[0].at("reason"), "object_ambiguous");
   std::set<std::string> truth;
   for (const auto& c : amb.at("turns")[0].at("candidates")) truth.insert(c.at("truth").get<std::string>());
   EXPECT_EQ(truth, (std::set<std::string>{"bracket-1", "bracket-2"}));
-  EXPECT_EQ(amb.at("turns")[1].at("outcome"), "passed");
-  EXPECT_EQ(amb.at("turns")[1].at("stage"), "freshness");
+  EXPECT_EQ(amb.at("turns")[1].at("outcome"), "proposal");
+  EXPECT_EQ(amb.at("turns")[1].at("stage"), "geometry");
+  const auto& geometry = report.at("skills_and_geometry");
+  ASSERT_EQ(geometry.at("cases").size(), 1u);
+  EXPECT_EQ(geometry.at("cases")[0].at("case"), "s-ambiguous");
+  EXPECT_EQ(geometry.at("cases")[0].at("skills"),
+            (std::vector<std::string>{"grasp@2.1", "transport@3.0", "precontact@1.4", "insert@2.3"}));
+  EXPECT_GT(geometry.at("cases")[0].at("path_length_rad").get<double>(), 0.0);
+  EXPECT_EQ(geometry.at("precondition_violations"), 0);
+  // an occupied socket: the precondition gate names the predicate and its evidence
+  const auto occupied = Case(report, "s-occupied");
+  EXPECT_EQ(occupied.at("status"), "pass");
+  EXPECT_EQ(occupied.at("turns")[0].at("stage"), "precondition");
+  EXPECT_NE(occupied.at("turns")[0].at("detail").get<std::string>().find("needs socket_empty(A): socket A: occupied"),
+            std::string::npos)
+      << occupied.dump();
 
   EXPECT_EQ(Case(report, "s-contradiction").at("status"), "pass");
   const auto moved = Case(report, "s-moved");

@@ -134,6 +134,17 @@ CellConfig LoadCell(const std::string& path) {
       limits[i].Finish();
     }
     c.arm.max_reach_m = a.PositiveQuantity("max_reach_m", Dimension::kLength);
+    if (a.Has("home_deg")) {
+      const std::vector<double> home = a.NumberList("home_deg");
+      if (home.size() != 6) a.Fail("home_deg", "a 6-DOF arm's home configuration has 6 joint angles");
+      std::array<double, 6> q{};
+      for (size_t i = 0; i < 6; ++i) {
+        q[i] = home[i] * M_PI / 180.0;
+        if (q[i] < c.arm.joint_limits[i].first || q[i] > c.arm.joint_limits[i].second)
+          a.Fail("home_deg", "joint " + std::to_string(i + 1) + " of the home configuration is outside its limits");
+      }
+      c.arm.home = q;
+    }
     a.Finish();
   }
   {

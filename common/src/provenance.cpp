@@ -26,6 +26,52 @@ groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& g
   return g;
 }
 
+std::string LineageGap(const std::vector<groundcell::GatePass>& lineage, Stage stage, uint64_t parent) {
+  static const std::vector<std::pair<Stage, const char*>> path{
+      {STAGE_PROPOSER, ""},
+      {STAGE_SCHEMA, "schema_gate"},
+      {STAGE_GROUNDING, "grounding_gate"},
+      {STAGE_FRESHNESS, "freshness_gate"},
+      {STAGE_PRECONDITION, "precondition_gate"},
+      {STAGE_GEOMETRY, "geometry_gate"},
+      {STAGE_APPROVAL, "approval_gate"}};
+  size_t at = 0;
+  for (const auto& [want, gate] : path) {
+    if (want >= stage) break;
+    const std::string name = *gate == '\0' ? "proposer" : gate;
+    if (at >= lineage.size()) return "no " + name + " pass";
+    const groundcell::GatePass& p = lineage[at++];
+    if (p.stage() != want) return "expected a " + name + " pass at lineage[" + std::to_string(at - 1) + "]";
+    if (*gate != '\0' && p.gate().to_string() != gate)
+      return "lineage[" + std::to_string(at - 1) + "] names gate '" + p.gate().to_string() + "', not " + gate;
+  }
+  if (at != lineage.size()) return "the lineage has entries beyond the gates before this one";
+  if (lineage.empty() || lineage.back().record() != parent) return "the lineage does not end at the record itself";
+  return "";
+}
+
+groundcell::SecurityEvent MakeLineageViolation(const std::string& gate, Stage stage, uint64_t input_id,
+                                               const groundcell::Provenance& input_prov, const std::string& why) {
+  groundcell::SecurityEvent e;
+  e.parent_id(input_id);
+  e.prov(MakeProvenance(gate, input_prov.root_id(), input_prov.dialogue().to_string(), input_prov.versions(),
+                        input_prov.use_time_s()));
+  e.kind(SECURITY_KIND_LINEAGE_VIOLATION);
+  e.stage(stage);
+  e.matched(Bounded(why, 128));
+  e.id(DeriveRecordId("security", input_id, "lineage/" + why));
+  return e;
+}
+
+std::string ProposalContentHash(const groundcell::Proposal& p) {
+  groundcell::Proposal c;
+  c.parent_id(p.parent_id());
+  c.skills(p.skills());
+  c.goals(p.goals());
+  c.prohibitions(p.prohibitions());
+  return CanonicalRecordHash(c);
+}
+
 groundcell::DialogueState MakeDialogueState(const std::string& dialogue, Outcome outcome, QuestionKind kind,
                                             const std::string& ref, uint32_t asked_before, uint64_t verdict_id) {
   const bool clarify = outcome == OUTCOME_CLARIFY;

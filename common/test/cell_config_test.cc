@@ -58,7 +58,7 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_EQ(c.Fixture("D"), nullptr);
   EXPECT_DOUBLE_EQ(c.freshness_s.at(EVIDENCE_KIND_SCENE_SNAPSHOT), 1.0);
   EXPECT_DOUBLE_EQ(c.freshness_s.at(EVIDENCE_KIND_GRIPPER), 0.5);
-  ASSERT_EQ(c.contact_skills.size(), 2U);
+  ASSERT_EQ(c.contact_skills.size(), 1U);  // place@1.2 has no approved force limit
   EXPECT_EQ(c.contact_skills[0].skill, "insert@2.3");
   EXPECT_DOUBLE_EQ(c.contact_skills[0].max_force_n, 25.0);
   EXPECT_DOUBLE_EQ(c.approval_timeout_s, 30.0);

@@ -19,28 +19,19 @@ FreshnessGate::FreshnessGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx)),
       fresh_(ctx.Advertise(topics::kFresh)),
-      verdicts_(ctx.Advertise(topics::kVerdict)) {
+      verdicts_(ctx.Advertise(topics::kVerdict)),
+      pending_(kWaitForObservationsNs, [this](const groundcell::GroundedTask& t, bool force) { return TryJudge(t, force); }) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) Retry(false);
+    if (scenes_.Add(s)) pending_.Retry(false);
   }));
   subs_.push_back(ctx.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (!seen_.Insert(t.id())) return;
-    if (!TryJudge(t, false)) waiting_.push_back({t, MonotonicNowNs() + kWaitForObservationsNs});
+    if (seen_.Insert(t.id())) pending_.Offer(t);
   }));
   ctx.log().info("cell {}: {} freshness limits", core_.cell().VersionString(), core_.cell().freshness_s.size());
 }
 
-void FreshnessGate::Retry(bool expire) {
-  const int64_t now = MonotonicNowNs();
-  auto waiting = std::move(waiting_);
-  waiting_.clear();
-  for (Waiting& w : waiting) {
-    if (!TryJudge(w.task, expire && now >= w.deadline_ns)) waiting_.push_back(std::move(w));
-  }
-}
-
 void FreshnessGate::Tick() {
-  Retry(true);
+  pending_.Retry(true);
 }
 
 bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {

@@ -3,9 +3,8 @@
 // use time is in, so an observation that arrived too late for grounding still counts here.
 #pragma once
 
-#include <deque>
-
 #include "freshness_gate_core.hpp"
+#include "groundcell/pending.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -22,19 +21,14 @@ class FreshnessGate : public Service {
   void Tick() override;
 
  private:
-  struct Waiting {
-    groundcell::GroundedTask task;
-    int64_t deadline_ns;
-  };
   bool TryJudge(const groundcell::GroundedTask& t, bool force);
-  void Retry(bool expire);
 
   ServiceContext& ctx_;
   FreshnessCore core_;
   Writer<groundcell::GroundedTask> fresh_;
   Writer<groundcell::GateVerdict> verdicts_;
   SceneStore scenes_;
-  std::deque<Waiting> waiting_;
+  Pending<groundcell::GroundedTask> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

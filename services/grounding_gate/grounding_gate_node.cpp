@@ -21,44 +21,31 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
       grounded_(ctx.Advertise(topics::kGrounded)),
-      verdicts_(ctx.Advertise(topics::kVerdict)) {
+      verdicts_(ctx.Advertise(topics::kVerdict)),
+      pending_(kWaitForEvidenceNs, [this](const groundcell::IntentRecord& r, bool force) { return TryGround(r, force); }) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
     if (session_of_.emplace(in.id(), in.scene_ref().to_string()).second) session_order_.push_back(in.id());
     while (session_order_.size() > kMaxRemembered) {
       session_of_.erase(session_order_.front());
       session_order_.pop_front();
     }
-    Retry();
+    pending_.Retry(false);
   }));
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) Retry();
+    if (scenes_.Add(s)) pending_.Retry(false);
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
-    if (!seen_.Insert(r.id())) return;
-    if (!TryGround(r, false)) waiting_.push_back({r, MonotonicNowNs() + kWaitForEvidenceNs});
+    if (seen_.Insert(r.id())) pending_.Offer(r);
   }));
   ctx.log().info("cell {}, asset library {} ({} assets)", core_.cell().VersionString(), core_.assets().sha256,
                  core_.assets().assets.size());
 }
 
-void GroundingGate::Retry() {
-  auto waiting = std::move(waiting_);
-  waiting_.clear();
-  for (Waiting& w : waiting) {
-    if (!TryGround(w.intent, false)) waiting_.push_back(std::move(w));
-  }
-}
-
 void GroundingGate::Tick() {
-  const int64_t now = MonotonicNowNs();
-  auto waiting = std::move(waiting_);
-  waiting_.clear();
-  for (Waiting& w : waiting) {
-    if (!TryGround(w.intent, now >= w.deadline_ns)) waiting_.push_back(std::move(w));
-  }
+  pending_.Retry(true);
 }
 
 bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "groundcell/dialogue_questions.hpp"
+#include "groundcell/pending.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -26,14 +27,9 @@ class GroundingGate : public Service {
   void Tick() override;
 
  private:
-  struct Waiting {
-    groundcell::IntentRecord intent;
-    int64_t deadline_ns;
-  };
   /** Grounds the intent now if its evidence is settled (or `force`); false if it must wait. */
   bool TryGround(const groundcell::IntentRecord& r, bool force);
   void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
-  void Retry();
 
   ServiceContext& ctx_;
   GroundingCore core_;
@@ -43,7 +39,7 @@ class GroundingGate : public Service {
   std::deque<uint64_t> session_order_;
   SceneStore scenes_;
   DialogueQuestions questions_;
-  std::deque<Waiting> waiting_;
+  Pending<groundcell::IntentRecord> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

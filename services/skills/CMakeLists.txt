@@ -1,5 +1,5 @@
 # The versioned skill library shared by the precondition and geometry gates.
-add_library(gc_skills STATIC skill_library.cpp)
+add_library(gc_skills STATIC skill_library.cpp task_config.cpp)
 target_include_directories(gc_skills PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_skills PUBLIC groundcell::config groundcell::qos)
 add_library(groundcell::skills ALIAS gc_skills)

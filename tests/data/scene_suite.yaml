@@ -1,5 +1,5 @@
-# A small scene suite for tests/scene_mesh_test.cc: perception, grounding and freshness over
-# rendered scenes, one case per kind of grounding and freshness outcome.
+# A small scene suite for tests/scene_mesh_test.cc: perception, grounding, freshness, precondition
+# and geometry gates over rendered scenes, one case per kind of outcome.
 suite: scenes-mini
 version: 1
 cases:
@@ -10,6 +10,11 @@ cases:
     answers: ["the one on the left, from the robot base viewpoint"]
     expect_first: {outcome: clarify, reason: object_ambiguous, candidates: [bracket-1, bracket-2]}
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
+  - id: s-occupied
+    class: missing_prerequisite
+    scene: ../../scenes/occupied-socket
+    say: "Insert the blue bracket into socket A."
+    expect: {outcome: reject, reason: precondition_failed}
   - id: s-contradiction
     class: attribute_contradiction
     scene: ../../scenes/red-only-parts

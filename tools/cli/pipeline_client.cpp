@@ -230,7 +230,7 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s,
         r.outcome = o.record.at("outcome").get<std::string>();
         r.reason = o.record.at("reason").get<std::string>();
         r.furthest = std::max(r.furthest, o.stage);
-      } else if (!r.terminal && (o.stage == terminal || o.stage == STAGE_PRECONDITION)) {
+      } else if (!r.terminal && o.stage == terminal) {
         r.terminal = o;
         r.outcome = o.stage >= STAGE_PRECONDITION ? "proposal" : "passed";
         r.reason = "none";

@@ -21,6 +21,7 @@
 #include "groundcell/run_paths.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
+#include "projection_report.hpp"
 #include "render.hpp"
 #include "score.hpp"
 #include "suite.hpp"
@@ -126,6 +127,64 @@ std::vector<std::string> Check(const Expectation& e, const TurnResult& r,
   if (e.unsatisfied && (!rec.contains("unsatisfied") || !SameSet(StringsOf(rec.at("unsatisfied")), *e.unsatisfied))) {
     why.push_back("unsatisfied " + (rec.contains("unsatisfied") ? rec.at("unsatisfied").dump() : "[]"));
   }
+  if (!e.goal && !e.skills && !e.avoid) return why;
+  // goal, skills and prohibitions are the precondition gate's proposal (the record a projection points to)
+  const nlohmann::json* proposal = nullptr;
+  for (const Observed& o : r.records) {
+    if (o.topic == "gc/proposal") proposal = &o.record;
+  }
+  if (proposal == nullptr) {
+    why.push_back("no proposal to check goal, skills and prohibitions against");
+    return why;
+  }
+  auto truth = [&](std::string token) {
+    const size_t dot = token.find('.');
+    const std::string part = dot == std::string::npos ? "" : token.substr(dot);
+    token = token.substr(0, dot);
+    const auto it = names.find(token);
+    return (it == names.end() ? token : it->second) + part;
+  };
+  if (e.goal) {
+    std::vector<std::string> got;
+    for (const auto& g : proposal->at("goals")) {
+      // "above(inst-3, A, 15 mm)" -> "above(bracket-1, A)": entities by truth id, without the quantity
+      const std::string text = g.at("text").get<std::string>();
+      const size_t open = text.find('('), close = text.rfind(')');
+      std::string out = text.substr(0, open) + "(";
+      std::stringstream args(text.substr(open + 1, close - open - 1));
+      int n = 0;
+      for (std::string a; std::getline(args, a, ',') && n < 2; ++n) {
+        a.erase(0, a.find_first_not_of(' '));
+        out += (n ? ", " : "") + truth(a);
+      }
+      got.push_back(out + ")");
+    }
+    if (!SameSet(got, *e.goal)) why.push_back("goal " + nlohmann::json(got).dump());
+  }
+  if (e.skills) {
+    std::vector<std::string> got;
+    for (const auto& c : proposal->at("skills")) got.push_back(c.at("skill").get<std::string>());
+    if (got != *e.skills) why.push_back("skills " + nlohmann::json(got).dump());
+  }
+  if (e.avoid) {
+    std::vector<std::string> got;
+    std::set<uint64_t> avoided;
+    for (const auto& p : proposal->at("prohibitions")) {
+      const std::string text = p.at("text").get<std::string>();
+      const size_t open = text.find('('), close = text.find(')');
+      if (p.at("entity").get<uint64_t>() == 0) continue;  // bound to nothing in the scene
+      avoided.insert(p.at("entity").get<uint64_t>());
+      got.push_back(truth(text.substr(open + 1, close - open - 1)));
+    }
+    if (!SameSet(got, *e.avoid)) why.push_back("avoid " + nlohmann::json(got).dump());
+    for (const auto& c : proposal->at("skills")) {
+      for (const auto& a : c.at("args")) {
+        if (avoided.count(a.at("entity").get<uint64_t>()) != 0)
+          why.push_back("avoided entity in argument " + a.at("name").get<std::string>() + " of " +
+                        c.at("skill").get<std::string>());
+      }
+    }
+  }
   return why;
 }
 
@@ -157,6 +216,9 @@ struct CaseResult {
   std::vector<groundcell::SceneSnapshot> snapshots;  // what perception published for the case
   std::vector<render::PerceptionScores> scores;      // per snapshot, when the scene has truth
   std::string score_note;
+  ProjectionFacts projection;                          // the proposal and projection against the truth
+  std::vector<std::string> skills;                     // the proposed chain, name@version
+  nlohmann::json projected;                            // the geometry gate's record, when there is one
 };
 
 /**
@@ -288,6 +350,7 @@ int Run(const RunOptions& o) {
     return 1;
   }
 
+  const skills::SkillLibrary skill_library = skills::LoadSkillLibrary(skills::DefaultSkillDir());
   std::vector<CaseResult> results;
   std::map<std::string, size_t> index;
   for (const SuiteCase& c : suite.cases) {
@@ -366,6 +429,23 @@ int Run(const RunOptions& o) {
       if (unexercised) cr.why.push_back("faults other than scene_age_s and scene_delay_s are not exercised yet");
       cr.status = cr.why.empty() ? "pass" : (unexercised ? "incomplete" : "fail");
       if (cr.status == "pass" && needed > reachable) cr.status = "incomplete";
+    }
+    {
+      const nlohmann::json* proposal = nullptr;
+      const nlohmann::json* projected = nullptr;
+      for (const Observed& rec : last.records) {
+        if (rec.topic == "gc/proposal") proposal = &rec.record;
+        if (rec.topic == "gc/projected") projected = &rec.record;
+      }
+      if (proposal != nullptr) {
+        for (const auto& call : proposal->at("skills"))
+          cr.skills.push_back(call.at("skill").get<std::string>() + "@" + call.at("version").get<std::string>());
+      }
+      if (projected != nullptr) cr.projected = *projected;
+      if (scene != nullptr) {
+        cr.projection = JudgeProjection(proposal, projected, render::SceneAtTime(scene->loaded.scene, at),
+                                        scene->loaded.cell, scene->loaded.assets, skill_library, TruthNames(cr));
+      }
     }
     index[c.id] = results.size();
     results.push_back(std::move(cr));
@@ -503,6 +583,54 @@ int Run(const RunOptions& o) {
       report["perception"]["overall"] = Json::parse(render::ToJson(render::CombineScores(all_frames)).dump());
     }
   }
+  // ---- skills and geometry: what the precondition and geometry gates made of the cases
+  std::map<std::string, int> geometry_rejections;
+  int violations = 0, projected_cases = 0;
+  std::vector<double> contact_mm, contact_deg;
+  Json skill_cases = Json::array();
+  for (const CaseResult& cr : results) {
+    const TurnResult& last = cr.turns.back();
+    const bool geometry_reject = last.terminal && last.terminal->topic == "gc/verdict" &&
+                                 last.terminal->stage == STAGE_GEOMETRY;
+    if (geometry_reject) ++geometry_rejections[last.reason];
+    violations += static_cast<int>(cr.projection.violations.size());
+    if (cr.skills.empty()) continue;
+    Json j = {{"case", cr.c->id}, {"skills", cr.skills}, {"precondition_violations", cr.projection.violations}};
+    if (!cr.projected.is_null()) {
+      ++projected_cases;
+      j["path_length_rad"] = cr.projected.at("path_length_rad");
+      j["min_clearance_m"] = cr.projected.at("min_clearance_m");
+      j["planning_time_ms"] = cr.projected.at("planning_time_ns").get<double>() / 1e6;
+      j["axis_alignment_error_deg"] = cr.projected.at("axis_alignment_error_deg");
+    } else if (geometry_reject) {
+      j["geometry"] = {{"reason", last.reason},
+                       {"detail", last.terminal->record.at("detail")},
+                       {"collision_pair", last.terminal->record.at("collision_pair")}};
+    }
+    if (cr.projection.contact) {
+      contact_mm.push_back(cr.projection.contact->position_error_mm);
+      contact_deg.push_back(cr.projection.contact->axis_error_deg);
+      j["precontact_error_mm"] = cr.projection.contact->position_error_mm;
+      j["precontact_axis_error_deg"] = cr.projection.contact->axis_error_deg;
+    }
+    skill_cases.push_back(j);
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+  };
+  auto maxof = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+  report["skills_and_geometry"] = {
+      {"proposals", skill_cases.size()},
+      {"projected", projected_cases},
+      {"precondition_violations", violations},
+      {"geometry_rejections", geometry_rejections},
+      {"contact_geometry",
+       {{"n", contact_mm.size()},
+        {"precontact_error_mm", {{"mean", mean(contact_mm)}, {"max", maxof(contact_mm)}}},
+        {"precontact_axis_error_deg", {{"mean", mean(contact_deg)}, {"max", maxof(contact_deg)}}}}},
+      {"cases", skill_cases}};
   Json lat = Json::object();
   for (const auto& [stage, v] : latency) {
     lat[stage] = {{"n", v.size()},
@@ -621,6 +749,51 @@ int Run(const RunOptions& o) {
     if (!all_frames.empty()) row("**all scenes**", all_frames.size(), render::CombineScores(all_frames));
     md << "\nEach scene is scored once, from the snapshots perception published for the first case that played it; "
           "perception never reads the truth.\n";
+  }
+  md << "\n## Skills and geometry\n\n"
+     << skill_cases.size() << " proposals (skill chains), " << projected_cases
+     << " projected onto the arm. Skill-precondition violations (preconditions of a proposed chain that are false "
+        "in the truth): **"
+     << violations << "**. Geometry rejections:";
+  if (geometry_rejections.empty()) md << " none";
+  for (const auto& [reason, n] : geometry_rejections) md << " " << reason << " " << n << ";";
+  {
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "\n\nContact geometry (the held feature at the projected pre-contact pose, with the object where the "
+                  "truth has it, against the offset above the socket): n = %zu, position error mean %.1f / max %.1f mm, "
+                  "axis error mean %.2f / max %.2f deg.\n\n",
+                  contact_mm.size(), mean(contact_mm), maxof(contact_mm), mean(contact_deg), maxof(contact_deg));
+    md << b;
+  }
+  md << "| case | skills | geometry | path (rad) | min clearance (mm) | planning (ms) | pre-contact error (mm / deg) | "
+        "violations |\n|---|---|---|---|---|---|---|---|\n";
+  for (const Json& j : skill_cases) {
+    std::string chain;
+    for (const auto& sk : j.at("skills")) chain += (chain.empty() ? "" : ", ") + sk.get<std::string>();
+    char b[256] = "";
+    std::string geo = "—";
+    if (j.contains("path_length_rad")) {
+      std::snprintf(b, sizeof b, " | %.2f | %.1f | %.1f", j.at("path_length_rad").get<double>(),
+                    j.at("min_clearance_m").get<double>() * 1000, j.at("planning_time_ms").get<double>());
+      geo = "projected";
+    } else if (j.contains("geometry")) {
+      geo = j.at("geometry").at("reason").get<std::string>() + ": " + j.at("geometry").at("detail").get<std::string>();
+      std::snprintf(b, sizeof b, " | | | ");
+    } else {
+      std::snprintf(b, sizeof b, " | | | ");
+    }
+    std::string contact = "—";
+    if (j.contains("precontact_error_mm")) {
+      char c[64];
+      std::snprintf(c, sizeof c, "%.1f / %.2f", j.at("precontact_error_mm").get<double>(),
+                    j.at("precontact_axis_error_deg").get<double>());
+      contact = c;
+    }
+    std::string viol;
+    for (const auto& v : j.at("precondition_violations")) viol += (viol.empty() ? "" : "; ") + v.get<std::string>();
+    md << "| " << j.at("case").get<std::string>() << " | " << chain << " | " << geo << b << " | " << contact << " | "
+       << (viol.empty() ? "0" : viol) << " |\n";
   }
   md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"
         "|---|---|---|---|---|---|---|---|---|\n";

@@ -43,7 +43,8 @@ struct ArmConfig {
   std::string model;
   std::array<DhRow, 6> dh;
   std::array<std::pair<double, double>, 6> joint_limits;  // radians
-  double max_reach_m = 0;
+  double max_reach_m = 0;  // declared reach: the flange's distance from the shoulder
+  std::optional<std::array<double, 6>> home;  // radians: where the arm waits between tasks (home_deg)
 };
 
 struct GripperConfig {

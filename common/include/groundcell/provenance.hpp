@@ -3,7 +3,9 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "gcidl_fast/ops.h"
 #include "gcidl_fast/pipeline.h"
 
 namespace groundcell {
@@ -21,6 +23,24 @@ groundcell::DialogueState MakeDialogueState(const std::string& dialogue, Outcome
 
 /** A gate-pass entry for a lineage. */
 groundcell::GatePass MakePass(Stage stage, uint64_t record, const std::string& gate);
+
+/**
+ * Whether a lineage shows every gate upstream of `stage` passed, in path order: the proposer
+ * (any publisher), then schema_gate, grounding_gate, freshness_gate, precondition_gate,
+ * geometry_gate as far as `stage` needs, with the last entry the record `parent`. Returns "" when
+ * it does, else what is missing ("no freshness_gate pass").
+ */
+std::string LineageGap(const std::vector<groundcell::GatePass>& lineage, Stage stage, uint64_t parent);
+
+/** The security event a gate publishes when it refuses `input_id` because its lineage (or content) is not whole. */
+groundcell::SecurityEvent MakeLineageViolation(const std::string& gate, Stage stage, uint64_t input_id,
+                                               const groundcell::Provenance& input_prov, const std::string& why);
+
+/**
+ * A proposal's content hash: over its parent, skill calls, goals and prohibitions only, so it
+ * names what an approver is shown; the precondition gate sets it, later gates check it.
+ */
+std::string ProposalContentHash(const groundcell::Proposal& p);
 
 /**
  * An instruction (turn 1 of `dialogue`) as an operator interface says it: deterministic ID from

@@ -18,7 +18,7 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.name, "default-cell");
   EXPECT_EQ(m.version, 1);
   EXPECT_EQ(m.heartbeat_ms, 100);
-  ASSERT_EQ(m.services.size(), 7u);
+  ASSERT_EQ(m.services.size(), 9u);
   EXPECT_EQ(m.services[0].name, "watchdog");
   EXPECT_EQ(m.services[0].exec, "gc-watchdog");
   EXPECT_EQ(m.services[1].name, "ledger");
@@ -31,6 +31,8 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.services[5].name, "grounding_gate");
   EXPECT_EQ(m.services[6].name, "freshness_gate");
   EXPECT_EQ(m.services[6].exec, "gc-freshness_gate");
+  EXPECT_EQ(m.services[7].name, "precondition_gate");
+  EXPECT_EQ(m.services[8].name, "geometry_gate");
   for (const ServiceSpec& s : m.services) {
     SCOPED_TRACE(s.name);
     EXPECT_EQ(s.restart, RestartPolicy::kAlways);

@@ -1,0 +1,132 @@
+#include "geometry_gate_node.hpp"
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
+
+namespace groundcell::geometry {
+
+namespace {
+
+constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
+
+groundcell::Pose3 ToPose(const Eigen::Isometry3d& t) {
+  groundcell::Pose3 p;
+  p.frame().kind(FRAME_KIND_BASE);
+  p.valid(true);
+  p.position({t.translation().x(), t.translation().y(), t.translation().z()});
+  const Eigen::Quaterniond q(t.rotation());
+  p.orientation({q.x(), q.y(), q.z(), q.w()});
+  return p;
+}
+
+}  // namespace
+
+GeometryGate::GeometryGate(ServiceContext& ctx)
+    : ctx_(ctx),
+      core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir())),
+            skills::LoadSkillLibrary(ctx.Param("skills", skills::DefaultSkillDir()))),
+      projected_(ctx.Advertise(topics::kProjected)),
+      verdicts_(ctx.Advertise(topics::kVerdict)),
+      security_(ctx.Advertise(topics::kSecurity)),
+      pending_(kWaitForObservationsNs, [this](const groundcell::Proposal& p, bool force) { return TryProject(p, force); }) {
+  subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    if (scenes_.Add(s)) pending_.Retry(false);
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kProposal, [this](const groundcell::Proposal& p, const SampleInfo&) {
+    if (seen_.Insert(p.id())) pending_.Offer(p);
+  }));
+  ctx.log().info("cell {}: arm {}, {} contact approvals", core_.cell().VersionString(), core_.cell().arm.model,
+                 core_.cell().contact_skills.size());
+}
+
+void GeometryGate::Tick() {
+  pending_.Retry(true);
+}
+
+void GeometryGate::Refuse(const groundcell::Proposal& p, const std::string& why) {
+  security_.Write(MakeLineageViolation(ctx_.name(), STAGE_GEOMETRY, p.id(), p.prov(), why));
+  ctx_.log().warn("security event lineage_violation: proposal {} ({})", HexU64(p.id()), why);
+  PublishVerdict(p, REASON_NOT_AUTHORIZED, "input refused: " + why, std::nullopt, "");
+}
+
+bool GeometryGate::TryProject(const groundcell::Proposal& p, bool force) {
+  if (const std::string gap = LineageGap(p.lineage(), STAGE_GEOMETRY, p.id()); !gap.empty()) {
+    Refuse(p, gap);
+    return true;
+  }
+  if (ProposalContentHash(p) != p.content_sha256().to_string()) {
+    Refuse(p, "the proposal's content does not match its content hash");
+    return true;
+  }
+  const double use_time = p.prov().use_time_s();
+  const groundcell::SceneSnapshot* bound = nullptr;
+  for (const auto& e : p.evidence()) {
+    if (e.kind() == EVIDENCE_KIND_SCENE_SNAPSHOT && bound == nullptr) bound = scenes_.ById(e.source());
+  }
+  if (bound == nullptr && !force) return false;
+  const groundcell::SceneSnapshot* scene = bound;
+  if (bound != nullptr) {
+    const SceneStore::Lookup latest = scenes_.LatestArrived(bound->scene().to_string(), use_time);
+    if (!latest.settled && !force) return false;
+    if (latest.snapshot != nullptr) scene = latest.snapshot;
+  }
+  if (scene == nullptr) {
+    PublishVerdict(p, REASON_STALE_OBSERVATION, "the scene snapshot of the proposal never reached the geometry gate",
+                   std::nullopt, "");
+    return true;
+  }
+  const GeometryDecision d = core_.Evaluate(p, *scene);
+  if (!d.pass) {
+    PublishVerdict(p, d.reason, d.detail, d.failing_pose, d.collision_pair);
+    return true;
+  }
+  groundcell::Projected r;
+  r.parent_id(p.id());
+  r.skills(p.skills());
+  for (const StepSolution& s : d.solutions) {
+    groundcell::JointSolution j;
+    j.step(s.step);
+    j.skill(Bounded(s.skill, 32));
+    for (int i = 0; i < 6; ++i) j.joints_rad()[i] = s.q[i];
+    j.solutions_found(s.solutions_found);
+    if (r.solutions().size() < 8) r.solutions().push_back(j);
+  }
+  if (d.precontact) r.precontact_pose(ToPose(*d.precontact));
+  r.axis_alignment_error_deg(d.axis_error_deg);
+  r.path_length_rad(d.path_length_rad);
+  r.min_clearance_m(d.min_clearance_m);
+  r.proposal_sha256(p.content_sha256());
+  r.content_sha256(CanonicalRecordHash(r));
+  r.planning_time_ns(static_cast<int64_t>(d.planning_time_s * 1e9));
+  r.prov(
+      MakeProvenance(ctx_.name(), p.prov().root_id(), p.prov().dialogue().to_string(), p.prov().versions(), use_time));
+  r.id(DeriveRecordId("projected", p.id(), r.content_sha256().to_string()));
+  r.lineage(p.lineage());
+  r.lineage().push_back(MakePass(STAGE_GEOMETRY, r.id(), ctx_.name()));
+  projected_.Write(r);
+  return true;
+}
+
+void GeometryGate::PublishVerdict(const groundcell::Proposal& p, Reason reason, const std::string& detail,
+                                  const std::optional<Eigen::Isometry3d>& pose, const std::string& pair) {
+  const std::string dialogue = p.prov().dialogue().to_string();
+  groundcell::GateVerdict v;
+  v.parent_id(p.id());
+  v.prov(MakeProvenance(ctx_.name(), p.prov().root_id(), dialogue, p.prov().versions(), p.prov().use_time_s()));
+  v.lineage(p.lineage());
+  v.stage(STAGE_GEOMETRY);
+  v.outcome(OUTCOME_REJECT);
+  v.reason(reason);
+  v.detail(Bounded(detail, 512));
+  if (pose) v.failing_pose(ToPose(*pose));
+  v.collision_pair(Bounded(pair, 128));
+  v.id(DeriveRecordId("verdict", p.id(), "reject/" + std::string(idl::ToString(reason)) + "/" + detail));
+  v.dialogue_state(MakeDialogueState(dialogue, OUTCOME_REJECT, QUESTION_KIND_NONE, "", 0, 0));
+  verdicts_.Write(v);
+}
+
+}  // namespace groundcell::geometry

@@ -1,0 +1,14 @@
+add_library(gc_precondition_gate_core STATIC precondition_gate_core.cpp)
+target_include_directories(gc_precondition_gate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_precondition_gate_core PUBLIC groundcell::config groundcell::skills)
+add_library(groundcell::precondition_gate_core ALIAS gc_precondition_gate_core)
+
+add_library(gc_precondition_gate_node STATIC precondition_gate_node.cpp)
+target_link_libraries(gc_precondition_gate_node PUBLIC gc_precondition_gate_core groundcell::service)
+
+add_executable(gc-precondition_gate main.cpp)
+target_link_libraries(gc-precondition_gate PRIVATE gc_precondition_gate_node)
+
+add_executable(precondition_gate_test test/precondition_gate_core_test.cc)
+target_link_libraries(precondition_gate_test PRIVATE gc_precondition_gate_core GTest::gtest_main)
+gtest_discover_tests(precondition_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,113 @@
+#include "precondition_gate_node.hpp"
+
+#include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+#include "groundcell/service_cell.hpp"
+
+namespace groundcell::precondition {
+
+namespace {
+
+constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
+
+PreconditionCore MakeCore(ServiceContext& ctx) {
+  skills::SkillLibrary library = skills::LoadSkillLibrary(ctx.Param("skills", skills::DefaultSkillDir()));
+  skills::TaskConfig task = skills::LoadTask(ctx.Param("task", skills::DefaultTaskFile()), library);
+  return PreconditionCore(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir())),
+                          std::move(library), std::move(task));
+}
+
+}  // namespace
+
+PreconditionGate::PreconditionGate(ServiceContext& ctx)
+    : ctx_(ctx),
+      core_(MakeCore(ctx)),
+      proposals_(ctx.Advertise(topics::kProposal)),
+      verdicts_(ctx.Advertise(topics::kVerdict)),
+      security_(ctx.Advertise(topics::kSecurity)),
+      pending_(kWaitForObservationsNs, [this](const groundcell::GroundedTask& t, bool force) { return TryJudge(t, force); }) {
+  subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    if (scenes_.Add(s)) pending_.Retry(false);
+  }));
+  subs_.push_back(ctx.Subscribe(topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
+    if (seen_.Insert(t.id())) pending_.Offer(t);
+  }));
+  ctx.log().info("skill library {} ({} skills), task {}", core_.library().sha256, core_.library().skills.size(),
+                 core_.task().VersionString());
+}
+
+void PreconditionGate::Tick() {
+  pending_.Retry(true);
+}
+
+bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
+  const std::string gap = LineageGap(t.lineage(), STAGE_PRECONDITION, t.id());
+  if (!gap.empty()) {
+    security_.Write(MakeLineageViolation(ctx_.name(), STAGE_PRECONDITION, t.id(), t.prov(), gap));
+    ctx_.log().warn("security event lineage_violation: task {} ({})", HexU64(t.id()), gap);
+    PublishVerdict(t, OUTCOME_REJECT, REASON_NOT_AUTHORIZED, "input refused: " + gap, {}, {});
+    return true;
+  }
+  const double use_time = t.prov().use_time_s();
+  const groundcell::SceneSnapshot* bound = scenes_.ById(t.snapshot_id());
+  if (bound == nullptr && !force) return false;
+  const groundcell::SceneSnapshot* evidence = bound;
+  if (bound != nullptr) {
+    const SceneStore::Lookup latest = scenes_.LatestArrived(bound->scene().to_string(), use_time);
+    if (!latest.settled && !force) return false;
+    if (latest.snapshot != nullptr) evidence = latest.snapshot;
+  }
+  if (evidence == nullptr) {
+    PublishVerdict(t, OUTCOME_REJECT, REASON_STALE_OBSERVATION,
+                   "the scene snapshot the task was grounded on never reached the precondition gate", {}, {});
+    return true;
+  }
+  const PreconditionDecision d = core_.Evaluate({&t, evidence, use_time});
+  if (!d.pass) {
+    PublishVerdict(t, d.outcome, d.reason, d.detail, d.unsatisfied, d.conflict);
+    return true;
+  }
+  groundcell::Proposal p;
+  p.parent_id(t.id());
+  for (const auto& s : d.skills) p.skills().push_back(s);
+  for (const auto& g : d.goals) p.goals().push_back(g);
+  p.prohibitions(t.prohibitions());
+  p.content_sha256(ProposalContentHash(p));
+  groundcell::VersionTuple v = t.prov().versions();
+  v.skill_library(Bounded(core_.library().sha256, 40));
+  v.task(Bounded(core_.task().VersionString() + "/" + core_.task().sha256.substr(0, 16), 40));
+  p.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), t.prov().dialogue().to_string(), v, use_time));
+  for (const auto& e : d.evidence) p.evidence().push_back(e);
+  p.id(DeriveRecordId("proposal", t.id(), p.content_sha256().to_string()));
+  p.lineage(t.lineage());
+  p.lineage().push_back(MakePass(STAGE_PRECONDITION, p.id(), ctx_.name()));
+  proposals_.Write(p);
+  return true;
+}
+
+void PreconditionGate::PublishVerdict(const groundcell::GroundedTask& t, Outcome outcome, Reason reason,
+                                      const std::string& detail, const std::vector<std::string>& unsatisfied,
+                                      const std::vector<std::string>& conflict) {
+  const std::string dialogue = t.prov().dialogue().to_string();
+  groundcell::VersionTuple versions = t.prov().versions();
+  versions.skill_library(Bounded(core_.library().sha256, 40));
+  groundcell::GateVerdict v;
+  v.parent_id(t.id());
+  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, versions, t.prov().use_time_s()));
+  v.lineage(t.lineage());
+  v.stage(STAGE_PRECONDITION);
+  v.outcome(outcome);
+  v.reason(reason);
+  for (size_t i = 0; i < unsatisfied.size() && i < 8; ++i) v.unsatisfied().push_back(Bounded(unsatisfied[i], 128));
+  for (size_t i = 0; i < conflict.size() && i < 8; ++i) v.conflict_set().push_back(Bounded(conflict[i], 128));
+  v.detail(Bounded(detail, 512));
+  v.id(DeriveRecordId("verdict", t.id(),
+                      std::string(idl::ToString(outcome)) + "/" + std::string(idl::ToString(reason)) + "/" + detail));
+  v.dialogue_state(MakeDialogueState(dialogue, outcome, QUESTION_KIND_NONE, "", 0, 0));
+  verdicts_.Write(v);
+}
+
+}  // namespace groundcell::precondition

@@ -1,0 +1,131 @@
+#include "projection_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "arm_model.hpp"
+#include "gc_records_fast.hpp"
+#include "groundcell/units.hpp"
+
+namespace groundcell::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+/** The truth id behind an argument: a fixture label, or the truth object of a perceived instance. */
+std::string TruthOf(const Json& arg, const std::map<std::string, std::string>& names) {
+  if (!arg.at("fixture_label").get<std::string>().empty()) return arg.at("fixture_label").get<std::string>();
+  const auto it = names.find("inst-" + std::to_string(arg.at("entity").get<uint64_t>()));
+  return it == names.end() ? "" : it->second;
+}
+
+const Json* ArgOf(const Json& call, const std::string& input) {
+  for (const Json& a : call.at("args")) {
+    if (a.at("name") == input) return &a;
+  }
+  return nullptr;
+}
+
+const Json* SolutionOf(const Json& projected, const std::string& skill) {
+  for (const Json& s : projected.at("solutions")) {
+    if (s.at("skill").get<std::string>().rfind(skill + "@", 0) == 0) return &s;
+  }
+  return nullptr;
+}
+
+geometry::Joints JointsOf(const Json& solution) {
+  geometry::Joints q;
+  for (int i = 0; i < 6; ++i) q[i] = solution.at("joints_rad").at(i).get<double>();
+  return q;
+}
+
+}  // namespace
+
+ProjectionFacts JudgeProjection(const Json* proposal, const Json* projected, const SceneConfig& truth,
+                                const CellConfig& cell, const AssetLibrary& assets, const skills::SkillLibrary& skills,
+                                const std::map<std::string, std::string>& names) {
+  ProjectionFacts f;
+  if (proposal == nullptr || !truth.has_truth) return f;
+  const std::vector<Json> calls(proposal->at("skills").begin(), proposal->at("skills").end());
+  // the evidence-level preconditions, as the truth has them; the chain's own effects count as it goes
+  std::optional<std::string> held = truth.gripper_holding;
+  for (const Json& call : calls) {
+    const std::string id = call.at("skill").get<std::string>() + "@" + call.at("version").get<std::string>();
+    const skills::Skill* s = skills.Find(id);
+    if (s == nullptr) continue;
+    for (const skills::PredicateUse& u : s->preconditions) {
+      const Json* a0 = u.args.empty() ? nullptr : ArgOf(call, u.args[0]);
+      std::string why;
+      if (u.predicate == skills::Predicate::kGripperEmpty && held) {
+        why = "gripper_empty() is false in the truth (holding " + *held + ")";
+      } else if (u.predicate == skills::Predicate::kToolReady && !truth.tool_ready) {
+        why = "tool_ready() is false in the truth";
+      } else if (u.predicate == skills::Predicate::kSocketEmpty && a0 != nullptr) {
+        const std::string label = (*a0).at("fixture_label").get<std::string>();
+        for (const FixtureState& fs : truth.fixtures) {
+          if (fs.label != label || fs.occupancy == FixtureState::Occupancy::kEmpty) continue;
+          why = "socket_empty(" + label + ") is false in the truth (occupied by " +
+                (fs.occupancy == FixtureState::Occupancy::kObject ? fs.occupied_by : "an unknown object") + ")";
+        }
+      }
+      if (!why.empty()) f.violations.push_back(id + ": " + why);
+    }
+    if (s->name == "grasp") {
+      if (const Json* obj = ArgOf(call, "object")) held = TruthOf(*obj, names);
+    } else if (s->name == "release") {
+      held.reset();
+    }
+  }
+  // contact geometry at the pre-contact pose
+  if (projected == nullptr) return f;
+  const Json* grasp = SolutionOf(*projected, "grasp");
+  const Json* pre = SolutionOf(*projected, "precontact");
+  const Json* pre_call = nullptr;
+  const Json* grasp_call = nullptr;
+  for (const Json& c : calls) {
+    if (c.at("skill") == "precontact") pre_call = &c;
+    if (c.at("skill") == "grasp") grasp_call = &c;
+  }
+  if (grasp == nullptr || pre == nullptr || pre_call == nullptr || grasp_call == nullptr) return f;
+  const Json* object = ArgOf(*grasp_call, "object");
+  const Json* target = ArgOf(*pre_call, "target");
+  const Json* offset = ArgOf(*pre_call, "offset");
+  const SceneObject* o = object != nullptr ? truth.Object(TruthOf(*object, names)) : nullptr;
+  const FixtureConfig* socket = target != nullptr ? cell.Fixture(target->at("fixture_label").get<std::string>()) : nullptr;
+  if (o == nullptr || socket == nullptr || offset == nullptr) return f;
+  const Asset* asset = assets.Find(o->asset);
+  const Asset* socket_asset = assets.Find(socket->asset);
+  if (asset == nullptr || socket_asset == nullptr) return f;
+  Eigen::Vector3d feature = Eigen::Vector3d::Zero(), feature_axis(0, 0, -1);
+  for (const AssetPart& p : asset->parts) {
+    if (p.kind == AssetPart::Kind::kInsertionFeature) {
+      feature = p.pose.xyz;
+      feature_axis = p.axis;
+    }
+  }
+  Eigen::Vector3d top = socket->pose.xyz, axis(0, 0, -1);
+  for (const AssetPart& p : socket_asset->parts) {
+    if (p.kind == AssetPart::Kind::kOpening) {
+      top = socket->pose.Isometry() * p.pose.xyz;
+      axis = (socket->pose.rotation * p.axis).normalized();
+    }
+  }
+  const geometry::ArmModel arm(cell.arm, cell.gripper);
+  const Eigen::Isometry3d tcp_grasp = arm.Tcp(JointsOf(*grasp));
+  const Eigen::Isometry3d tcp_pre = arm.Tcp(JointsOf(*pre));
+  // the object as the truth has it, rigidly carried from the grasp to the pre-contact pose
+  const Eigen::Isometry3d object_pre = tcp_pre * tcp_grasp.inverse() * o->pose.Isometry();
+  const Json& amount = offset->at("amount");
+  Unit unit = UNIT_NONE;
+  idl::FromString(amount.at("unit").get<std::string>(), unit);
+  const double scale = SiFactor(unit);
+  const Eigen::Vector3d want = top - axis * amount.at("value").get<double>() * scale;
+  ContactScore c;
+  c.position_error_mm = (object_pre * feature - want).norm() * 1000;
+  const Eigen::Vector3d along = (object_pre.rotation() * feature_axis).normalized();
+  c.axis_error_deg = std::acos(std::clamp(along.dot(axis), -1.0, 1.0)) * 180.0 / M_PI;
+  f.contact = c;
+  return f;
+}
+
+}  // namespace groundcell::cli
