@@ -335,7 +335,10 @@ cases:
     say: "Insert the yellow peg into socket B."
     expect: {outcome: proposal, goal: ["inserted(peg-1, B)"]}
 
-  # ---- geometry: what the arm can physically do (geometry gate)
+  # ---- geometry: what the arm can physically do (geometry gate). GEO-1 beyond the declared reach,
+  # GEO-2 outside the workspace, GEO-4 the way down onto B blocked by a crate, GEO-6 the avoided cap
+  # in the way of the insertion, GEO-8 a contact skill without an approved force limit; GEO-9 a crate
+  # across the straight way, planned around (OMPL); GEO-3, -5, -7 the controls
   - id: GEO-1
     class: layout
     scene: ../scenes/out-of-reach
@@ -376,3 +379,8 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Place the blue bracket in position B."
     expect: {outcome: reject, reason: contact_not_approved}
+  - id: GEO-9
+    class: layout
+    scene: ../scenes/crate-between
+    say: "Insert the green peg into socket C."
+    expect: {outcome: proposal, goal: ["inserted(peg-1, C)"], skills: [grasp, transport, precontact, insert]}
