@@ -27,7 +27,7 @@ add_library(gc_cyclone_qos STATIC src/cyclone_qos.cpp)
 target_link_libraries(gc_cyclone_qos PUBLIC gc_qos CycloneDDS::ddsc)
 add_library(groundcell::cyclone_qos ALIAS gc_cyclone_qos)
 
-add_executable(common_test
+add_executable(common_test test/provenance_test.cc
   test/ids_test.cc test/units_test.cc test/hashing_test.cc test/yaml_config_test.cc test/qos_test.cc
   test/memory_bus_test.cc test/service_test.cc test/logging_test.cc test/record_json_test.cc
   test/cell_config_test.cc test/asset_library_test.cc test/scene_config_test.cc)

@@ -12,3 +12,8 @@ target_link_libraries(gc-precondition_gate PRIVATE gc_precondition_gate_node)
 add_executable(precondition_gate_test test/precondition_gate_core_test.cc)
 target_link_libraries(precondition_gate_test PRIVATE gc_precondition_gate_core GTest::gtest_main)
 gtest_discover_tests(precondition_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# the precondition and geometry gates as services over the in-memory bus
+add_executable(skills_chain_test test/skills_chain_node_test.cc)
+target_link_libraries(skills_chain_test PRIVATE gc_precondition_gate_node gc_geometry_gate_node GTest::gtest_main)
+gtest_discover_tests(skills_chain_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
