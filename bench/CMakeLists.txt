@@ -16,11 +16,13 @@ add_executable(gc-bench-gates gate_latency.cpp)
 target_link_libraries(gc-bench-gates PRIVATE gc_bench_mesh groundcell::bus)
 add_dependencies(gc-bench-gates gc-language_proposer gc-schema_gate)
 
-# the grounding and freshness gates behind the first two, as processes: hop latency per outcome,
-# against the raw one-hop ping-pong and the grounding core in process; sustained throughput
+# the grounding, freshness, precondition and geometry gates behind the first two, as processes: hop
+# latency per outcome, against raw one-hop ping-pongs and the gates' cores in process; sustained throughput
 add_executable(gc-bench-grounding grounding_latency.cpp)
-target_link_libraries(gc-bench-grounding PRIVATE gc_bench_mesh groundcell::grounding_gate_core groundcell::bus)
-add_dependencies(gc-bench-grounding gc-language_proposer gc-schema_gate gc-grounding_gate gc-freshness_gate)
+target_link_libraries(gc-bench-grounding PRIVATE gc_bench_mesh groundcell::grounding_gate_core
+                      groundcell::precondition_gate_core groundcell::geometry_gate_core groundcell::bus)
+add_dependencies(gc-bench-grounding gc-language_proposer gc-schema_gate gc-grounding_gate gc-freshness_gate
+                 gc-precondition_gate gc-geometry_gate)
 
 # perception of one RGB-D frame (real recording and a rendered cell frame) against a bare
 # back-projection + PCL plane fit and the image read, in the same run
