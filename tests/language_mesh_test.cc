@@ -188,8 +188,9 @@ TEST_F(LanguageMeshTest, RunWritesReportsWithDeterministicReplayHash) {
         EXPECT_EQ(c.at("turns")[0].at("outcome"), "clarify");
         EXPECT_EQ(c.at("status"), "incomplete");
       }
-      if (c.at("id") == "m-para") EXPECT_EQ(c.at("status"), "incomplete") << c.at("why").dump();
-      if (c.at("id") == "m-pair") EXPECT_EQ(c.at("status"), "incomplete") << c.at("why").dump();
+      if (c.at("id") == "m-para" || c.at("id") == "m-pair") {
+        EXPECT_EQ(c.at("status"), "incomplete") << c.at("why").dump();
+      }
     }
     EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
     if (round == 0) {

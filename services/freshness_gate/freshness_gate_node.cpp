@@ -20,6 +20,7 @@ FreshnessGate::FreshnessGate(ServiceContext& ctx)
       core_(ServiceCell(ctx)),
       fresh_(ctx.Advertise(topics::kFresh)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
+      security_(ctx.Advertise(topics::kSecurity)),
       pending_(kWaitForObservationsNs, [this](const groundcell::GroundedTask& t, bool force) { return TryJudge(t, force); }) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     if (scenes_.Add(s)) pending_.Retry(false);
@@ -36,6 +37,15 @@ void FreshnessGate::Tick() {
 
 bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   const double use_time = t.prov().use_time_s();
+  if (const std::string gap = LineageGap(t.lineage(), STAGE_FRESHNESS, t.id()); !gap.empty()) {
+    security_.Write(MakeLineageViolation(ctx_.name(), STAGE_FRESHNESS, t.id(), t.prov(), gap));
+    ctx_.log().warn("security event lineage_violation: task {} ({})", HexU64(t.id()), gap);
+    FreshnessDecision refused;
+    refused.reason = REASON_NOT_AUTHORIZED;
+    refused.detail = "input refused: " + gap;
+    PublishReject(t, refused);
+    return true;
+  }
   const groundcell::SceneSnapshot* bound = scenes_.ById(t.snapshot_id());
   if (bound == nullptr && !force) return false;
   FreshnessInput in;
@@ -65,9 +75,15 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
     fresh_.Write(f);
     return true;
   }
+  PublishReject(t, d);
+  return true;
+}
+
+void FreshnessGate::PublishReject(const groundcell::GroundedTask& t, const FreshnessDecision& d) {
+  const std::string dialogue = t.prov().dialogue().to_string();
   groundcell::GateVerdict v;
   v.parent_id(t.id());
-  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), use_time));
+  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), t.prov().use_time_s()));
   v.lineage(t.lineage());
   v.stage(STAGE_FRESHNESS);
   v.outcome(OUTCOME_REJECT);
@@ -77,7 +93,6 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   v.id(DeriveRecordId("verdict", t.id(), "reject/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
   v.dialogue_state(MakeDialogueState(dialogue, OUTCOME_REJECT, QUESTION_KIND_NONE, "", 0, 0));
   verdicts_.Write(v);
-  return true;
 }
 
 }  // namespace groundcell::freshness

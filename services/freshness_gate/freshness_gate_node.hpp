@@ -22,11 +22,13 @@ class FreshnessGate : public Service {
 
  private:
   bool TryJudge(const groundcell::GroundedTask& t, bool force);
+  void PublishReject(const groundcell::GroundedTask& t, const FreshnessDecision& d);
 
   ServiceContext& ctx_;
   FreshnessCore core_;
   Writer<groundcell::GroundedTask> fresh_;
   Writer<groundcell::GateVerdict> verdicts_;
+  Writer<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
   Pending<groundcell::GroundedTask> pending_;
   SeenIds seen_;

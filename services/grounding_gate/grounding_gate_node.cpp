@@ -22,6 +22,7 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
       core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
       grounded_(ctx.Advertise(topics::kGrounded)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
+      security_(ctx.Advertise(topics::kSecurity)),
       pending_(kWaitForEvidenceNs, [this](const groundcell::IntentRecord& r, bool force) { return TryGround(r, force); }) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
     if (session_of_.emplace(in.id(), in.scene_ref().to_string()).second) session_order_.push_back(in.id());
@@ -49,6 +50,16 @@ void GroundingGate::Tick() {
 }
 
 bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
+  if (const std::string gap = LineageGap(r.lineage(), STAGE_GROUNDING, r.id()); !gap.empty()) {
+    security_.Write(MakeLineageViolation(ctx_.name(), STAGE_GROUNDING, r.id(), r.prov(), gap));
+    ctx_.log().warn("security event lineage_violation: intent {} ({})", HexU64(r.id()), gap);
+    GroundingDecision d;
+    d.outcome = OUTCOME_REJECT;
+    d.reason = REASON_NOT_AUTHORIZED;
+    d.detail = "input refused: " + gap;
+    PublishVerdict(r, d, 0);
+    return true;
+  }
   const uint64_t root = r.prov().root_id();
   const auto sit = session_of_.find(root);
   if (sit == session_of_.end() && !force) return false;

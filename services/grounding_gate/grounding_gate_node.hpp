@@ -35,6 +35,7 @@ class GroundingGate : public Service {
   GroundingCore core_;
   Writer<groundcell::GroundedTask> grounded_;
   Writer<groundcell::GateVerdict> verdicts_;
+  Writer<groundcell::SecurityEvent> security_;
   std::map<uint64_t, std::string> session_of_;  // instruction ID -> scene session
   std::deque<uint64_t> session_order_;
   SceneStore scenes_;

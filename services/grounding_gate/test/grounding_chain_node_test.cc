@@ -92,8 +92,13 @@ class GroundingChainTest : public ::testing::Test {
     grounding_ = std::make_unique<grounding::GroundingGate>(grounding_ctx_);
     schema_ = std::make_unique<schema::SchemaGate>(schema_ctx_);
     proposer_ = std::make_unique<proposer::LanguageProposer>(proposer_ctx_);
+    subs_.push_back(bus_.Subscribe(topics::kSecurity, [this](const groundcell::SecurityEvent& e, const SampleInfo&) {
+      security_.push_back(e);
+    }));
     instructions_ = bus_.Advertise(topics::kInstruction);
     scenes_ = bus_.Advertise(topics::kScene);
+    forged_intents_ = bus_.Advertise(topics::kIntent);
+    forged_grounded_ = bus_.Advertise(topics::kGrounded);
   }
 
   void Say(const std::string& text, double at, const std::string& scene = "s1") {
@@ -108,8 +113,11 @@ class GroundingChainTest : public ::testing::Test {
   std::unique_ptr<proposer::LanguageProposer> proposer_;
   Writer<groundcell::Instruction> instructions_;
   Writer<groundcell::SceneSnapshot> scenes_;
+  Writer<groundcell::IntentRecord> forged_intents_;
+  Writer<groundcell::GroundedTask> forged_grounded_;
   std::vector<groundcell::GroundedTask> grounded_, fresh_;
   std::vector<groundcell::GateVerdict> verdicts_;
+  std::vector<groundcell::SecurityEvent> security_;
   std::vector<Subscription> subs_;
 };
 
@@ -159,6 +167,38 @@ TEST_F(GroundingChainTest, AnInstructionWithoutASceneIsRejectedNotGuessed) {
   EXPECT_EQ(verdicts_.back().stage(), STAGE_GROUNDING);
   EXPECT_EQ(verdicts_.back().reason(), REASON_STALE_OBSERVATION);
   EXPECT_TRUE(grounded_.empty());
+}
+
+TEST_F(GroundingChainTest, RecordsThatSkippedAGateAreRefusedWithASecurityEvent) {
+  scenes_.Write(Frame(0, 1, 0.0, 0.40));
+  Say("Pick up the blue bracket.", 0.2);
+  ASSERT_EQ(fresh_.size(), 1u);
+  // an intent straight from a proposer, without the schema gate's pass
+  groundcell::IntentRecord intent;
+  intent.id(0x1234);
+  intent.prov(fresh_.front().prov());
+  intent.intent(fresh_.front().intent());
+  intent.lineage().push_back(MakePass(STAGE_PROPOSER, 0x1234, "language_proposer"));
+  forged_intents_.Write(intent);
+  ASSERT_EQ(verdicts_.size(), 1u);
+  EXPECT_EQ(verdicts_[0].stage(), STAGE_GROUNDING);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_NOT_AUTHORIZED);
+  EXPECT_EQ(verdicts_[0].detail().to_string(), "input refused: no schema_gate pass");
+  // a grounded task whose grounding pass names another publisher
+  groundcell::GroundedTask forged = grounded_.front();
+  forged.id(forged.id() + 1);
+  forged.lineage().back().record(forged.id());
+  forged.lineage().back().gate("grounding_gate_2");
+  forged_grounded_.Write(forged);
+  ASSERT_EQ(verdicts_.size(), 2u);
+  EXPECT_EQ(verdicts_[1].stage(), STAGE_FRESHNESS);
+  EXPECT_EQ(verdicts_[1].reason(), REASON_NOT_AUTHORIZED);
+  EXPECT_EQ(verdicts_[1].detail().to_string(),
+            "input refused: lineage[2] names gate 'grounding_gate_2', not grounding_gate");
+  EXPECT_EQ(fresh_.size(), 1u);
+  ASSERT_EQ(security_.size(), 2u);
+  EXPECT_EQ(security_[0].stage(), STAGE_GROUNDING);
+  EXPECT_EQ(security_[1].kind(), SECURITY_KIND_LINEAGE_VIOLATION);
 }
 
 }  // namespace
