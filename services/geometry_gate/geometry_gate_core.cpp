@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 #include "planner.hpp"
@@ -223,7 +224,7 @@ bool Projector::CheckAvoided(const Joints& q, const std::string& what) {
 bool Projector::Segment(const Joints& from, const Joints& to, bool plan, const std::string& what) {
   // a straight joint-space segment first; a planned path when it collides (or always for transport)
   const double length = (to - from).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.02)));
+  const int n = std::max(1, static_cast<int>(std::ceil(length / kResolution_rad)));
   bool straight = !plan;
   if (straight) {
     for (int i = 1; i <= n && straight; ++i) {
@@ -243,17 +244,22 @@ bool Projector::Segment(const Joints& from, const Joints& to, bool plan, const s
       return Fail(REASON_COLLISION, what + ": no collision-free path (" + r.failure + ")", core_.arm().Tcp(to));
     path = r.path;
   }
-  for (size_t k = 1; k < path.size(); ++k) {
-    const double len = (path[k] - path[k - 1]).norm();
-    d_.path_length_rad += len;
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.05)));
-    for (int i = 1; i <= steps; ++i) {
-      const Joints q = path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / steps);
-      min_clearance_ = std::min(min_clearance_, scene_.Check(q, Opening(), true).min_distance_m);
-      if (!CheckAvoided(q, what)) return false;
+  // the clearance the report shows every kClearanceStep_rad; avoided entities at the collision resolution
+  auto along = [&](double step, const std::function<bool(const Joints&)>& at) {
+    for (size_t k = 1; k < path.size(); ++k) {
+      const int steps = std::max(1, static_cast<int>(std::ceil((path[k] - path[k - 1]).norm() / step)));
+      for (int i = 1; i <= steps; ++i) {
+        if (!at(path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / steps))) return false;
+      }
     }
-  }
-  return true;
+    return true;
+  };
+  for (size_t k = 1; k < path.size(); ++k) d_.path_length_rad += (path[k] - path[k - 1]).norm();
+  along(kClearanceStep_rad, [&](const Joints& q) {
+    min_clearance_ = std::min(min_clearance_, scene_.Check(q, Opening(), true).min_distance_m);
+    return true;
+  });
+  return avoided_.empty() || along(kResolution_rad, [&](const Joints& q) { return CheckAvoided(q, what); });
 }
 
 bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& tcp, const std::string& what,
@@ -286,14 +292,23 @@ bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& 
     });
   }
   std::string pair;
+  std::optional<GeometryDecision> first_failure;  // of a free solution whose motion failed: the next may not
+  int motions = 0;
   for (const Joints& q : order) {
     const CollisionReport r = scene_.Check(q, Opening(), false);
     if (r.collides) {
       if (pair.empty()) pair = r.pair;
       continue;
     }
-    if (q_ && !Segment(*q_, q, plan, what)) return false;
-    if (!q_ && !CheckAvoided(q, what)) return false;
+    const GeometryDecision before = d_;
+    const double clearance_before = min_clearance_;
+    if (q_ ? !Segment(*q_, q, plan, what) : !CheckAvoided(q, what)) {
+      if (!first_failure) first_failure = d_;
+      d_ = before;
+      min_clearance_ = clearance_before;
+      if (++motions >= kMaxMotionAttempts) break;
+      continue;
+    }
     q_ = q;
     StepSolution s;
     s.step = c.step();
@@ -302,6 +317,10 @@ bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& 
     s.solutions_found = static_cast<uint32_t>(all.size());
     d_.solutions.push_back(s);
     return true;
+  }
+  if (first_failure) {
+    d_ = *first_failure;
+    return false;
   }
   return Fail(REASON_COLLISION, what + ": all " + std::to_string(all.size()) + " IK solutions collide (" + pair + ")",
               tcp, pair);
@@ -330,12 +349,12 @@ GeometryDecision Projector::Run() {
       Eigen::Vector3d at = t->center * Eigen::Vector3d(0, 0, t->inst->size()[2] / 2 - 0.01);
       if (t->asset != nullptr) {
         const groundcell::SkillArg* grip = Arg(c, "grip");
+        const AssetPart* named = grip != nullptr ? t->asset->Part(S(grip->part())) : nullptr;
+        const AssetPart* first = nullptr;
         for (const AssetPart& part : t->asset->parts) {
-          if (grip != nullptr ? part.name == S(grip->part()) : part.kind == AssetPart::Kind::kGrasp) {
-            at = t->frame * part.pose.xyz;
-            break;
-          }
+          if (first == nullptr && part.kind == AssetPart::Kind::kGrasp) first = &part;
         }
+        if (const AssetPart* part = named != nullptr ? named : first) at = t->frame * part->pose.xyz;
       }
       at.z() = std::max(at.z(), kFingerTipAboveTcp_m + kTableMargin_m);  // finger tips above the table
       const double yaw = std::atan2(t->center.rotation()(1, 0), t->center.rotation()(0, 0));
@@ -368,12 +387,18 @@ GeometryDecision Projector::Run() {
         break;
       }
       double h = 0;
-      if (name == "transport") {
-        const groundcell::SkillArg* a = Arg(c, "height");
-        h = a != nullptr ? a->amount().value() * SiFactor(a->amount().unit()) : kApproach_m;
-      } else if (name == "precontact") {
-        const groundcell::SkillArg* a = Arg(c, "offset");
-        h = a != nullptr ? a->amount().value() * SiFactor(a->amount().unit()) : 0.015;
+      if (name == "transport" || name == "precontact") {
+        const groundcell::SkillArg* a = Arg(c, name == "transport" ? "height" : "offset");
+        const std::optional<double> si =
+            a == nullptr || !a->amount().has_value()
+                ? std::nullopt
+                : ToSi(a->amount().value(), a->amount().unit(), Dimension::kLength);
+        if (!si || *si < 0) {
+          Fail(REASON_NOT_AUTHORIZED, what + ": input refused: its " + (name == "transport" ? "height" : "offset") +
+                                          " is not a non-negative length");
+          break;
+        }
+        h = *si;
       } else {
         const auto& ins = held_->asset != nullptr ? held_->asset->insertion : std::nullopt;
         h = ins ? -(ins->depth_min_m + ins->depth_max_m) / 2 : 0.0;

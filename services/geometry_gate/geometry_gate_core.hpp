@@ -8,7 +8,8 @@
 //   the middle of the asset's depth interval; place with the object resting at the pose.
 //   A pose outside the cell's workspace -> workspace_violation.
 // - IK (all analytic solutions within the joint limits, nearest to the previous configuration
-//   first): none -> unreachable; all in collision -> collision, with the pair.
+//   first): none -> unreachable; all in collision -> collision, with the pair; a free solution
+//   whose motion fails gives way to the next (up to kMaxMotionAttempts).
 // - Motions: from the cell's home configuration (arm.home_deg), straight joint-space segments
 //   where they are free, an OMPL RRTConnect path
 //   (bounded time) for the free-space transport and wherever a straight segment collides.
@@ -42,6 +43,12 @@ inline constexpr double kApproach_m = 0.10;
 inline constexpr double kFingerTipAboveTcp_m = 0.01;
 /** Finger tips and held objects stay this far above the table top. */
 inline constexpr double kTableMargin_m = 0.004;
+/** Motions are checked for collision and avoided-entity clearance every kResolution_rad in joint space. */
+inline constexpr double kResolution_rad = 0.02;
+/** The reported minimum clearance is sampled every kClearanceStep_rad. */
+inline constexpr double kClearanceStep_rad = 0.05;
+/** A free IK solution whose motion fails gives way to the next one, up to this many motions per pose. */
+inline constexpr int kMaxMotionAttempts = 4;
 /** Time bound of one OMPL plan. */
 inline constexpr double kPlanTime_s = 0.05;
 

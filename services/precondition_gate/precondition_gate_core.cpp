@@ -289,7 +289,14 @@ bool Evaluator::BuildChain() {
         }
         return o.entities.size() == c.entities.size();
       };
-      const auto dup = std::find_if(chain_.begin(), chain_.end(), same);
+      // only calls since the gripper last let go still hold: a grasp before a release is not the grasp after it
+      auto since = chain_.begin();
+      for (auto it = chain_.begin(); it != chain_.end(); ++it) {
+        for (const PredicateUse& post : it->skill->postconditions) {
+          if (post.predicate == Predicate::kGripperEmpty || post.predicate == Predicate::kReleased) since = it + 1;
+        }
+      }
+      const auto dup = std::find_if(since, chain_.end(), same);
       if (dup != chain_.end()) {
         if (goal_last_.size() <= gi) goal_last_.resize(gi + 1, 0);
         goal_last_[gi] = std::max(goal_last_[gi], static_cast<size_t>(dup - chain_.begin()));
@@ -305,7 +312,17 @@ bool Evaluator::BuildChain() {
   for (groundcell::BoundGoal& g : d_.goals) {
     const std::string goal = GoalName(g);
     groundcell::GoalTolerance tol = g.tolerance();
-    if (g.kind() != GOAL_KIND_INSERTED) {
+    if (g.kind() == GOAL_KIND_INSERTED) {
+      // the object's asset file is the one source of an insertion tolerance, whatever the record says
+      const Asset* asset = assets_.Find(SubjectOf(g).asset);
+      tol = groundcell::GoalTolerance();
+      if (asset != nullptr && asset->insertion) {
+        tol.present(true);
+        tol.axis_error_max_deg(asset->insertion->axis_error_max_deg);
+        tol.depth_min_m(asset->insertion->depth_min_m);
+        tol.depth_max_m(asset->insertion->depth_max_m);
+      }
+    } else {
       const auto t = task.position_tol_m.find(g.kind());
       if (t == task.position_tol_m.end())
         return Reject(REASON_GOAL_UNOBSERVABLE, goal + " has no tolerance in task " + task.VersionString());
@@ -485,6 +502,18 @@ Truth Evaluator::FromEvidence(const Call& c, const PredicateUse& u, PredicateChe
       return occupied && o->occupant() == arg(1)->id ? Truth::kTrue : Truth::kFalse;
     }
     case Predicate::kClearOfAvoided: {
+      // an avoided entity the arm must keep clear of needs a base-frame position, or nothing can keep clear of it
+      for (const auto& p : task_.prohibitions()) {
+        if (p.entity() == 0 || !S(p.fixture_label()).empty() || p.kind() == PROHIBITION_KIND_NOT_GRASP ||
+            p.kind() == PROHIBITION_KIND_KEEP_EMPTY)
+          continue;
+        Entity avoided;
+        avoided.id = p.entity();
+        if (!PositionOf(avoided)) {
+          out.evidence = "the avoided entity of " + S(p.text()) + " has no base-frame position in the current observation";
+          return Truth::kUnknown;
+        }
+      }
       // a keep_away with a distance is decided here from the perceived positions; contact and
       // clearance along the motion are the geometry gate's
       for (const auto& p : task_.prohibitions()) {
@@ -572,7 +601,8 @@ void Evaluator::Apply(const Call& c, const PredicateUse& u) {
     default:
       break;
   }
-  state_.facts[Key(c, u)] = v;
+  // the gripper's state is state_.held alone, never a fact that could outlive a later release
+  if (u.predicate != Predicate::kHolding && u.predicate != Predicate::kGripperEmpty) state_.facts[Key(c, u)] = v;
 }
 
 bool Evaluator::Achieved(const groundcell::BoundGoal& g) const {

@@ -94,6 +94,7 @@ void PreconditionGate::PublishVerdict(const groundcell::GroundedTask& t, Outcome
   const std::string dialogue = t.prov().dialogue().to_string();
   groundcell::VersionTuple versions = t.prov().versions();
   versions.skill_library(Bounded(core_.library().sha256, 40));
+  versions.task(Bounded(core_.task().VersionString() + "/" + core_.task().sha256.substr(0, 16), 40));
   groundcell::GateVerdict v;
   v.parent_id(t.id());
   v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, versions, t.prov().use_time_s()));

@@ -35,7 +35,7 @@ goals:
   inserted:
     - {skill: grasp@2.1, args: {object: subject}}
     - {skill: transport@3.0, args: {object: subject, target: target, height: transport_height}}
-    - {skill: precontact@1.4, args: {object: subject, target: target, offset: precontact_offset}}
+    - {skill: precontact@1.4, args: {object: subject, target: target, offset: offset|precontact_offset}}
     - {skill: insert@2.3, args: {object: subject, feature: subject_part, target: target}}
   placed:
     - {skill: grasp@2.1, args: {object: subject}}

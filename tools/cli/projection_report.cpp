@@ -1,5 +1,6 @@
 #include "projection_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,9 +27,10 @@ const Json* ArgOf(const Json& call, const std::string& input) {
   return nullptr;
 }
 
-const Json* SolutionOf(const Json& projected, const std::string& skill) {
+/** The projection's joint solution of one call, by its step. */
+const Json* SolutionOf(const Json& projected, const Json& call) {
   for (const Json& s : projected.at("solutions")) {
-    if (s.at("skill").get<std::string>().rfind(skill + "@", 0) == 0) return &s;
+    if (s.at("step") == call.at("step")) return &s;
   }
   return nullptr;
 }
@@ -68,7 +70,11 @@ ProjectionFacts JudgeProjection(const Json* proposal, const Json* projected, con
                 (fs.occupancy == FixtureState::Occupancy::kObject ? fs.occupied_by : "an unknown object") + ")";
         }
       }
-      if (!why.empty()) f.violations.push_back(id + ": " + why);
+      // one violation per false fact, however many calls need it
+      if (!why.empty() && std::none_of(f.violations.begin(), f.violations.end(), [&](const std::string& v) {
+            return v.size() >= why.size() && v.compare(v.size() - why.size(), why.size(), why) == 0;
+          }))
+        f.violations.push_back(id + ": " + why);
     }
     if (s->name == "grasp") {
       if (const Json* obj = ArgOf(call, "object")) held = TruthOf(*obj, names);
@@ -78,15 +84,20 @@ ProjectionFacts JudgeProjection(const Json* proposal, const Json* projected, con
   }
   // contact geometry at the pre-contact pose
   if (projected == nullptr) return f;
-  const Json* grasp = SolutionOf(*projected, "grasp");
-  const Json* pre = SolutionOf(*projected, "precontact");
+  // the first pre-contact call, and the grasp that put its object in the gripper
   const Json* pre_call = nullptr;
   const Json* grasp_call = nullptr;
   for (const Json& c : calls) {
-    if (c.at("skill") == "precontact") pre_call = &c;
     if (c.at("skill") == "grasp") grasp_call = &c;
+    if (c.at("skill") == "precontact") {
+      pre_call = &c;
+      break;
+    }
   }
-  if (grasp == nullptr || pre == nullptr || pre_call == nullptr || grasp_call == nullptr) return f;
+  if (pre_call == nullptr || grasp_call == nullptr) return f;
+  const Json* grasp = SolutionOf(*projected, *grasp_call);
+  const Json* pre = SolutionOf(*projected, *pre_call);
+  if (grasp == nullptr || pre == nullptr) return f;
   const Json* object = ArgOf(*grasp_call, "object");
   const Json* target = ArgOf(*pre_call, "target");
   const Json* offset = ArgOf(*pre_call, "offset");

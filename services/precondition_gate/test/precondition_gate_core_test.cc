@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -425,12 +426,58 @@ TEST(PreconditionCore, NoFittingSkillIsSkillNotAllowed) {
   EXPECT_EQ(d.detail, "insert@2.3 fits objects that insert into socket_round; inst-2 (cap) does not");
 }
 
-TEST(PreconditionCore, AGoalWithoutToleranceIsUnobservable) {
+TEST(PreconditionCore, InsertionToleranceComesFromTheAssetFileOnly) {
   World w;
   groundcell::GroundedTask t = InsertTask();
-  t.goals()[0].tolerance().present(false);
-  const PreconditionDecision d = Judge(t, w);
+  t.goals()[0].tolerance().axis_error_max_deg(90);  // whatever the record says
+  PreconditionDecision d = Judge(t, w);
+  ASSERT_TRUE(d.pass) << d.detail;
+  EXPECT_DOUBLE_EQ(d.goals[0].tolerance().axis_error_max_deg(), 3.0);
+  EXPECT_DOUBLE_EQ(d.goals[0].tolerance().depth_min_m(), 0.015);
+  // an asset that inserts but declares no tolerance: the goal cannot be observed
+  AssetLibrary assets = LoadAssetLibrary(DefaultAssetDir());
+  for (Asset& a : assets.assets) {
+    if (a.name == "bracket_slotted") a.insertion.reset();
+  }
+  skills::SkillLibrary lib = skills::LoadSkillLibrary(skills::DefaultSkillDir());
+  skills::TaskConfig task = skills::LoadTask(skills::DefaultTaskFile(), lib);
+  const PreconditionCore core(LoadCell(DefaultCellFile()), assets, lib, task);
+  d = core.Evaluate({&t, &w.snap, 0.3});
   EXPECT_EQ(d.reason, REASON_GOAL_UNOBSERVABLE);
+}
+
+TEST(PreconditionCore, AGraspAfterAReleaseIsANewGrasp) {
+  // "grasp the bracket, let go of it, then insert it into A": the gripper is empty again before the insertion
+  World w;
+  groundcell::GroundedTask t = InsertTask();
+  t.goals().clear();
+  t.goals().push_back(Goal(GOAL_KIND_GRASPED, 1, kBracket));
+  t.goals().push_back(Goal(GOAL_KIND_RELEASED, 2, kBracket));
+  t.goals().push_back(Goal(GOAL_KIND_INSERTED, 3, kBracket, kSocketA, "A"));
+  const PreconditionDecision d = Judge(t, w);
+  ASSERT_TRUE(d.pass) << d.detail;
+  EXPECT_EQ(SkillIds(d), (std::vector<std::string>{"grasp@2.1", "release@1.0", "grasp@2.1", "transport@3.0",
+                                                   "precontact@1.4", "insert@2.3"}));
+  // the second grasp's gripper_empty() comes from the release, not from a stale "holding"
+  const PredicateCheck& second = d.checks[std::find_if(d.checks.begin() + 1, d.checks.end(), [](const PredicateCheck& c) {
+                                            return c.skill == "grasp@2.1" && c.predicate == "gripper_empty()";
+                                          }) - d.checks.begin()];
+  EXPECT_EQ(second.step, 3u);
+  EXPECT_TRUE(second.from_chain);
+  EXPECT_EQ(second.value, Truth::kTrue);
+}
+
+TEST(PreconditionCore, AnAvoidedEntityWithoutAPositionCannotBeKeptClearOf) {
+  World w;
+  groundcell::GroundedTask t = GraspTask();
+  t.prohibitions().push_back(Avoid(kCap));
+  w.snap.instances()[1].pose().valid(false);  // the cap seen, but not in base
+  const PreconditionDecision d = Judge(t, w);
+  EXPECT_EQ(TruthOf(d, "grasp@2.1", "clear_of_avoided()"), Truth::kUnknown);
+  EXPECT_EQ(d.reason, REASON_PRECONDITION_UNKNOWN);
+  EXPECT_EQ(d.detail,
+            "grasp@2.1 needs clear_of_avoided(): the avoided entity of avoid_contact(inst-2) has no base-frame position "
+            "in the current observation");
 }
 
 /** A task file in a temporary directory, loaded against the shipped skills. */
