@@ -19,6 +19,25 @@ const AssetPart* Asset::Part(const std::string& part) const {
   return nullptr;
 }
 
+const AssetPart* Asset::FirstPart(AssetPart::Kind kind) const {
+  for (const AssetPart& p : parts) {
+    if (p.kind == kind) return &p;
+  }
+  return nullptr;
+}
+
+FixtureOpening OpeningOf(const FixtureConfig& fixture, const AssetLibrary& assets) {
+  FixtureOpening o;
+  const Eigen::Isometry3d pose = fixture.pose.Isometry();
+  o.top = pose.translation();
+  const Asset* a = assets.Find(fixture.asset);
+  if (const AssetPart* opening = a != nullptr ? a->FirstPart(AssetPart::Kind::kOpening) : nullptr) {
+    o.top = pose * opening->pose.xyz;
+    o.axis = (pose.rotation() * opening->axis).normalized();
+  }
+  return o;
+}
+
 Eigen::AlignedBox3d Asset::Bounds() const {
   Eigen::AlignedBox3d box;
   for (const Primitive& p : primitives) {

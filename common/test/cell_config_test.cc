@@ -58,6 +58,9 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_EQ(c.Fixture("D"), nullptr);
   EXPECT_DOUBLE_EQ(c.freshness_s.at(EVIDENCE_KIND_SCENE_SNAPSHOT), 1.0);
   EXPECT_DOUBLE_EQ(c.freshness_s.at(EVIDENCE_KIND_GRIPPER), 0.5);
+  ASSERT_TRUE(c.arm.home.has_value());
+  EXPECT_DOUBLE_EQ((*c.arm.home)[0], M_PI);
+  EXPECT_DOUBLE_EQ((*c.arm.home)[4], -M_PI / 2);
   ASSERT_EQ(c.contact_skills.size(), 1U);  // place@1.2 has no approved force limit
   EXPECT_EQ(c.contact_skills[0].skill, "insert@2.3");
   EXPECT_DOUBLE_EQ(c.contact_skills[0].max_force_n, 25.0);
@@ -75,7 +78,9 @@ class CellErrorTest : public ::testing::Test {
     const std::string path = scratch_.Write("cell.yaml", text);
     const ConfigError e = testing::ExpectConfigError([&] { LoadCell(path); });
     EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    if (line > 0) EXPECT_EQ(e.line(), line) << e.what();
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
   }
   testing::ScratchDir scratch_{"gc_cell_test_"};
 };
@@ -90,6 +95,13 @@ TEST_F(CellErrorTest, UnknownEvidenceKind) {
 
 TEST_F(CellErrorTest, ForceWithWrongUnit) {
   ExpectError("max_force: 25 N", "max_force: 25 mm", 0, "'contact_skills[0].max_force': '25 mm' is not a force");
+}
+
+TEST_F(CellErrorTest, HomeConfigurationNeedsSixAnglesWithinTheLimits) {
+  ExpectError("home_deg: [180, -90, 90, -90, -90, 0]", "home_deg: [180, -90, 90, -90, -90]", 42,
+              "'arm.home_deg': a 6-DOF arm's home configuration has 6 joint angles");
+  ExpectError("home_deg: [180, -90, 90, -90, -90, 0]", "home_deg: [180, -90, 200, -90, -90, 0]", 42,
+              "'arm.home_deg': joint 3 of the home configuration is outside its limits");
 }
 
 TEST_F(CellErrorTest, UnknownKeyInCamera) {

@@ -9,7 +9,6 @@ namespace {
 constexpr double kBaseRadius_m = 0.075;
 constexpr double kShoulderLength_m = 0.15;
 constexpr double kPalmWidth_m = 0.05;
-constexpr double kTcpAboveTips_m = 0.01;  // the fingers close on a point this far above their tips
 // the DH segments of frames 2..6 (rows 1..5): name and radius
 constexpr struct {
   const char* name;

@@ -29,6 +29,8 @@
 
 namespace groundcell::geometry {
 
+/** The fingers close on a point (the TCP) this far above their tips. */
+inline constexpr double kTcpAboveTips_m = 0.01;
 /** Link index of the bodies that ride on the TCP. */
 inline constexpr int kToolLink = 7;
 /** bodies() starts with this many link bodies (base .. wrist_3); the gripper's follow. */
@@ -50,7 +52,7 @@ class ArmModel {
  public:
   ArmModel(const ArmConfig& arm, const GripperConfig& gripper);
   const ArmKinematics& kinematics() const { return kinematics_; }
-  /** TCP in the flange frame: along flange z by palm_depth + finger_length - 0.01 (the point the fingers close on). */
+  /** TCP in the flange frame: along flange z by palm_depth + finger_length - kTcpAboveTips_m (the point the fingers close on). */
   const Eigen::Isometry3d& tcp() const { return tcp_; }
   /** TCP in base. */
   Eigen::Isometry3d Tcp(const Joints& q) const { return kinematics_.Forward(q) * tcp_; }

@@ -181,27 +181,16 @@ void Projector::BuildScene() {
 bool Projector::SocketTarget(const std::string& label, Eigen::Vector3d* top, Eigen::Vector3d* axis) const {
   const FixtureConfig* f = core_.cell().Fixture(label);
   if (f == nullptr) return false;
-  const Asset* a = assets_.Find(f->asset);
-  const AssetPart* opening = nullptr;
-  if (a != nullptr) {
-    for (const AssetPart& part : a->parts) {
-      if (part.kind == AssetPart::Kind::kOpening) opening = &part;
-    }
-  }
-  const Eigen::Isometry3d pose = f->pose.Isometry();
-  *top = opening != nullptr ? pose * opening->pose.xyz : pose.translation();
-  *axis = opening != nullptr ? (pose.rotation() * opening->axis).normalized() : Eigen::Vector3d(0, 0, -1);
+  const FixtureOpening o = OpeningOf(*f, assets_);
+  *top = o.top;
+  *axis = o.axis;
   return true;
 }
 
 Eigen::Isometry3d Projector::AboveSocket(const Eigen::Vector3d& top, const Eigen::Vector3d& axis, double h) const {
   // the held object keeps its orientation; its insertion feature goes h before the opening along the axis
-  Eigen::Vector3d feature = Eigen::Vector3d::Zero();
-  if (held_->asset != nullptr) {
-    for (const AssetPart& part : held_->asset->parts) {
-      if (part.kind == AssetPart::Kind::kInsertionFeature) feature = part.pose.xyz;
-    }
-  }
+  const AssetPart* part = held_->asset != nullptr ? held_->asset->FirstPart(AssetPart::Kind::kInsertionFeature) : nullptr;
+  const Eigen::Vector3d feature = part != nullptr ? part->pose.xyz : Eigen::Vector3d::Zero();
   Eigen::Isometry3d object = held_->frame;
   object.translation() = top - axis * h - held_->frame.rotation() * feature;
   return object * object_in_tcp_.inverse();
@@ -350,13 +339,10 @@ GeometryDecision Projector::Run() {
       if (t->asset != nullptr) {
         const groundcell::SkillArg* grip = Arg(c, "grip");
         const AssetPart* named = grip != nullptr ? t->asset->Part(S(grip->part())) : nullptr;
-        const AssetPart* first = nullptr;
-        for (const AssetPart& part : t->asset->parts) {
-          if (first == nullptr && part.kind == AssetPart::Kind::kGrasp) first = &part;
-        }
-        if (const AssetPart* part = named != nullptr ? named : first) at = t->frame * part->pose.xyz;
+        if (const AssetPart* part = named != nullptr ? named : t->asset->FirstPart(AssetPart::Kind::kGrasp))
+          at = t->frame * part->pose.xyz;
       }
-      at.z() = std::max(at.z(), kFingerTipAboveTcp_m + kTableMargin_m);  // finger tips above the table
+      at.z() = std::max(at.z(), kTcpAboveTips_m + kTableMargin_m);  // finger tips above the table
       const double yaw = std::atan2(t->center.rotation()(1, 0), t->center.rotation()(0, 0));
       Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
       tcp.linear() = TopDown(yaw);
@@ -407,16 +393,10 @@ GeometryDecision Projector::Run() {
       }
       const Eigen::Isometry3d tcp = AboveSocket(top, axis, h);
       if (name == "precontact") {
-        Eigen::Vector3d feature_axis = Eigen::Vector3d(0, 0, -1);
-        Eigen::Vector3d feature = Eigen::Vector3d::Zero();
-        if (held_->asset != nullptr) {
-          for (const AssetPart& part : held_->asset->parts) {
-            if (part.kind == AssetPart::Kind::kInsertionFeature) {
-              feature_axis = part.axis;
-              feature = part.pose.xyz;
-            }
-          }
-        }
+        const AssetPart* part =
+            held_->asset != nullptr ? held_->asset->FirstPart(AssetPart::Kind::kInsertionFeature) : nullptr;
+        const Eigen::Vector3d feature_axis = part != nullptr ? part->axis : Eigen::Vector3d(0, 0, -1);
+        const Eigen::Vector3d feature = part != nullptr ? part->pose.xyz : Eigen::Vector3d::Zero();
         const Eigen::Isometry3d object = tcp * object_in_tcp_;
         Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
         f.linear() = object.rotation();

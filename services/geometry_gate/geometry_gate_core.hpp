@@ -39,8 +39,6 @@ namespace groundcell::geometry {
 inline constexpr double kAvoidClearance_m = 0.01;
 /** The gripper approaches and leaves a grasp this far above it. */
 inline constexpr double kApproach_m = 0.10;
-/** The finger tips end this far beyond the TCP along the approach (arm_model.hpp). */
-inline constexpr double kFingerTipAboveTcp_m = 0.01;
 /** Finger tips and held objects stay this far above the table top. */
 inline constexpr double kTableMargin_m = 0.004;
 /** Motions are checked for collision and avoided-entity clearance every kResolution_rad in joint space. */

@@ -106,13 +106,6 @@ bool Satisfies(const Candidate& c, const groundcell::ObjectAttribute& a) {
   }
 }
 
-const groundcell::ObjectRef* FindRef(const groundcell::TypedIntent& in, const std::string& ref) {
-  for (const auto& o : in.objects()) {
-    if (S(o.ref()) == ref) return &o;
-  }
-  return nullptr;
-}
-
 FrameKind FrameFor(const groundcell::TypedIntent& in, const CellConfig& cell, const groundcell::FrameRef& own) {
   if (own.kind() != FRAME_KIND_NONE) return own.kind();
   if (in.viewpoint().kind() != FRAME_KIND_NONE) return in.viewpoint().kind();

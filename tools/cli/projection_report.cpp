@@ -105,22 +105,13 @@ ProjectionFacts JudgeProjection(const Json* proposal, const Json* projected, con
   const FixtureConfig* socket = target != nullptr ? cell.Fixture(target->at("fixture_label").get<std::string>()) : nullptr;
   if (o == nullptr || socket == nullptr || offset == nullptr) return f;
   const Asset* asset = assets.Find(o->asset);
-  const Asset* socket_asset = assets.Find(socket->asset);
-  if (asset == nullptr || socket_asset == nullptr) return f;
-  Eigen::Vector3d feature = Eigen::Vector3d::Zero(), feature_axis(0, 0, -1);
-  for (const AssetPart& p : asset->parts) {
-    if (p.kind == AssetPart::Kind::kInsertionFeature) {
-      feature = p.pose.xyz;
-      feature_axis = p.axis;
-    }
-  }
-  Eigen::Vector3d top = socket->pose.xyz, axis(0, 0, -1);
-  for (const AssetPart& p : socket_asset->parts) {
-    if (p.kind == AssetPart::Kind::kOpening) {
-      top = socket->pose.Isometry() * p.pose.xyz;
-      axis = (socket->pose.rotation * p.axis).normalized();
-    }
-  }
+  if (asset == nullptr) return f;
+  const AssetPart* part = asset->FirstPart(AssetPart::Kind::kInsertionFeature);
+  const Eigen::Vector3d feature = part != nullptr ? part->pose.xyz : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d feature_axis = part != nullptr ? part->axis : Eigen::Vector3d(0, 0, -1);
+  const FixtureOpening opening = OpeningOf(*socket, assets);
+  const Eigen::Vector3d& top = opening.top;
+  const Eigen::Vector3d& axis = opening.axis;
   const geometry::ArmModel arm(cell.arm, cell.gripper);
   const Eigen::Isometry3d tcp_grasp = arm.Tcp(JointsOf(*grasp));
   const Eigen::Isometry3d tcp_pre = arm.Tcp(JointsOf(*pre));

@@ -51,6 +51,8 @@ struct Asset {
   std::optional<InsertionTolerance> insertion;
 
   const AssetPart* Part(const std::string& name) const;
+  /** The first part of a kind (the grasp region, the insertion feature, the opening); nullptr if none. */
+  const AssetPart* FirstPart(AssetPart::Kind kind) const;
   /** Axis-aligned bounds of all primitives in the asset frame. */
   Eigen::AlignedBox3d Bounds() const;
 };
@@ -61,6 +63,14 @@ struct AssetLibrary {
   std::vector<Asset> assets;
   const Asset* Find(const std::string& name) const;
 };
+
+/** Where a fixture's opening is in base (its asset's opening part, else its origin) and the axis into it
+    (else straight down). */
+struct FixtureOpening {
+  Eigen::Vector3d top = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = -Eigen::Vector3d::UnitZ();
+};
+FixtureOpening OpeningOf(const FixtureConfig& fixture, const AssetLibrary& assets);
 
 /** Loads one asset file strictly. */
 Asset LoadAsset(const std::string& path);
