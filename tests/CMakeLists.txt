@@ -41,3 +41,9 @@ target_link_libraries(scene_mesh_test PRIVATE gc_test_support GTest::gtest_main 
 target_compile_definitions(scene_mesh_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(scene_mesh_test groundcell)
 gtest_discover_tests(scene_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)
+
+add_executable(stall_test stall_test.cc)
+target_link_libraries(stall_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(stall_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(stall_test groundcell)
+gtest_discover_tests(stall_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)

@@ -63,6 +63,19 @@ TEST_F(CliInputTest, ManifestUnknownKeyNamesFileLineAndKey) {
   ExpectNothingStarted();
 }
 
+TEST_F(CliInputTest, ManifestStallRestartPastTheLeaseIsRefused) {
+  // restarted after 3 s of silence, a stopped service would already be dropped by its peers
+  const std::string m = Write("m.yaml", "manifest: t\nversion: 1\nheartbeat_period: 100 ms\nstall_restart: 3 s\n"
+                                        "services:\n  - name: watchdog\n    exec: gc-watchdog\n");
+  const auto r = Cli({"up", "--manifest", m});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(m + ": stall_restart (3 s) plus two heartbeat periods must be shorter than the participant lease"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("half-connected"), std::string::npos) << r.err;
+  ExpectNothingStarted();
+}
+
 TEST_F(CliInputTest, ManifestNumberWithoutUnit) {
   const std::string m = Write("m.yaml", "manifest: t\nversion: 1\nheartbeat_period: 100\nservices:\n  - name: w\n    exec: gc-watchdog\n");
   const auto r = Cli({"up", "--manifest", m});
@@ -181,7 +194,7 @@ TEST_F(CliInputTest, ServiceWithUnloadableProfilesExitsWithError) {
   const std::string q = Write("broken.xml", "<dds><profiles><participant profile_name=\"groundcell.participant\">");
   const auto r = testing::Run({testing::Bin("gc-watchdog"), "--qos", q, "--run-dir", dir_ + "/svc"}, env_, 30s);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("broken.xml: Fast DDS could not load the QoS profiles"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("broken.xml:1: cannot load QoS profiles"), std::string::npos) << r.err;
 }
 
 }  // namespace

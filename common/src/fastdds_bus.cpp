@@ -118,7 +118,10 @@ FastDdsBus::FastDdsBus(const FastDdsBusOptions& options) {
     throw Error(file + ": no participant profile '" + options.participant_profile + "'");
   }
   if (!options.participant_name.empty()) pqos.name(options.participant_name);
-  participant_ = factory->create_participant(options.domain, pqos);
+  participant_ = options.discovery_listener == nullptr
+                     ? factory->create_participant(options.domain, pqos)
+                     : factory->create_participant(options.domain, pqos, options.discovery_listener,
+                                                   dds::StatusMask::none());
   if (participant_ == nullptr) throw Error("cannot create a DDS participant on domain " + std::to_string(options.domain));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -196,7 +196,14 @@ QosLibrary QosLibrary::LoadFastDdsXml(const std::string& path) {
     if (kind == "transport_descriptors") continue;
     if (name == nullptr) Bad(path, p, "profile without profile_name");
     if (kind == "participant") {
-      lib.participants_.push_back(name);
+      Participant& part = lib.participants_[name];
+      const XMLElement* rtps = p->FirstChildElement("rtps");
+      const XMLElement* builtin = rtps != nullptr ? rtps->FirstChildElement("builtin") : nullptr;
+      const XMLElement* disc = builtin != nullptr ? builtin->FirstChildElement("discovery_config") : nullptr;
+      if (disc != nullptr) {
+        if (const XMLElement* l = disc->FirstChildElement("leaseDuration")) part.lease = Duration(path, l);
+        if (const XMLElement* a = disc->FirstChildElement("leaseAnnouncement")) part.announcement = Duration(path, a);
+      }
     } else if (kind == "data_writer" || kind == "data_reader") {
       auto& map = kind == "data_writer" ? lib.writers_ : lib.readers_;
       if (map.count(name) != 0) Bad(path, p, std::string("duplicate profile '") + name + "'");
@@ -226,11 +233,16 @@ std::vector<std::string> QosLibrary::Names() const {
   return out;
 }
 
-bool QosLibrary::HasParticipantProfile(const std::string& name) const {
-  for (const auto& p : participants_) {
-    if (p == name) return true;
-  }
-  return false;
+bool QosLibrary::HasParticipantProfile(const std::string& name) const { return participants_.count(name) != 0; }
+
+std::optional<std::chrono::nanoseconds> QosLibrary::ParticipantLease(const std::string& name) const {
+  const auto it = participants_.find(name);
+  return it == participants_.end() ? std::nullopt : it->second.lease;
+}
+
+std::optional<std::chrono::nanoseconds> QosLibrary::ParticipantAnnouncement(const std::string& name) const {
+  const auto it = participants_.find(name);
+  return it == participants_.end() ? std::nullopt : it->second.announcement;
 }
 
 std::string SourceRoot() {

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +22,28 @@ namespace groundcell {
 namespace {
 
 struct HelpShown {};
+
+/** Exit code of a service that was stopped past its participant lease and must be restarted. */
+constexpr int kExitRejoin = 75;
+
+/** Logs which participants this one finds and loses, so a log shows what its discovery saw. */
+class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit DiscoveryLog(std::shared_ptr<spdlog::logger> log) : log_(std::move(log)) {}
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const char* what = info.status == S::DISCOVERED_PARTICIPANT ? "discovered"
+                       : info.status == S::REMOVED_PARTICIPANT  ? "removed (it left)"
+                       : info.status == S::DROPPED_PARTICIPANT  ? "dropped (its lease expired)"
+                                                                : "changed";
+    if (info.status == S::CHANGED_QOS_PARTICIPANT) return;
+    log_->info("participant {} {}", info.info.m_participantName.to_string(), what);
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> log_;
+};
 
 }  // namespace
 
@@ -106,7 +130,19 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     return 1;
   }
   try {
-    FastDdsBus bus({o.domain, o.qos_file, "groundcell.participant", o.name});
+    // Stopped (SIGSTOP) for longer than the participant lease minus one announcement, this
+    // process's peers have dropped its participant; it still knows them, so they would never be
+    // told its readers and writers again (half-connected). It exits to be restarted instead.
+    const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
+    const auto lease = qos.ParticipantLease("groundcell.participant");
+    const int64_t rejoin_gap_ns =
+        lease ? (*lease - qos.ParticipantAnnouncement("groundcell.participant").value_or(std::chrono::nanoseconds(0)))
+                    .count()
+              : INT64_MAX;
+    DiscoveryLog discovery(log);
+    FastDdsBusOptions bus_options{o.domain, o.qos_file, "groundcell.participant", o.name};
+    bus_options.discovery_listener = &discovery;
+    FastDdsBus bus(bus_options);
     ServiceContext ctx(o, bus, log);
     Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
     const int64_t started = WallNowNs();
@@ -119,8 +155,18 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     int64_t next_hb = MonotonicNowNs();
     int64_t next_tick = tick_period > 0 ? MonotonicNowNs() + tick_period : INT64_MAX;
     int stop_signal = 0;
+    int64_t last_wake = MonotonicNowNs();
     while (stop_signal == 0) {
       const int64_t now = MonotonicNowNs();
+      if (now - last_wake >= rejoin_gap_ns) {
+        log->error("stalled for {:.1f} s, past the participant lease: peers have dropped this participant; exiting "
+                   "to be restarted (code {})",
+                   static_cast<double>(now - last_wake) / 1e9, kExitRejoin);
+        ctx.BeginStop();
+        service.reset();
+        return kExitRejoin;
+      }
+      last_wake = now;
       if (now >= next_hb) {
         heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
                                       static_cast<uint32_t>(o.heartbeat_ms)));

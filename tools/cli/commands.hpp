@@ -43,6 +43,14 @@ struct EchoOptions {
 };
 int Echo(const EchoOptions& o);
 
+struct DiscoveryOptions {
+  int domain = 0;
+  std::string qos_file;
+  double timeout_s = 0;  // 0 = until interrupted
+};
+/** Prints DDS discovery events (participants, readers, writers found or lost) as JSON lines. */
+int Discovery(const DiscoveryOptions& o);
+
 struct SayOptions {
   MeshLocation where;
   std::string qos_file;

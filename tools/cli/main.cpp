@@ -55,6 +55,13 @@ int main(int argc, char** argv) {
   echo_cmd->add_flag("--canonical", echo.canonical, "leave wall-clock fields out (as hashed)");
   echo_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::DiscoveryOptions discovery;
+  CLI::App* discovery_cmd =
+      app.add_subcommand("discovery", "print what DDS discovery sees (participants, readers, writers) as JSON lines");
+  discovery_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
+  discovery_cmd->add_option("--timeout", discovery.timeout_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
+  discovery_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
   groundcell::cli::SayOptions say;
   CLI::App* say_cmd = app.add_subcommand("say", "say an instruction to the running mesh and print the outcome record");
   say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply); - reads it from stdin")
@@ -138,6 +145,11 @@ int main(int argc, char** argv) {
     echo.domain = where.domain;
     echo.qos_file = qos;
     return groundcell::cli::Echo(echo);
+  }
+  if (*discovery_cmd) {
+    discovery.domain = where.domain;
+    discovery.qos_file = qos;
+    return groundcell::cli::Discovery(discovery);
   }
   if (*say_cmd) {
     say.where = where;

@@ -97,6 +97,21 @@ int Up(const UpOptions& o) {
     LoadCell(cell_file);
     cell = std::filesystem::absolute(cell_file).string();
     if (!std::filesystem::is_regular_file(o.qos_file)) throw Error(o.qos_file + ": no such QoS profile file");
+    // a stopped service must be restarted before its peers drop its participant (lease minus one
+    // announcement after it fell silent), or it would come back half-connected
+    const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
+    const auto lease = qos.ParticipantLease("groundcell.participant");
+    const auto announce = qos.ParticipantAnnouncement("groundcell.participant");
+    if (lease) {
+      const double drop_s = std::chrono::duration<double>(*lease - announce.value_or(std::chrono::nanoseconds(0))).count();
+      const double kill_s = manifest.stall_restart_s + 2.0 * manifest.heartbeat_ms / 1000.0;
+      if (kill_s >= drop_s) {
+        throw Error(manifest.file + ": stall_restart (" + FormatDuration(std::chrono::nanoseconds(static_cast<int64_t>(manifest.stall_restart_s * 1e9))) +
+                    ") plus two heartbeat periods must be shorter than the participant lease minus one announcement (" +
+                    FormatDuration(std::chrono::nanoseconds(static_cast<int64_t>(drop_s * 1e9))) + " in " + o.qos_file +
+                    "): a service stopped that long comes back half-connected");
+      }
+    }
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell up: %s\n", e.what());
     return 2;
@@ -235,6 +250,8 @@ int Status(const StatusOptions& o) {
       s["restarts"] = r.restarts;
       s["state"] = r.state;
       s["last_exit"] = r.last_exit;
+      s["stall_kills"] = r.stall_kills;
+      s["last_stall"] = r.last_stall;
       j["services"].push_back(s);
     }
     std::printf("%s\n", j.dump().c_str());

@@ -26,6 +26,10 @@ Manifest LoadManifest(const std::string& path) {
   const double hb = root.Quantity("heartbeat_period", Dimension::kTime);
   if (hb < 0.01 || hb > 10.0) root.Fail("heartbeat_period", "must be between 10 ms and 10 s");
   m.heartbeat_ms = static_cast<int>(std::lround(hb * 1000.0));
+  if (root.Has("stall_restart")) {
+    m.stall_restart_s = root.Quantity("stall_restart", Dimension::kTime);
+    if (m.stall_restart_s < 3.0 * hb) root.Fail("stall_restart", "must be at least three heartbeat periods");
+  }
   std::set<std::string> names;
   for (YamlMap& s : root.MapList("services")) {
     ServiceSpec spec;

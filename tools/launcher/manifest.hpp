@@ -24,6 +24,12 @@ struct Manifest {
   std::string name;
   int version = 1;
   int heartbeat_ms = 100;
+  /**
+   * A running service silent (no heartbeat) or stalled (work waiting, nothing moving) for this
+   * long is killed and restarted. It must be shorter than the participant lease: a process
+   * stopped past the lease comes back half-connected (docs/architecture.md, "Stalls").
+   */
+  double stall_restart_s = 2.0;
   std::vector<ServiceSpec> services;
 };
 

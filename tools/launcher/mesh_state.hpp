@@ -19,6 +19,8 @@ struct ServiceRuntime {
   std::string last_exit;             // "exit 1", "signal 9", ""
   int64_t last_heartbeat_wall_ns = 0;
   int heartbeat_pid = 0;             // pid in the last heartbeat
+  int stall_kills = 0;               // times the supervisor killed it for silence (stopped or hung)
+  std::string last_stall;            // why, the last time
 };
 
 struct MeshState {

@@ -141,12 +141,24 @@ int Supervisor::Run() {
 
   std::mutex hb_mu;
   std::map<std::string, std::pair<int64_t, int>> last_hb;  // service -> (wall ns, pid)
-  auto bus = std::make_unique<FastDdsBus>(
-      FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor"});
-  Subscription hb_sub = bus->Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
-    std::lock_guard<std::mutex> lock(hb_mu);
-    last_hb[hb.service().to_string()] = {WallNowNs(), static_cast<int>(hb.pid())};
-  });
+  std::unique_ptr<FastDdsBus> bus;
+  Subscription hb_sub;
+  auto join = [&] {
+    hb_sub.reset();
+    bus = std::make_unique<FastDdsBus>(
+        FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor"});
+    hb_sub = bus->Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
+      std::lock_guard<std::mutex> lock(hb_mu);
+      last_hb[hb.service().to_string()] = {WallNowNs(), static_cast<int>(hb.pid())};
+    });
+  };
+  join();
+  // A running service silent this long is stopped (SIGSTOP) or hung: it is killed and restarted
+  // before its peers' lease on its participant runs out, since a process that outlives that lease
+  // comes back half-connected (its peers forget its endpoints and are never told them again).
+  const int64_t stall_ns = static_cast<int64_t>(manifest_.stall_restart_s * 1e9);
+  int64_t last_iteration = MonotonicNowNs();
+  int64_t judge_after_wall = 0;  // no stall judgements before this (after the supervisor's own stall)
 
   auto spawn = [&](size_t i) {
     ServiceRuntime& r = st.services[i];
@@ -188,6 +200,16 @@ int Supervisor::Run() {
     siginfo_t info;
     const int sig = ::sigtimedwait(&set, &info, &ts);
     if (sig == SIGTERM || sig == SIGINT || sig == SIGHUP) stop = true;
+    const int64_t iteration = MonotonicNowNs();
+    if (iteration - last_iteration > stall_ns) {
+      // the supervisor itself was stopped: its peers may have dropped its participant, and the
+      // heartbeat ages it holds measure its own silence, not the services'
+      log->warn("the supervisor was stopped for {:.1f} s; rejoining DDS and giving every service a fresh {:.1f} s",
+                static_cast<double>(iteration - last_iteration) / 1e9, manifest_.stall_restart_s);
+      join();
+      judge_after_wall = WallNowNs() + stall_ns;
+    }
+    last_iteration = iteration;
     int status = 0;
     pid_t pid;
     while ((pid = ::waitpid(-1, &status, WNOHANG)) > 0) {
@@ -228,6 +250,18 @@ int Supervisor::Run() {
           r.last_heartbeat_wall_ns = it->second.first;
           r.heartbeat_pid = it->second.second;
           if (r.state == "starting" && r.heartbeat_pid == r.pid) r.state = "running";
+        }
+        const int64_t wall_now = WallNowNs();
+        const int64_t silent = wall_now - r.last_heartbeat_wall_ns;
+        if (!stop && r.state == "running" && r.pid > 0 && r.heartbeat_pid == r.pid && wall_now > judge_after_wall &&
+            silent > stall_ns) {
+          char why[160];
+          std::snprintf(why, sizeof why, "no heartbeat for %.1f s (stopped or hung)", static_cast<double>(silent) / 1e9);
+          log->warn("{}: {}; killing pid {} to restart it", r.name, why, r.pid);
+          ::kill(r.pid, SIGKILL);
+          r.state = "killed";
+          ++r.stall_kills;
+          r.last_stall = why;
         }
         all_up = all_up && r.state == "running";
         any_failed = any_failed || r.state == "failed";

@@ -10,6 +10,7 @@
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
+class DomainParticipantListener;
 class Publisher;
 class Subscriber;
 class Topic;
@@ -22,6 +23,8 @@ struct FastDdsBusOptions {
   std::string qos_file;                                   // empty: DefaultQosFile()
   std::string participant_profile = "groundcell.participant";
   std::string participant_name;                           // shown in discovery, e.g. the service name
+  /** Optional: told of every participant, reader and writer discovered or lost (groundcell discovery). */
+  eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
 };
 
 class FastDdsBus : public Bus {

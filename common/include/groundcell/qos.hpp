@@ -46,13 +46,21 @@ class QosLibrary {
   /** Names that have both a writer and a reader profile. */
   std::vector<std::string> Names() const;
   bool HasParticipantProfile(const std::string& name) const;
+  /** A participant profile's lease (how long others keep a silent participant); nullopt: infinite or unknown profile. */
+  std::optional<std::chrono::nanoseconds> ParticipantLease(const std::string& name) const;
+  /** How often a participant of that profile announces itself; nullopt: not set. */
+  std::optional<std::chrono::nanoseconds> ParticipantAnnouncement(const std::string& name) const;
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   std::map<std::string, QosProfile> writers_;
   std::map<std::string, QosProfile> readers_;
-  std::vector<std::string> participants_;
+  struct Participant {
+    std::optional<std::chrono::nanoseconds> lease;
+    std::optional<std::chrono::nanoseconds> announcement;
+  };
+  std::map<std::string, Participant> participants_;
 };
 
 /** qos/fastdds/groundcell.xml of this source tree, unless GROUNDCELL_QOS_FILE says otherwise. */

@@ -18,6 +18,7 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.name, "default-cell");
   EXPECT_EQ(m.version, 1);
   EXPECT_EQ(m.heartbeat_ms, 100);
+  EXPECT_DOUBLE_EQ(m.stall_restart_s, 2.0);
   ASSERT_EQ(m.services.size(), 9u);
   EXPECT_EQ(m.services[0].name, "watchdog");
   EXPECT_EQ(m.services[0].exec, "gc-watchdog");
@@ -148,6 +149,19 @@ TEST_F(ManifestFileTest, HeartbeatPeriodWithoutUnit) {
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.key(), "heartbeat_period");
   EXPECT_NE(std::string(e.what()).find("missing unit"), std::string::npos) << e.what();
+}
+
+TEST_F(ManifestFileTest, StallRestartShorterThanThreeHeartbeats) {
+  const ConfigError e = Bad("manifest: test\n"
+                            "version: 1\n"
+                            "heartbeat_period: 100 ms\n"
+                            "stall_restart: 200 ms\n"
+                            "services:\n"
+                            "  - name: a\n"
+                            "    exec: x\n");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.key(), "stall_restart");
+  EXPECT_NE(std::string(e.what()).find("three heartbeat periods"), std::string::npos) << e.what();
 }
 
 TEST_F(ManifestFileTest, HeartbeatPeriodOutOfRange) {

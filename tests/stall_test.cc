@@ -1,0 +1,124 @@
+// Stalls across real processes (docs/architecture.md, "Stalls"). A gate stopped (SIGSTOP) for
+// less than its participant lease resumes in full service, and an instruction said while it was
+// stopped is answered; a gate stopped longer is killed and restarted by the supervisor before its
+// peers drop its participant, so the path never stays half-connected; a service stopped past the
+// lease without a supervisor exits to be restarted rather than run half-connected.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/process.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+constexpr int kDomain = 57;
+
+class StallTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
+  }
+  void TearDown() override { Cli({"down"}); }
+  testing::CommandResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = 60s) {
+    args.insert(args.begin(), testing::Bin("groundcell"));
+    return testing::Run(args, env_, timeout);
+  }
+  std::vector<std::string> SayArgs(const std::string& dialogue) {
+    return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",
+            std::string(GC_SOURCE_DIR) + "/scenes/two-blue-brackets", "--dialogue", dialogue, "--timeout", "8"};
+  }
+  /** The instruction's outcome, which needs the grounding gate: two identical brackets, one question. */
+  static void ExpectAsked(const testing::CommandResult& r) {
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("outcome"), "clarify") << r.out;
+    EXPECT_EQ(j.at("reason"), "object_ambiguous") << r.out;
+  }
+  nlohmann::json Service(const std::string& name) {
+    const auto r = Cli({"status", "--json"});
+    if (r.out.empty()) {
+      ADD_FAILURE() << "status: " << r.err;
+      return {};
+    }
+    const nlohmann::json status = nlohmann::json::parse(r.out);
+    for (const auto& s : status.at("services")) {
+      if (s.at("name") == name) return s;
+    }
+    ADD_FAILURE() << "no service " << name << " in " << r.out;
+    return {};
+  }
+
+  testing::ScratchDir scratch_{"gc-stall-"};
+  const std::string dir_ = scratch_.path();
+  std::map<std::string, std::string> env_;
+};
+
+TEST_F(StallTest, GateStoppedShorterThanItsLeaseResumesInFullService) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  ExpectAsked(testing::Run(SayArgs("before"), env_, 30s));
+  const int pid = Service("grounding_gate").at("pid").get<int>();
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  // said while the gate is stopped: it waits, and is answered once the gate runs again
+  testing::Background queued(SayArgs("during"), env_);
+  std::this_thread::sleep_for(1500ms);
+  ASSERT_EQ(::kill(pid, SIGCONT), 0);
+  const auto resumed = Clock::now();
+  std::string out, line;
+  while (queued.ReadLine(line, 10s)) out += line + "\n";
+  EXPECT_EQ(queued.Wait(10s), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("reason"), "object_ambiguous") << out;
+  // and the path is whole within a second of SIGCONT
+  const auto after = testing::Run(SayArgs("after"), env_, 30s);
+  ExpectAsked(after);
+  std::printf("stopped 1.5 s: queued instruction answered, fresh one answered %lld ms after SIGCONT\n",
+              static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - resumed).count()));
+  const auto g = Service("grounding_gate");
+  EXPECT_EQ(g.at("restarts"), 0) << g.dump();
+  EXPECT_EQ(g.at("pid"), pid);
+}
+
+TEST_F(StallTest, GateStoppedPastItsLeaseIsRestartedNotLeftHalfConnected) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  ExpectAsked(testing::Run(SayArgs("before"), env_, 30s));
+  const int pid = Service("grounding_gate").at("pid").get<int>();
+  const auto stopped = Clock::now();
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  // the supervisor kills it after stall_restart (2 s of silence), before the 3 s lease runs out
+  nlohmann::json g;
+  while (Clock::now() - stopped < 6s) {
+    g = Service("grounding_gate");
+    if (!g.is_null() && g.at("restarts").get<int>() >= 1) break;
+    std::this_thread::sleep_for(100ms);
+  }
+  const auto killed_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - stopped).count();
+  ::kill(pid, SIGCONT);
+  ASSERT_FALSE(g.is_null());
+  EXPECT_EQ(g.at("restarts"), 1) << g.dump();
+  EXPECT_EQ(g.at("last_exit"), "signal 9") << g.dump();
+  EXPECT_NE(g.at("last_stall").get<std::string>().find("no heartbeat for"), std::string::npos) << g.dump();
+  EXPECT_LT(killed_ms, 3000) << "restarted after " << killed_ms << " ms";
+  // the restarted gate is a new participant, discovered whole by its peers
+  ExpectAsked(testing::Run(SayArgs("after"), env_, 30s));
+}
+
+TEST_F(StallTest, ServiceStoppedPastTheLeaseWithoutSupervisorExitsToRejoin) {
+  testing::Background ledger({testing::Bin("gc-ledger"), "--domain", std::to_string(kDomain), "--run-dir", dir_ + "/solo"});
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(::kill(ledger.pid(), SIGSTOP), 0);
+  std::this_thread::sleep_for(3500ms);
+  ASSERT_EQ(::kill(ledger.pid(), SIGCONT), 0);
+  EXPECT_EQ(ledger.Wait(3s), 75) << "a service stopped past its lease must exit to be restarted";
+}
+
+}  // namespace
+}  // namespace groundcell
