@@ -74,14 +74,17 @@ TEST_F(StallTest, GateStoppedShorterThanItsLeaseResumesInFullService) {
   const auto resumed = Clock::now();
   std::string out, line;
   while (queued.ReadLine(line, 10s)) out += line + "\n";
+  const auto answered_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - resumed).count();
   EXPECT_EQ(queued.Wait(10s), 0) << out;
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j.at("reason"), "object_ambiguous") << out;
+  // back in full service within 1 s of SIGCONT: the instruction that waited is answered by then
+  EXPECT_LT(answered_ms, 1000) << "the queued instruction was answered " << answered_ms << " ms after SIGCONT";
   // and the path is whole within a second of SIGCONT
   const auto after = testing::Run(SayArgs("after"), env_, 30s);
   ExpectAsked(after);
-  std::printf("stopped 1.5 s: queued instruction answered, fresh one answered %lld ms after SIGCONT\n",
-              static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - resumed).count()));
+  std::printf("stopped 1.5 s: queued instruction answered %lld ms after SIGCONT\n", static_cast<long long>(answered_ms));
   const auto g = Service("grounding_gate");
   EXPECT_EQ(g.at("restarts"), 0) << g.dump();
   EXPECT_EQ(g.at("pid"), pid);

@@ -235,14 +235,10 @@ std::vector<std::string> QosLibrary::Names() const {
 
 bool QosLibrary::HasParticipantProfile(const std::string& name) const { return participants_.count(name) != 0; }
 
-std::optional<std::chrono::nanoseconds> QosLibrary::ParticipantLease(const std::string& name) const {
+std::optional<std::chrono::nanoseconds> QosLibrary::ParticipantDroppedAfter(const std::string& name) const {
   const auto it = participants_.find(name);
-  return it == participants_.end() ? std::nullopt : it->second.lease;
-}
-
-std::optional<std::chrono::nanoseconds> QosLibrary::ParticipantAnnouncement(const std::string& name) const {
-  const auto it = participants_.find(name);
-  return it == participants_.end() ? std::nullopt : it->second.announcement;
+  if (it == participants_.end() || !it->second.lease) return std::nullopt;
+  return *it->second.lease - it->second.announcement.value_or(std::chrono::nanoseconds(0));
 }
 
 std::string SourceRoot() {

@@ -133,12 +133,9 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     // Stopped (SIGSTOP) for longer than the participant lease minus one announcement, this
     // process's peers have dropped its participant; it still knows them, so they would never be
     // told its readers and writers again (half-connected). It exits to be restarted instead.
-    const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
-    const auto lease = qos.ParticipantLease("groundcell.participant");
-    const int64_t rejoin_gap_ns =
-        lease ? (*lease - qos.ParticipantAnnouncement("groundcell.participant").value_or(std::chrono::nanoseconds(0)))
-                    .count()
-              : INT64_MAX;
+    const auto dropped_after =
+        QosLibrary::LoadFastDdsXml(o.qos_file).ParticipantDroppedAfter("groundcell.participant");
+    const int64_t rejoin_gap_ns = dropped_after ? dropped_after->count() : INT64_MAX;
     DiscoveryLog discovery(log);
     FastDdsBusOptions bus_options{o.domain, o.qos_file, "groundcell.participant", o.name};
     bus_options.discovery_listener = &discovery;

@@ -69,6 +69,10 @@ TEST(QosLibrary, OtherProfiles) {
   EXPECT_EQ(lib.Reader("no_such_profile"), nullptr);
   EXPECT_TRUE(lib.HasParticipantProfile("groundcell.participant"));
   EXPECT_FALSE(lib.HasParticipantProfile("heartbeat"));
+  // lease 3 s, announced every 0.5 s: a silent participant may be dropped 2.5 s after it fell silent
+  ASSERT_TRUE(lib.ParticipantDroppedAfter("groundcell.participant"));
+  EXPECT_EQ(*lib.ParticipantDroppedAfter("groundcell.participant"), std::chrono::nanoseconds(2500ms));
+  EXPECT_FALSE(lib.ParticipantDroppedAfter("heartbeat"));
 }
 
 TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
@@ -105,6 +109,7 @@ TEST(QosLibrary, OtherProfileFilesHaveIdenticalTopicProfiles) {
       EXPECT_TRUE(*def.Reader(name) == *other.Reader(name)) << "reader profile " << name << " differs";
     }
     EXPECT_TRUE(other.HasParticipantProfile("groundcell.participant"));
+    EXPECT_EQ(other.ParticipantDroppedAfter("groundcell.participant"), def.ParticipantDroppedAfter("groundcell.participant"));
   }
 }
 

@@ -99,11 +99,10 @@ int Up(const UpOptions& o) {
     if (!std::filesystem::is_regular_file(o.qos_file)) throw Error(o.qos_file + ": no such QoS profile file");
     // a stopped service must be restarted before its peers drop its participant (lease minus one
     // announcement after it fell silent), or it would come back half-connected
-    const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
-    const auto lease = qos.ParticipantLease("groundcell.participant");
-    const auto announce = qos.ParticipantAnnouncement("groundcell.participant");
-    if (lease) {
-      const double drop_s = std::chrono::duration<double>(*lease - announce.value_or(std::chrono::nanoseconds(0))).count();
+    const auto dropped_after =
+        QosLibrary::LoadFastDdsXml(o.qos_file).ParticipantDroppedAfter("groundcell.participant");
+    if (dropped_after) {
+      const double drop_s = std::chrono::duration<double>(*dropped_after).count();
       const double kill_s = manifest.stall_restart_s + 2.0 * manifest.heartbeat_ms / 1000.0;
       if (kill_s >= drop_s) {
         throw Error(manifest.file + ": stall_restart (" + FormatDuration(std::chrono::nanoseconds(static_cast<int64_t>(manifest.stall_restart_s * 1e9))) +

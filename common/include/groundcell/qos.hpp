@@ -46,10 +46,12 @@ class QosLibrary {
   /** Names that have both a writer and a reader profile. */
   std::vector<std::string> Names() const;
   bool HasParticipantProfile(const std::string& name) const;
-  /** A participant profile's lease (how long others keep a silent participant); nullopt: infinite or unknown profile. */
-  std::optional<std::chrono::nanoseconds> ParticipantLease(const std::string& name) const;
-  /** How often a participant of that profile announces itself; nullopt: not set. */
-  std::optional<std::chrono::nanoseconds> ParticipantAnnouncement(const std::string& name) const;
+  /**
+   * How soon after a participant of that profile falls silent its peers may drop it: the lease
+   * minus one announcement (its last one may have gone out that long before it stopped).
+   * nullopt: never (infinite lease or unknown profile).
+   */
+  std::optional<std::chrono::nanoseconds> ParticipantDroppedAfter(const std::string& name) const;
   const std::string& path() const { return path_; }
 
  private:
