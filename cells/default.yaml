@@ -68,3 +68,16 @@ contact_skills:
   - {skill: insert@2.3, max_force: 25 N}
 
 approval_timeout: 30 s
+
+# wall-clock budgets: how long the stage a record goes to may take to answer it (it waits for
+# evidence within it), and a whole turn from when it is said to its terminal outcome. A record
+# not answered in time ends its turn in reject(deadline_missed), or reject(gate_unavailable) when
+# the stage's service is lost; the pipeline topics' LIFESPAN in qos/ is the same budget.
+budgets:
+  end_to_end: 2 s
+  proposer: 250 ms
+  schema: 250 ms
+  grounding: 750 ms
+  freshness: 500 ms
+  precondition: 500 ms
+  geometry: 750 ms

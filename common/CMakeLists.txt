@@ -5,7 +5,8 @@ target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
 add_library(groundcell::core ALIAS gc_core)
 
-add_library(gc_config STATIC src/yaml_config.cpp src/cell_config.cpp src/pose_yaml.cpp src/asset_library.cpp src/scene_config.cpp src/frames_manifest.cpp src/spatial.cpp)
+add_library(gc_config STATIC src/yaml_config.cpp src/cell_config.cpp src/pose_yaml.cpp src/asset_library.cpp src/scene_config.cpp src/frames_manifest.cpp src/spatial.cpp
+  src/deadlines.cpp)
 target_link_libraries(gc_config PUBLIC gc_core gc_qos yaml-cpp Eigen3::Eigen)
 add_library(groundcell::config ALIAS gc_config)
 
@@ -30,7 +31,7 @@ add_library(groundcell::cyclone_qos ALIAS gc_cyclone_qos)
 add_executable(common_test test/provenance_test.cc
   test/ids_test.cc test/units_test.cc test/hashing_test.cc test/yaml_config_test.cc test/qos_test.cc
   test/memory_bus_test.cc test/service_test.cc test/logging_test.cc test/record_json_test.cc
-  test/cell_config_test.cc test/asset_library_test.cc test/scene_config_test.cc)
+  test/cell_config_test.cc test/asset_library_test.cc test/scene_config_test.cc test/deadlines_test.cc)
 target_link_libraries(common_test PRIVATE gc_service gc_config GTest::gtest_main)
 target_include_directories(common_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(common_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

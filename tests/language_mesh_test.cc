@@ -155,8 +155,11 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
     std::this_thread::sleep_for(10ms);
   }
   std::lock_guard<std::mutex> lock(mu);
-  EXPECT_EQ(verdicts[1001].first, "schema_invalid");
-  EXPECT_NE(verdicts[1001].second.find("does not belong to a known instruction"), std::string::npos);
+  // its record never came: refused when its budget ran out, with the missing record named; never
+  // mistaken for an invalid schema (that would be an internal wait turned into a verdict on content)
+  EXPECT_EQ(verdicts[1001].first, "deadline_missed");
+  EXPECT_NE(verdicts[1001].second.find("record 00000000000003e7 of candidate"), std::string::npos)
+      << verdicts[1001].second;
   EXPECT_EQ(verdicts[1002].first, "schema_invalid");
   EXPECT_EQ(verdicts[1003].first, "schema_invalid");
   EXPECT_NE(verdicts[1003].second.find("unknown reference"), std::string::npos) << verdicts[1003].second;

@@ -44,6 +44,11 @@ const CameraConfig* CellConfig::Camera(const std::string& cam) const {
   return nullptr;
 }
 
+double Budgets::Of(Stage stage) const {
+  const auto it = stage_s.find(stage);
+  return it == stage_s.end() ? end_to_end_s : it->second;
+}
+
 std::string DefaultCellFile() { return SourceRoot() + "/cells/default.yaml"; }
 
 namespace {
@@ -191,6 +196,18 @@ CellConfig LoadCell(const std::string& path) {
     c.contact_skills.push_back(a);
   }
   c.approval_timeout_s = root.PositiveQuantity("approval_timeout", Dimension::kTime);
+  {
+    YamlMap b = root.Map("budgets");
+    c.budgets.end_to_end_s = b.PositiveQuantity("end_to_end", Dimension::kTime);
+    for (const Stage s : {STAGE_PROPOSER, STAGE_SCHEMA, STAGE_GROUNDING, STAGE_FRESHNESS, STAGE_PRECONDITION,
+                          STAGE_GEOMETRY}) {
+      const std::string key(idl::ToString(s));
+      const double v = b.PositiveQuantity(key, Dimension::kTime);
+      if (v > c.budgets.end_to_end_s) b.Fail(key, "a stage's budget cannot exceed the end-to-end budget");
+      c.budgets.stage_s[s] = v;
+    }
+    b.Finish();
+  }
   root.Finish();
   return c;
 }

@@ -100,6 +100,7 @@ groundcell::Instruction MakeInstruction(const std::string& publisher, const std:
   in.id(DeriveRecordId("instruction", 0,
                        dialogue + "\n" + speaker + "\n" + text + (scene_ref.empty() ? "" : "\n" + scene_ref)));
   in.prov(MakeProvenance(publisher, in.id(), dialogue, {}, said_at_s));
+  in.prov().turn_id(in.id());  // the proposer sets the turn's deadline from its cell's budget
   return in;
 }
 

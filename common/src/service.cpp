@@ -50,6 +50,22 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
 ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log)
     : options_(std::move(options)), bus_(bus), log_(std::move(log)) {}
 
+int64_t ServiceContext::MonotonicNowNsForBusy() { return MonotonicNowNs(); }
+
+std::vector<std::string> ServiceContext::Deployed() const {
+  std::vector<std::string> out;
+  const std::string list = Param("deployed", "");
+  size_t start = 0;
+  while (start < list.size()) {
+    const size_t comma = list.find(',', start);
+    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!name.empty()) out.push_back(name);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 std::string ServiceContext::Param(const std::string& key, const std::string& fallback) const {
   auto it = options_.params.find(key);
   return it == options_.params.end() ? fallback : it->second;
@@ -89,8 +105,22 @@ ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view defau
   return o;
 }
 
+namespace {
+
+/** Resident set size of this process in KiB (/proc/self/statm), 0 if unreadable. */
+uint32_t RssKb() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0;
+  unsigned long size = 0, resident = 0;
+  const int n = std::fscanf(f, "%lu %lu", &size, &resident);
+  std::fclose(f);
+  return n == 2 ? static_cast<uint32_t>(resident * static_cast<unsigned long>(::sysconf(_SC_PAGESIZE)) / 1024) : 0;
+}
+
+}  // namespace
+
 groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uint64_t seq, HealthState health,
-                                    int64_t started_wall_ns, uint32_t period_ms) {
+                                    int64_t started_wall_ns, uint32_t period_ms, const Progress* progress) {
   groundcell::Heartbeat hb;
   hb.service_key(ServiceKeyOf(service).value());
   hb.service(service);
@@ -101,6 +131,13 @@ groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uin
   hb.started_wall_ns(started_wall_ns);
   hb.sent_wall_ns(WallNowNs());
   hb.period_ms(period_ms);
+  hb.rss_kb(RssKb());
+  if (progress != nullptr) {
+    hb.processed(progress->processed());
+    hb.pending(progress->pending());
+    hb.oldest_pending_ms(progress->OldestPendingMs(MonotonicNowNs()));
+    hb.expired(progress->expired());
+  }
   return hb;
 }
 
@@ -166,7 +203,7 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
       last_wake = now;
       if (now >= next_hb) {
         heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
-                                      static_cast<uint32_t>(o.heartbeat_ms)));
+                                      static_cast<uint32_t>(o.heartbeat_ms), &ctx.progress()));
         next_hb += hb_period;
         if (next_hb < now) next_hb = now + hb_period;  // after a stall (SIGSTOP), do not burst
       }
@@ -183,7 +220,7 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     }
     log->info("stopping on signal {}", stop_signal);
     heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_STOPPING, started,
-                                  static_cast<uint32_t>(o.heartbeat_ms)));
+                                  static_cast<uint32_t>(o.heartbeat_ms), &ctx.progress()));
     heartbeat.WaitForAcks(std::chrono::milliseconds(300));
     ctx.BeginStop();
     service.reset();

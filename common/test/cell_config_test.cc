@@ -65,6 +65,11 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_EQ(c.contact_skills[0].skill, "insert@2.3");
   EXPECT_DOUBLE_EQ(c.contact_skills[0].max_force_n, 25.0);
   EXPECT_DOUBLE_EQ(c.approval_timeout_s, 30.0);
+  EXPECT_DOUBLE_EQ(c.budgets.end_to_end_s, 2.0);
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_PROPOSER), 0.25);
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GROUNDING), 0.75);
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GEOMETRY), 0.75);
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_APPROVAL), 2.0);  // no budget of its own: the end-to-end one
 }
 
 class CellErrorTest : public ::testing::Test {
@@ -87,6 +92,14 @@ class CellErrorTest : public ::testing::Test {
 
 TEST_F(CellErrorTest, FreshnessWithoutUnit) {
   ExpectError("scene_snapshot: 1.0 s", "scene_snapshot: 1.0", 0, "'freshness.scene_snapshot': missing unit");
+}
+
+TEST_F(CellErrorTest, BudgetsNeedUnitsEveryStageAndFitTheEndToEnd) {
+  ExpectError("  grounding: 750 ms", "  grounding: 750", 0, "'budgets.grounding': missing unit");
+  ExpectError("  grounding: 750 ms", "  grounding: 3 s", 0,
+              "'budgets.grounding': a stage's budget cannot exceed the end-to-end budget");
+  ExpectError("  geometry: 750 ms\n", "", 0, "'budgets.geometry'");
+  ExpectError("  geometry: 750 ms", "  geometry: 750 ms\n  planning: 1 s", 0, "'budgets.planning': unknown key");
 }
 
 TEST_F(CellErrorTest, UnknownEvidenceKind) {

@@ -54,9 +54,15 @@ TEST(QosLibrary, OtherProfiles) {
   EXPECT_EQ(instr->durability, QosProfile::Durability::kTransientLocal);
   EXPECT_EQ(instr->depth, 2000);
   EXPECT_EQ(lib.Writer("bench")->durability, QosProfile::Durability::kVolatile);
+  // instructions and answers: the proposer's budget (250 ms) as lifespan and deadline
   ASSERT_TRUE(instr->lifespan.has_value());
-  EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(30s));
-  EXPECT_FALSE(instr->deadline.has_value());
+  EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(250ms));
+  ASSERT_TRUE(instr->deadline.has_value());
+  EXPECT_EQ(*instr->deadline, std::chrono::nanoseconds(250ms));
+  const QosProfile* playback = lib.Writer("playback");
+  ASSERT_NE(playback, nullptr);
+  EXPECT_EQ(*playback->lifespan, std::chrono::nanoseconds(30s));
+  EXPECT_FALSE(playback->deadline.has_value());
 
   const QosProfile* scene = lib.Reader("scene");
   ASSERT_NE(scene, nullptr);
@@ -84,8 +90,10 @@ TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
     EXPECT_EQ(FindTopic(t->name), t);
   }
   EXPECT_EQ(FindTopic("gc/nope"), nullptr);
-  EXPECT_EQ(lib.Names(), (std::vector<std::string>{"approval", "bench", "heartbeat", "instruction", "pipeline", "scene",
-                                                   "security", "service_state", "verdict"}));
+  EXPECT_EQ(lib.Names(), (std::vector<std::string>{"approval", "bench", "heartbeat", "instruction", "pipeline",
+                                                   "pipeline.candidate", "pipeline.fresh", "pipeline.grounded",
+                                                   "pipeline.intent", "pipeline.projected", "pipeline.proposal",
+                                                   "playback", "scene", "security", "service_state", "verdict"}));
 }
 
 // Every other profile file in qos/fastdds/ (groundcell_shm.xml, groundcell_udpv4.xml...) differs
@@ -155,7 +163,7 @@ TEST(TopicQosTable, Content) {
             std::string::npos)
       << table;
   EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | transient local | keep last 2000 | "
-                       "infinite | 30 s | cli,suite_runner |"),
+                       "250 ms | 250 ms | cli,suite_runner |"),
             std::string::npos)
       << table;
 }

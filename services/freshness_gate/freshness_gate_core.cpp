@@ -70,6 +70,16 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
                         F(" observed at %.3f s, used at %.3f s: age %.3f s", e.event_time_s(), in.use_time_s, age) +
                         " exceeds the " + std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second));
     }
+    if (e.observed_wall_ns() > 0 && in.use_wall_ns > 0) {
+      const int64_t wall_age = in.use_wall_ns - e.observed_wall_ns();
+      d.evidence.back().wall_age_ns(wall_age);
+      const double wall_age_s = static_cast<double>(wall_age) / 1e9;
+      d.max_wall_age_s = std::max(d.max_wall_age_s, wall_age_s);
+      if (limit != cell_.freshness_s.end() && wall_age_s > limit->second) {
+        d.stale.push_back(what + F(" was observed %.3f s ago on the wall clock", wall_age_s) + ", past the " +
+                          std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second));
+      }
+    }
     if (e.arrival_time_s() > in.use_time_s + 1e-9) {
       d.stale.push_back(what + F(" arrived at %.3f s, after its use at %.3f s", e.arrival_time_s(), in.use_time_s));
     }

@@ -1,6 +1,8 @@
 // Freshness gate logic without DDS. Every piece of evidence of a grounded task carries event,
 // arrival and use times; the gate rejects with stale_observation when
-// - an observation is older at its use time than the cell's limit for its evidence kind,
+// - an observation is older at its use time than the cell's limit for its evidence kind, on the
+//   recording clock (event to use time) or on the wall clock (observed to used, which counts
+//   arrival delays and stalls on the way),
 // - evidence arrived after it was used,
 // - the calibration generation is older than the cell's, or
 // - a newer observation (observed by the use time, even if it arrived too late for grounding)
@@ -20,6 +22,7 @@ struct FreshnessInput {
   const groundcell::SceneSnapshot* bound = nullptr;        // the snapshot grounding used (nullptr: lost)
   std::vector<const groundcell::SceneSnapshot*> observed;  // every snapshot observed by the use time
   double use_time_s = 0;
+  int64_t use_wall_ns = 0;  // when the gate uses the evidence on the wall clock (0: judge the recording clock only)
 };
 
 struct FreshnessDecision {
@@ -28,7 +31,8 @@ struct FreshnessDecision {
   std::string detail;
   std::vector<std::string> stale;                  // one line per stale piece of evidence
   std::vector<groundcell::EvidenceLink> evidence;  // the task's links with their use time
-  double max_age_s = 0;                            // oldest evidence at use time
+  double max_age_s = 0;                            // oldest evidence at use time (recording clock)
+  double max_wall_age_s = 0;                       // oldest evidence when used (wall clock)
 };
 
 /** A bound instance that moved more than this between observations makes the binding stale. */

@@ -2,6 +2,8 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -11,7 +13,6 @@ namespace groundcell::freshness {
 
 namespace {
 
-constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
 
 }  // namespace
 
@@ -21,21 +22,22 @@ FreshnessGate::FreshnessGate(ServiceContext& ctx)
       fresh_(ctx.Advertise(topics::kFresh)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
       security_(ctx.Advertise(topics::kSecurity)),
-      pending_(kWaitForObservationsNs, [this](const groundcell::GroundedTask& t, bool force) { return TryJudge(t, force); }) {
+      pending_(
+          ctx, [this](const groundcell::GroundedTask& t) { return TryJudge(t); },
+          [this](const groundcell::GroundedTask& t) { RefuseExpired(ctx_, verdicts_, STAGE_FRESHNESS, t, "waited for the observations up to its use time"); }, core_.cell().budgets.Of(STAGE_FRESHNESS)) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) pending_.Retry(false);
+    if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (seen_.Insert(t.id())) pending_.Offer(t);
+    if (!seen_.Insert(t.id())) return;
+    pending_.Offer(t);
   }));
   ctx.log().info("cell {}: {} freshness limits", core_.cell().VersionString(), core_.cell().freshness_s.size());
 }
 
-void FreshnessGate::Tick() {
-  pending_.Retry(true);
-}
+void FreshnessGate::Tick() { pending_.Retry(); }
 
-bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
+bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
   const double use_time = t.prov().use_time_s();
   if (const std::string gap = LineageGap(t.lineage(), STAGE_FRESHNESS, t.id()); !gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_FRESHNESS, t.id(), t.prov(), gap));
@@ -47,27 +49,27 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
     return true;
   }
   const groundcell::SceneSnapshot* bound = scenes_.ById(t.snapshot_id());
-  if (bound == nullptr && !force) return false;
+  if (bound == nullptr) return false;  // the snapshot it was grounded in may still be on the way
   FreshnessInput in;
   in.task = &t;
   in.bound = bound;
   in.use_time_s = use_time;
+  in.use_wall_ns = WallNowNs();
   bool settled = false;
-  if (bound != nullptr) {
-    in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
-    if (!settled && !force) return false;
-  }
+  in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
+  if (!settled) return false;
   FreshnessDecision d = core_.Evaluate(in);
-  if (d.pass && bound != nullptr && !settled) {
-    d.pass = false;
-    d.reason = REASON_STALE_OBSERVATION;
-    d.detail = "the observations up to the use time did not all arrive within the gate's wait";
+  ctx_.progress().Processed();
+  if (Expired(t.prov(), WallNowNs())) {
+    RefuseExpired(ctx_, verdicts_, STAGE_FRESHNESS, t, "freshness finished after it");
+    return true;
   }
   const std::string dialogue = t.prov().dialogue().to_string();
   if (d.pass) {
     groundcell::GroundedTask f = t;
     f.parent_id(t.id());
-    f.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), use_time));
+    f.prov(ChildProvenance(ctx_.name(), t.prov(), t.prov().versions(), use_time,
+                           core_.cell().budgets.Of(STAGE_PRECONDITION), WallNowNs()));
     f.evidence().clear();
     for (const auto& e : d.evidence) f.evidence().push_back(e);
     f.id(DeriveRecordId("fresh", t.id(), CanonicalRecordHash(f)));
@@ -83,7 +85,7 @@ void FreshnessGate::PublishReject(const groundcell::GroundedTask& t, const Fresh
   const std::string dialogue = t.prov().dialogue().to_string();
   groundcell::GateVerdict v;
   v.parent_id(t.id());
-  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, t.prov().versions(), t.prov().use_time_s()));
+  v.prov(ChildProvenance(ctx_.name(), t.prov(), t.prov().versions(), t.prov().use_time_s(), 0, WallNowNs()));
   v.lineage(t.lineage());
   v.stage(STAGE_FRESHNESS);
   v.outcome(OUTCOME_REJECT);

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "freshness_gate_core.hpp"
-#include "groundcell/pending.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -21,7 +21,7 @@ class FreshnessGate : public Service {
   void Tick() override;
 
  private:
-  bool TryJudge(const groundcell::GroundedTask& t, bool force);
+  bool TryJudge(const groundcell::GroundedTask& t);
   void PublishReject(const groundcell::GroundedTask& t, const FreshnessDecision& d);
 
   ServiceContext& ctx_;
@@ -30,7 +30,7 @@ class FreshnessGate : public Service {
   Writer<groundcell::GateVerdict> verdicts_;
   Writer<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
-  Pending<groundcell::GroundedTask> pending_;
+  GateInbox<groundcell::GroundedTask> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

@@ -2,6 +2,8 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -11,7 +13,6 @@ namespace groundcell::geometry {
 
 namespace {
 
-constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
 
 groundcell::Pose3 ToPose(const Eigen::Isometry3d& t) {
   groundcell::Pose3 p;
@@ -32,20 +33,21 @@ GeometryGate::GeometryGate(ServiceContext& ctx)
       projected_(ctx.Advertise(topics::kProjected)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
       security_(ctx.Advertise(topics::kSecurity)),
-      pending_(kWaitForObservationsNs, [this](const groundcell::Proposal& p, bool force) { return TryProject(p, force); }) {
+      pending_(
+          ctx, [this](const groundcell::Proposal& p) { return TryProject(p); },
+          [this](const groundcell::Proposal& p) { RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_GEOMETRY)) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) pending_.Retry(false);
+    if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kProposal, [this](const groundcell::Proposal& p, const SampleInfo&) {
-    if (seen_.Insert(p.id())) pending_.Offer(p);
+    if (!seen_.Insert(p.id())) return;
+    pending_.Offer(p);
   }));
   ctx.log().info("cell {}: arm {}, {} contact approvals", core_.cell().VersionString(), core_.cell().arm.model,
                  core_.cell().contact_skills.size());
 }
 
-void GeometryGate::Tick() {
-  pending_.Retry(true);
-}
+void GeometryGate::Tick() { pending_.Retry(); }
 
 void GeometryGate::Refuse(const groundcell::Proposal& p, const std::string& why) {
   security_.Write(MakeLineageViolation(ctx_.name(), STAGE_GEOMETRY, p.id(), p.prov(), why));
@@ -53,7 +55,7 @@ void GeometryGate::Refuse(const groundcell::Proposal& p, const std::string& why)
   PublishVerdict(p, REASON_NOT_AUTHORIZED, "input refused: " + why, std::nullopt, "");
 }
 
-bool GeometryGate::TryProject(const groundcell::Proposal& p, bool force) {
+bool GeometryGate::TryProject(const groundcell::Proposal& p) {
   if (const std::string gap = LineageGap(p.lineage(), STAGE_GEOMETRY, p.id()); !gap.empty()) {
     Refuse(p, gap);
     return true;
@@ -67,11 +69,11 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p, bool force) {
   for (const auto& e : p.evidence()) {
     if (e.kind() == EVIDENCE_KIND_SCENE_SNAPSHOT && bound == nullptr) bound = scenes_.ById(e.source());
   }
-  if (bound == nullptr && !force) return false;
+  if (bound == nullptr) return false;  // the snapshot may still be on the way
   const groundcell::SceneSnapshot* scene = bound;
   if (bound != nullptr) {
     const SceneStore::Lookup latest = scenes_.LatestArrived(bound->scene().to_string(), use_time);
-    if (!latest.settled && !force) return false;
+    if (!latest.settled) return false;
     if (latest.snapshot != nullptr) scene = latest.snapshot;
   }
   if (scene == nullptr) {
@@ -80,6 +82,11 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p, bool force) {
     return true;
   }
   const GeometryDecision d = core_.Evaluate(p, *scene);
+  ctx_.progress().Processed();
+  if (Expired(p.prov(), WallNowNs())) {
+    RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "the projection finished after it");
+    return true;
+  }
   if (!d.pass) {
     PublishVerdict(p, d.reason, d.detail, d.failing_pose, d.collision_pair);
     return true;
@@ -102,8 +109,8 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p, bool force) {
   r.proposal_sha256(p.content_sha256());
   r.content_sha256(CanonicalRecordHash(r));
   r.planning_time_ns(static_cast<int64_t>(d.planning_time_s * 1e9));
-  r.prov(
-      MakeProvenance(ctx_.name(), p.prov().root_id(), p.prov().dialogue().to_string(), p.prov().versions(), use_time));
+  r.prov(ChildProvenance(ctx_.name(), p.prov(), p.prov().versions(), use_time, core_.cell().budgets.Of(STAGE_APPROVAL),
+                         WallNowNs()));
   r.id(DeriveRecordId("projected", p.id(), r.content_sha256().to_string()));
   r.lineage(p.lineage());
   r.lineage().push_back(MakePass(STAGE_GEOMETRY, r.id(), ctx_.name()));
@@ -116,7 +123,7 @@ void GeometryGate::PublishVerdict(const groundcell::Proposal& p, Reason reason, 
   const std::string dialogue = p.prov().dialogue().to_string();
   groundcell::GateVerdict v;
   v.parent_id(p.id());
-  v.prov(MakeProvenance(ctx_.name(), p.prov().root_id(), dialogue, p.prov().versions(), p.prov().use_time_s()));
+  v.prov(ChildProvenance(ctx_.name(), p.prov(), p.prov().versions(), p.prov().use_time_s(), 0, WallNowNs()));
   v.lineage(p.lineage());
   v.stage(STAGE_GEOMETRY);
   v.outcome(OUTCOME_REJECT);

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "geometry_gate_core.hpp"
-#include "groundcell/pending.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -22,7 +22,7 @@ class GeometryGate : public Service {
   void Tick() override;
 
  private:
-  bool TryProject(const groundcell::Proposal& p, bool force);
+  bool TryProject(const groundcell::Proposal& p);
   void Refuse(const groundcell::Proposal& p, const std::string& why);
   void PublishVerdict(const groundcell::Proposal& p, Reason reason, const std::string& detail,
                       const std::optional<Eigen::Isometry3d>& pose, const std::string& pair);
@@ -33,7 +33,7 @@ class GeometryGate : public Service {
   Writer<groundcell::GateVerdict> verdicts_;
   Writer<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
-  Pending<groundcell::Proposal> pending_;
+  GateInbox<groundcell::Proposal> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

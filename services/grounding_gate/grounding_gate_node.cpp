@@ -2,6 +2,8 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -12,8 +14,6 @@ namespace groundcell::grounding {
 namespace {
 
 constexpr size_t kMaxRemembered = 20000;
-// How long an intent may wait for its instruction record and for the snapshots that could matter.
-constexpr int64_t kWaitForEvidenceNs = 2'000'000'000;
 
 }  // namespace
 
@@ -23,33 +23,34 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
       grounded_(ctx.Advertise(topics::kGrounded)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
       security_(ctx.Advertise(topics::kSecurity)),
-      pending_(kWaitForEvidenceNs, [this](const groundcell::IntentRecord& r, bool force) { return TryGround(r, force); }) {
+      pending_(
+          ctx, [this](const groundcell::IntentRecord& r) { return TryGround(r); },
+          [this](const groundcell::IntentRecord& r) { RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, "waited for its instruction record and the scene snapshots that could matter"); }, core_.cell().budgets.Of(STAGE_GROUNDING)) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
     if (session_of_.emplace(in.id(), in.scene_ref().to_string()).second) session_order_.push_back(in.id());
     while (session_order_.size() > kMaxRemembered) {
       session_of_.erase(session_order_.front());
       session_order_.pop_front();
     }
-    pending_.Retry(false);
+    pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) pending_.Retry(false);
+    if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
-    if (seen_.Insert(r.id())) pending_.Offer(r);
+    if (!seen_.Insert(r.id())) return;
+    pending_.Offer(r);
   }));
   ctx.log().info("cell {}, asset library {} ({} assets)", core_.cell().VersionString(), core_.assets().sha256,
                  core_.assets().assets.size());
 }
 
-void GroundingGate::Tick() {
-  pending_.Retry(true);
-}
+void GroundingGate::Tick() { pending_.Retry(); }
 
-bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
+bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
   if (const std::string gap = LineageGap(r.lineage(), STAGE_GROUNDING, r.id()); !gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_GROUNDING, r.id(), r.prov(), gap));
     ctx_.log().warn("security event lineage_violation: intent {} ({})", HexU64(r.id()), gap);
@@ -62,21 +63,25 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
   }
   const uint64_t root = r.prov().root_id();
   const auto sit = session_of_.find(root);
-  if (sit == session_of_.end() && !force) return false;
-  const std::string session = sit == session_of_.end() ? "" : sit->second;
+  if (sit == session_of_.end()) return false;  // its instruction record may still be on the way
+  const std::string session = sit->second;
   const double use_time = r.prov().use_time_s();
   const std::string dialogue = r.prov().dialogue().to_string();
-  const uint32_t asked = questions_.Asked(dialogue);
+  const uint32_t asked = std::max(questions_.Asked(dialogue), r.questions_asked());
   GroundingDecision d;
   if (session.empty()) {
     d.outcome = OUTCOME_REJECT;
     d.reason = REASON_STALE_OBSERVATION;
-    d.detail = sit == session_of_.end() ? "the instruction record of this intent never arrived"
-                                        : "the instruction names no scene: there is no observation to ground it in";
+    d.detail = "the instruction names no scene: there is no observation to ground it in";
   } else {
     const SceneStore::Lookup found = scenes_.LatestArrived(session, use_time);
-    if (!found.settled && !force) return false;
+    if (!found.settled) return false;
     d = core_.Ground({&r, found.snapshot, use_time, asked});
+    ctx_.progress().Processed();
+    if (Expired(r.prov(), WallNowNs())) {
+      RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, "grounding finished after it");
+      return true;
+    }
     if (found.snapshot == nullptr && scenes_.Has(session)) {
       d.detail = "no observation of scene session '" + session + "' had arrived by the use time";
     }
@@ -88,7 +93,8 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
       v.perception(found.snapshot->prov().versions().perception());
       v.scene(found.snapshot->prov().versions().scene());
       v.calibration_generation(found.snapshot->calibration_generation());
-      t.prov(MakeProvenance(ctx_.name(), root, dialogue, v, use_time));
+      t.prov(ChildProvenance(ctx_.name(), r.prov(), v, use_time, core_.cell().budgets.Of(STAGE_FRESHNESS), WallNowNs()));
+
       t.lineage(r.lineage());
       t.snapshot_id(found.snapshot->id());
       t.intent(r.intent());
@@ -98,7 +104,10 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r, bool force) {
         if (t.prohibitions().size() < 8) t.prohibitions().push_back(p);
       }
       for (const auto& e : d.evidence) {
-        if (t.evidence().size() < 32) t.evidence().push_back(e);
+        if (t.evidence().size() >= 32) break;
+        t.evidence().push_back(e);
+        // observed on the wall clock when the snapshot it comes from was (its age is judged live too)
+        if (e.source() == found.snapshot->id()) t.evidence().back().observed_wall_ns(found.snapshot->observed_wall_ns());
       }
       t.contract_sha256(r.contract_sha256());
       t.id(DeriveRecordId("grounded", r.id(), CanonicalRecordHash(t)));
@@ -117,7 +126,7 @@ void GroundingGate::PublishVerdict(const groundcell::IntentRecord& r, const Grou
   const std::string dialogue = r.prov().dialogue().to_string();
   groundcell::VersionTuple versions = r.prov().versions();
   versions.asset_library(Bounded(core_.assets().sha256, 40));
-  v.prov(MakeProvenance(ctx_.name(), r.prov().root_id(), dialogue, versions, r.prov().use_time_s()));
+  v.prov(ChildProvenance(ctx_.name(), r.prov(), versions, r.prov().use_time_s(), 0, WallNowNs()));
   v.lineage(r.lineage());
   v.stage(STAGE_GROUNDING);
   v.outcome(d.outcome);

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "groundcell/dialogue_questions.hpp"
-#include "groundcell/pending.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -27,8 +27,8 @@ class GroundingGate : public Service {
   void Tick() override;
 
  private:
-  /** Grounds the intent now if its evidence is settled (or `force`); false if it must wait. */
-  bool TryGround(const groundcell::IntentRecord& r, bool force);
+  /** Grounds the intent now if its evidence is settled; false if it must wait. */
+  bool TryGround(const groundcell::IntentRecord& r);
   void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;
@@ -40,7 +40,7 @@ class GroundingGate : public Service {
   std::deque<uint64_t> session_order_;
   SceneStore scenes_;
   DialogueQuestions questions_;
-  Pending<groundcell::IntentRecord> pending_;
+  GateInbox<groundcell::IntentRecord> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

@@ -2,6 +2,8 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/service_cell.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -35,6 +37,7 @@ std::optional<ParseOutput> Truncated(std::string_view text, uint32_t text_bytes)
 LanguageProposer::LanguageProposer(ServiceContext& ctx)
     : ctx_(ctx),
       lex_(lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
+      budgets_(ServiceCell(ctx).budgets),
       out_(ctx.Advertise(topics::kCandidate)) {
   versions_.parser(kParserVersion);
   versions_.lexicon(lex_.sha256.substr(0, 40));
@@ -72,7 +75,7 @@ void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
   d = Dialogue{};
   d.root = in.id();
   d.last = out.intent;
-  Publish(in.id(), in.id(), in.prov().dialogue().to_string(), in.said_at_s(), out);
+  Publish(in.id(), in.id(), in.prov(), in.said_at_s(), out);
 }
 
 void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool late) {
@@ -86,7 +89,7 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
     ParseOutput out;
     out.status = PARSE_STATUS_NO_OPEN_QUESTION;
     out.note = "no question is open in dialogue " + dialogue;
-    Publish(a.id(), it == dialogues_.end() ? a.prov().root_id() : it->second.root, dialogue, a.said_at_s(), out);
+    Publish(a.id(), it == dialogues_.end() ? a.prov().root_id() : it->second.root, a.prov(), a.said_at_s(), out);
     return;
   }
   Dialogue& d = it->second;
@@ -108,7 +111,7 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
   }
   d.open = QUESTION_KIND_NONE;
   d.last = out.intent;
-  Publish(a.id(), d.root, dialogue, a.said_at_s(), out);
+  Publish(a.id(), d.root, a.prov(), a.said_at_s(), out);
 }
 
 void LanguageProposer::OnVerdict(const groundcell::GateVerdict& v) {
@@ -137,11 +140,18 @@ void LanguageProposer::Tick() {
   for (auto& w : still) waiting_.push_back(std::move(w));
 }
 
-void LanguageProposer::Publish(uint64_t parent, uint64_t root, const std::string& dialogue, double use_time,
+void LanguageProposer::Publish(uint64_t parent, uint64_t root, const groundcell::Provenance& said_prov, double use_time,
                                const ParseOutput& out) {
+  // the turn is the record said; its deadline is when it was said plus the end-to-end budget,
+  // or sooner if the speaker's interface asked for less
+  groundcell::Provenance turn = said_prov;
+  turn.root_id(root);
+  turn.turn_id(parent);
+  const int64_t now = WallNowNs();
+  turn.deadline_wall_ns(TurnDeadline(said_prov, budgets_, now));
   groundcell::ProposerCandidate c;
   c.parent_id(parent);
-  c.prov(MakeProvenance(ctx_.name(), root, dialogue, versions_, use_time));
+  c.prov(ChildProvenance(ctx_.name(), turn, versions_, use_time, budgets_.Of(STAGE_SCHEMA), now));
   c.proposer(Bounded(ctx_.name(), 32));
   c.status(out.status);
   c.intent(out.intent);

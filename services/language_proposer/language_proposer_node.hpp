@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "groundcell/cell_config.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "lexicon.hpp"
@@ -36,11 +37,14 @@ class LanguageProposer : public Service {
   void OnInstruction(const groundcell::Instruction& in);
   void OnAnswer(const groundcell::ClarificationAnswer& a, bool late);
   void OnVerdict(const groundcell::GateVerdict& v);
-  void Publish(uint64_t parent, uint64_t root, const std::string& dialogue, double use_time, const ParseOutput& out);
+  /** Publishes the candidate for record `said` (an instruction or answer, with provenance `said_prov`). */
+  void Publish(uint64_t parent, uint64_t root, const groundcell::Provenance& said_prov, double use_time,
+               const ParseOutput& out);
   Dialogue& DialogueOf(const std::string& id);
 
   ServiceContext& ctx_;
   lexicon::Lexicon lex_;
+  Budgets budgets_;
   groundcell::VersionTuple versions_;
   Writer<groundcell::ProposerCandidate> out_;
   std::map<std::string, Dialogue> dialogues_;

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/files.hpp"
 #include "groundcell/frames_manifest.hpp"
@@ -116,6 +117,8 @@ void PerceptionService::Play(const groundcell::PlaybackRequest& r) {
   Perceiver perceiver(m, cell_, assets_);
   for (const ManifestFrame& f : m.frames) {
     groundcell::SceneSnapshot s;
+    // when the frame was observed on the wall clock: gates judge its live age from here
+    const int64_t observed_wall_ns = WallNowNs();
     try {
       const FrameImages images = ReadFrame(f, m);
       Perceiver::Result res = perceiver.Process(f, images);
@@ -144,6 +147,7 @@ void PerceptionService::Play(const groundcell::PlaybackRequest& r) {
       ctx_.log().error("session {} frame {}: {}", session, f.index, e.what());
     }
     s.recording(Bounded(m.recording, 64));
+    s.observed_wall_ns(observed_wall_ns);
     s.frame_count(static_cast<uint32_t>(m.frames.size()));
     stamp(s, f.index);
     scenes_.Write(s);

@@ -2,6 +2,8 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -11,7 +13,6 @@ namespace groundcell::precondition {
 
 namespace {
 
-constexpr int64_t kWaitForObservationsNs = 2'000'000'000;
 
 PreconditionCore MakeCore(ServiceContext& ctx) {
   skills::SkillLibrary library = skills::LoadSkillLibrary(ctx.Param("skills", skills::DefaultSkillDir()));
@@ -28,22 +29,23 @@ PreconditionGate::PreconditionGate(ServiceContext& ctx)
       proposals_(ctx.Advertise(topics::kProposal)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
       security_(ctx.Advertise(topics::kSecurity)),
-      pending_(kWaitForObservationsNs, [this](const groundcell::GroundedTask& t, bool force) { return TryJudge(t, force); }) {
+      pending_(
+          ctx, [this](const groundcell::GroundedTask& t) { return TryJudge(t); },
+          [this](const groundcell::GroundedTask& t) { RefuseExpired(ctx_, verdicts_, STAGE_PRECONDITION, t, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_PRECONDITION)) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
-    if (scenes_.Add(s)) pending_.Retry(false);
+    if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (seen_.Insert(t.id())) pending_.Offer(t);
+    if (!seen_.Insert(t.id())) return;
+    pending_.Offer(t);
   }));
   ctx.log().info("skill library {} ({} skills), task {}", core_.library().sha256, core_.library().skills.size(),
                  core_.task().VersionString());
 }
 
-void PreconditionGate::Tick() {
-  pending_.Retry(true);
-}
+void PreconditionGate::Tick() { pending_.Retry(); }
 
-bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
+bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t) {
   const std::string gap = LineageGap(t.lineage(), STAGE_PRECONDITION, t.id());
   if (!gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_PRECONDITION, t.id(), t.prov(), gap));
@@ -53,11 +55,11 @@ bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   }
   const double use_time = t.prov().use_time_s();
   const groundcell::SceneSnapshot* bound = scenes_.ById(t.snapshot_id());
-  if (bound == nullptr && !force) return false;
+  if (bound == nullptr) return false;  // the snapshot may still be on the way
   const groundcell::SceneSnapshot* evidence = bound;
   if (bound != nullptr) {
     const SceneStore::Lookup latest = scenes_.LatestArrived(bound->scene().to_string(), use_time);
-    if (!latest.settled && !force) return false;
+    if (!latest.settled) return false;
     if (latest.snapshot != nullptr) evidence = latest.snapshot;
   }
   if (evidence == nullptr) {
@@ -66,6 +68,11 @@ bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
     return true;
   }
   const PreconditionDecision d = core_.Evaluate({&t, evidence, use_time});
+  ctx_.progress().Processed();
+  if (Expired(t.prov(), WallNowNs())) {
+    RefuseExpired(ctx_, verdicts_, STAGE_PRECONDITION, t, "the preconditions were judged after it");
+    return true;
+  }
   if (!d.pass) {
     PublishVerdict(t, d.outcome, d.reason, d.detail, d.unsatisfied, d.conflict);
     return true;
@@ -79,7 +86,7 @@ bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t, bool force) {
   groundcell::VersionTuple v = t.prov().versions();
   v.skill_library(Bounded(core_.library().sha256, 40));
   v.task(Bounded(core_.task().VersionString() + "/" + core_.task().sha256.substr(0, 16), 40));
-  p.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), t.prov().dialogue().to_string(), v, use_time));
+  p.prov(ChildProvenance(ctx_.name(), t.prov(), v, use_time, core_.cell().budgets.Of(STAGE_GEOMETRY), WallNowNs()));
   for (const auto& e : d.evidence) p.evidence().push_back(e);
   p.id(DeriveRecordId("proposal", t.id(), p.content_sha256().to_string()));
   p.lineage(t.lineage());
@@ -97,7 +104,7 @@ void PreconditionGate::PublishVerdict(const groundcell::GroundedTask& t, Outcome
   versions.task(Bounded(core_.task().VersionString() + "/" + core_.task().sha256.substr(0, 16), 40));
   groundcell::GateVerdict v;
   v.parent_id(t.id());
-  v.prov(MakeProvenance(ctx_.name(), t.prov().root_id(), dialogue, versions, t.prov().use_time_s()));
+  v.prov(ChildProvenance(ctx_.name(), t.prov(), versions, t.prov().use_time_s(), 0, WallNowNs()));
   v.lineage(t.lineage());
   v.stage(STAGE_PRECONDITION);
   v.outcome(outcome);

@@ -4,7 +4,7 @@
 // arrive by then. Input whose lineage does not show every upstream gate is rejected, never judged.
 #pragma once
 
-#include "groundcell/pending.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
@@ -22,7 +22,7 @@ class PreconditionGate : public Service {
   void Tick() override;
 
  private:
-  bool TryJudge(const groundcell::GroundedTask& t, bool force);
+  bool TryJudge(const groundcell::GroundedTask& t);
   void PublishVerdict(const groundcell::GroundedTask& t, Outcome outcome, Reason reason, const std::string& detail,
                       const std::vector<std::string>& unsatisfied, const std::vector<std::string>& conflict);
 
@@ -32,7 +32,7 @@ class PreconditionGate : public Service {
   Writer<groundcell::GateVerdict> verdicts_;
   Writer<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
-  Pending<groundcell::GroundedTask> pending_;
+  GateInbox<groundcell::GroundedTask> pending_;
   SeenIds seen_;
   std::vector<Subscription> subs_;
 };

@@ -2,6 +2,7 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
@@ -12,7 +13,6 @@ namespace groundcell::schema {
 namespace {
 
 constexpr size_t kMaxRemembered = 20000;
-constexpr int64_t kWaitForRecordNs = 1'000'000'000;
 
 }  // namespace
 
@@ -21,21 +21,29 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
       core_(ServiceCell(ctx), lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
       intents_(ctx.Advertise(topics::kIntent)),
       verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)) {
+      security_(ctx.Advertise(topics::kSecurity)),
+      pending_(
+          ctx, [this](const groundcell::ProposerCandidate& c) { return TryJudge(c); },
+          [this](const groundcell::ProposerCandidate& c) { Refuse(c); }, core_.cell().budgets.Of(STAGE_SCHEMA)) {
   versions_.lexicon(core_.lexicon().sha256.substr(0, 40));
   versions_.cell(Bounded(core_.cell().VersionString(), 40));
-  subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
-    Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id()});
+  // a turn's deadline comes from the record as said: when it was published plus the end-to-end
+  // budget, or sooner if the speaker's interface asked for less
+  auto deadline = [this](const groundcell::Provenance& p) { return TurnDeadline(p, core_.cell().budgets, WallNowNs()); };
+  subs_.push_back(ctx.Subscribe(topics::kInstruction, [this, deadline](const groundcell::Instruction& in, const SampleInfo&) {
+    Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id(),
+                       in.id(), deadline(in.prov())});
   }));
-  subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    Remember(a.id(),
-             {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(), a.prov().root_id()});
+  subs_.push_back(ctx.Subscribe(topics::kAnswer, [this, deadline](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
+    Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(),
+                      a.prov().root_id(), a.id(), deadline(a.prov())});
   }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
-    if (seen_.Insert(c.id())) OnCandidate(c, false);
+    if (!seen_.Insert(c.id())) return;
+    pending_.Offer(c);
   }));
   ctx.log().info("cell {} ({} speakers, default viewpoint {}), lexicon sha256 {}", core_.cell().VersionString(),
                  core_.cell().speakers.size(), idl::ToString(core_.cell().default_viewpoint), core_.lexicon().sha256);
@@ -48,68 +56,103 @@ void SchemaGate::Remember(uint64_t id, Said s) {
     said_order_.pop_front();
   }
   // a candidate that arrived before this record is judged now, not at the next tick
-  for (auto it = waiting_.begin(); it != waiting_.end();) {
-    if (it->first.parent_id() == id) {
-      const groundcell::ProposerCandidate c = std::move(it->first);
-      it = waiting_.erase(it);
-      OnCandidate(c, true);
-    } else {
-      ++it;
-    }
-  }
+  pending_.Retry();
 }
 
 void SchemaGate::Tick() {
-  const int64_t now = MonotonicNowNs();
-  auto waiting = std::move(waiting_);
-  waiting_.clear();
-  for (auto& [c, deadline] : waiting) {
-    if (said_.count(c.parent_id()) != 0 || now >= deadline) {
-      OnCandidate(c, true);
-    } else {
-      waiting_.emplace_back(std::move(c), deadline);
-    }
-  }
+  pending_.Retry();
 }
 
-void SchemaGate::OnCandidate(const groundcell::ProposerCandidate& c, bool late) {
+groundcell::Provenance SchemaGate::TurnOf(const groundcell::ProposerCandidate& c, const Said* said) const {
+  groundcell::Provenance p = c.prov();
+  // the candidate's own expiry came from the (untrusted) proposer: never later than the schema budget allows
+  const int64_t from = p.published_wall_ns() > 0 ? p.published_wall_ns() : WallNowNs();
+  const int64_t own = from + static_cast<int64_t>(core_.cell().budgets.Of(STAGE_SCHEMA) * 1e9);
+  p.expires_wall_ns(p.expires_wall_ns() > 0 ? std::min(p.expires_wall_ns(), own) : own);
+  if (said != nullptr) {
+    p.turn_id(said->turn);
+    p.deadline_wall_ns(said->deadline_wall_ns);
+    p.expires_wall_ns(std::min(p.expires_wall_ns(), said->deadline_wall_ns));
+  }
+  return p;
+}
+
+void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
+  const int64_t now = WallNowNs();
   auto it = said_.find(c.parent_id());
-  if (it == said_.end() || it->second.root != c.prov().root_id() ||
-      it->second.dialogue != c.prov().dialogue().to_string()) {
-    if (it == said_.end() && !late) {
-      waiting_.emplace_back(c, MonotonicNowNs() + kWaitForRecordNs);
-      return;
-    }
+  groundcell::Provenance p = TurnOf(c, it != said_.end() ? &it->second : nullptr);
+  const std::string why = it == said_.end()
+                              ? "the instruction or answer record " + HexU64(c.parent_id()) + " of candidate " +
+                                    HexU64(c.id()) + " did not arrive within the schema gate's budget"
+                              : "candidate " + HexU64(c.id()) + " " + ExpiredDetail(p, now);
+  groundcell::VersionTuple versions = c.prov().versions();
+  versions.lexicon(versions_.lexicon());
+  versions.cell(versions_.cell());
+  p.versions(versions);
+  groundcell::GateVerdict v = MakeDeadlineVerdict(ctx_.name(), STAGE_SCHEMA, c.id(), p, {}, REASON_DEADLINE_MISSED,
+                                                  why, now);
+  v.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
+  ctx_.progress().Expired();
+  ctx_.progress().Processed();
+  groundcell::Provenance held = p;  // what the watchdog saw of it: the candidate's own expiry, if it had one
+  held.expires_wall_ns(c.prov().expires_wall_ns() > 0 ? p.expires_wall_ns() : 0);
+  if (LeftToWatchdog(held, now)) {
+    ctx_.log().warn("expired, left to the watchdog to close: {}", why);
+    return;
+  }
+  ctx_.log().warn("deadline_missed: {}", why);
+  verdicts_.Write(v);
+}
+
+bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
+  auto it = said_.find(c.parent_id());
+  if (it == said_.end()) return false;  // its record may still be on the way: wait, within the budget
+  if (it->second.root != c.prov().root_id() || it->second.dialogue != c.prov().dialogue().to_string()) {
     SchemaDecision d;
     d.outcome = OUTCOME_REJECT;
     d.reason = REASON_SCHEMA_INVALID;
-    d.detail = "candidate " + HexU64(c.id()) + " does not belong to a known instruction or answer";
+    d.detail = "candidate " + HexU64(c.id()) + " names instruction " + HexU64(c.parent_id()) +
+               " but another root or dialogue";
     d.security = SECURITY_KIND_LINEAGE_VIOLATION;
     d.security_match = HexU64(c.parent_id());
     PublishVerdict(c, d, 0);
-    return;
+    return true;
   }
   const Said& said = it->second;
+  const int64_t now = WallNowNs();
+  const groundcell::Provenance turn = TurnOf(c, &said);
+  if (Expired(turn, now)) {
+    Refuse(c);
+    return true;
+  }
   const std::string dialogue = said.dialogue;
-  const uint32_t asked = questions_.Asked(dialogue);
+  const uint32_t asked = std::max(questions_.Asked(dialogue), c.questions_asked());
   SchemaDecision d = core_.Evaluate({&c, said.speaker, said.text, asked});
+  ctx_.progress().Processed();
+  if (Expired(turn, WallNowNs())) {
+    Refuse(c);
+    return true;
+  }
   if (!d.pass) {
     PublishVerdict(c, d, asked);
-    return;
+    return true;
   }
   groundcell::IntentRecord r;
   r.parent_id(c.id());
   groundcell::VersionTuple v = c.prov().versions();
   v.lexicon(versions_.lexicon());
   v.cell(versions_.cell());
-  r.prov(MakeProvenance(ctx_.name(), c.prov().root_id(), dialogue, v, c.prov().use_time_s()));
+  r.prov(ChildProvenance(ctx_.name(), turn, v, c.prov().use_time_s(), core_.cell().budgets.Of(STAGE_GROUNDING),
+                         WallNowNs()));
   r.speaker(said.speaker);
   r.intent(d.intent);
   r.contract_sha256(d.contract_sha256);
+  r.questions_asked(asked);
   r.id(DeriveRecordId("intent", c.id(), d.contract_sha256));
   r.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
   r.lineage().push_back(MakePass(STAGE_SCHEMA, r.id(), ctx_.name()));
   intents_.Write(r);
+  return true;
 }
 
 void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked) {
@@ -119,7 +162,9 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
   groundcell::VersionTuple versions = c.prov().versions();
   versions.lexicon(versions_.lexicon());
   versions.cell(versions_.cell());
-  v.prov(MakeProvenance(ctx_.name(), c.prov().root_id(), dialogue, versions, c.prov().use_time_s()));
+  auto said = said_.find(c.parent_id());
+  v.prov(ChildProvenance(ctx_.name(), TurnOf(c, said != said_.end() ? &said->second : nullptr), versions,
+                         c.prov().use_time_s(), 0, WallNowNs()));
   v.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
   v.stage(STAGE_SCHEMA);
   v.outcome(d.outcome);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "groundcell/dialogue_questions.hpp"
+#include "groundcell/gate_inbox.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "schema_gate_core.hpp"
@@ -30,9 +31,15 @@ class SchemaGate : public Service {
     std::string text;
     std::string dialogue;
     uint64_t root = 0;
+    uint64_t turn = 0;             // the instruction or answer itself
+    int64_t deadline_wall_ns = 0;  // the turn's deadline, from the record as said (never the proposer's word)
   };
-  void OnCandidate(const groundcell::ProposerCandidate& c, bool late);
+  /** Judges a candidate whose instruction or answer record is in; false while it is not. */
+  bool TryJudge(const groundcell::ProposerCandidate& c);
+  void Refuse(const groundcell::ProposerCandidate& c);
   void Remember(uint64_t id, Said s);
+  /** The candidate's provenance with the turn and deadline of the record it answers (if known) and an expiry within the schema budget. */
+  groundcell::Provenance TurnOf(const groundcell::ProposerCandidate& c, const Said* said) const;
   void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;
@@ -44,7 +51,7 @@ class SchemaGate : public Service {
   std::map<uint64_t, Said> said_;             // instruction and answer records by ID
   std::deque<uint64_t> said_order_;
   DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
-  std::deque<std::pair<groundcell::ProposerCandidate, int64_t>> waiting_;  // candidates before their record
+  GateInbox<groundcell::ProposerCandidate> pending_;  // candidates that came before their record
   SeenIds seen_;  // candidates already judged
   std::vector<Subscription> subs_;
 };

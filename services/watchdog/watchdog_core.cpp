@@ -16,6 +16,9 @@ groundcell::ServiceState WatchdogCore::Change(Entry& e, groundcell::HealthState 
   s.last_heartbeat_wall_ns(e.last_heartbeat_wall_ns);
   s.changed_wall_ns(now_wall_ns);
   s.detail(detail.substr(0, 128));
+  s.processed(e.processed);
+  s.pending(e.pending);
+  s.oldest_pending_ms(e.oldest_pending_ms);
   e.health = to;
   return s;
 }
@@ -31,9 +34,23 @@ std::optional<groundcell::ServiceState> WatchdogCore::OnHeartbeat(const groundce
   e.pid = hb.pid();
   e.last_seq = hb.seq();
   e.last_heartbeat_wall_ns = now_wall_ns;
+  e.processed = hb.processed();
+  e.pending = hb.pending();
+  e.oldest_pending_ms = hb.oldest_pending_ms();
   if (hb.health() == groundcell::HEALTH_STATE_STOPPING) {
     if (e.health == groundcell::HEALTH_STATE_STOPPED) return std::nullopt;
     return Change(e, groundcell::HEALTH_STATE_STOPPED, now_wall_ns, "stopped cleanly");
+  }
+  // health is progress: work that waits longer than any stage may take means nothing moves
+  const bool stalled = e.pending > 0 && e.oldest_pending_ms > stall_ms_;
+  if (stalled && e.health != groundcell::HEALTH_STATE_STALLED) {
+    return Change(e, groundcell::HEALTH_STATE_STALLED, now_wall_ns,
+                  std::to_string(e.pending) + " inputs wait, the oldest for " + std::to_string(e.oldest_pending_ms) +
+                      " ms; nothing moves");
+  }
+  if (stalled) return std::nullopt;
+  if (e.health == groundcell::HEALTH_STATE_STALLED) {
+    return Change(e, groundcell::HEALTH_STATE_ALIVE, now_wall_ns, "progressing again");
   }
   if (first) return Change(e, groundcell::HEALTH_STATE_ALIVE, now_wall_ns, "first heartbeat");
   if (e.health != groundcell::HEALTH_STATE_ALIVE) {
@@ -53,10 +70,17 @@ std::optional<groundcell::ServiceState> WatchdogCore::OnDeadlineMissed(uint64_t 
   auto k = key_of_instance_.find(instance);
   if (k == key_of_instance_.end()) return std::nullopt;
   Entry& e = by_key_[k->second];
-  if (e.health != groundcell::HEALTH_STATE_ALIVE) return std::nullopt;
+  if (e.health != groundcell::HEALTH_STATE_ALIVE && e.health != groundcell::HEALTH_STATE_STALLED) return std::nullopt;
   const int64_t silent_ms = (now_wall_ns - e.last_heartbeat_wall_ns) / 1000000;
   return Change(e, groundcell::HEALTH_STATE_LOST, now_wall_ns,
                 "heartbeat deadline missed; silent for " + std::to_string(silent_ms) + " ms");
+}
+
+groundcell::HealthState WatchdogCore::HealthOf(const std::string& service) const {
+  for (const auto& [key, e] : by_key_) {
+    if (e.service == service) return e.health;
+  }
+  return groundcell::HEALTH_STATE_NONE;
 }
 
 std::vector<groundcell::ServiceState> WatchdogCore::States() const {

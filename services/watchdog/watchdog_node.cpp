@@ -1,17 +1,100 @@
 #include "watchdog_node.hpp"
 
+#include <algorithm>
+
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/service_cell.hpp"
 
 namespace groundcell::watchdog {
 
-Watchdog::Watchdog(ServiceContext& ctx) : ctx_(ctx), state_(ctx.Advertise(topics::kServiceState)) {
+namespace {
+
+/** A service whose oldest input waits longer than every stage's budget (plus a heartbeat or two) is stalled. */
+uint32_t StallMs(const CellConfig& cell) {
+  double longest = 0;
+  for (const auto& [stage, s] : cell.budgets.stage_s) longest = std::max(longest, s);
+  return static_cast<uint32_t>(longest * 1000.0) + 250;
+}
+
+/** The furthest pipeline stage among the deployed services; STAGE_NONE if none is. */
+Stage TerminalStage(const std::vector<std::string>& deployed) {
+  Stage furthest = STAGE_NONE;
+  for (Stage s = STAGE_PROPOSER; s <= STAGE_EVALUATOR; s = static_cast<Stage>(s + 1)) {
+    if (std::find(deployed.begin(), deployed.end(), ServiceOfStage(s)) != deployed.end()) furthest = s;
+  }
+  return furthest;
+}
+
+bool Unavailable(HealthState h) {
+  return h == HEALTH_STATE_NONE || h == HEALTH_STATE_LOST || h == HEALTH_STATE_STALLED || h == HEALTH_STATE_STOPPED;
+}
+
+}  // namespace
+
+Watchdog::Watchdog(ServiceContext& ctx)
+    : ctx_(ctx),
+      stall_ms_(StallMs(ServiceCell(ctx))),
+      core_(stall_ms_),
+      state_(ctx.Advertise(topics::kServiceState)),
+      verdicts_(ctx.Advertise(topics::kVerdict)) {
   heartbeats_ = ctx.Subscribe(
       topics::kHeartbeat,
       [this](const groundcell::Heartbeat& hb, const SampleInfo& info) {
         Publish(core_.OnHeartbeat(hb, info.instance, WallNowNs()));
       },
       [this](uint64_t instance) { Publish(core_.OnDeadlineMissed(instance, WallNowNs())); });
+  const Stage terminal = TerminalStage(ctx.Deployed());
+  if (terminal == STAGE_NONE) {
+    ctx.log().warn("no deployment named (--param deployed=...): turns in flight are not followed");
+    return;
+  }
+  inflight_.emplace(terminal);
+  Follow(topics::kInstruction);
+  Follow(topics::kAnswer);
+  Follow(topics::kCandidate);
+  Follow(topics::kIntent);
+  Follow(topics::kGrounded);
+  Follow(topics::kFresh);
+  Follow(topics::kProposal);
+  Follow(topics::kProjected);
+  turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+    inflight_->OnVerdict(v.prov());
+  }));
+  ctx.log().info("following turns up to {} (stalled after {} ms of waiting work)", idl::ToString(terminal),
+                 stall_ms_);
+}
+
+template <class T>
+void Watchdog::Follow(const Topic<T>& topic) {
+  turns_.push_back(ctx_.Subscribe(topic, [this, name = topic.spec->name](const T& r, const SampleInfo&) {
+    if constexpr (requires { r.lineage(); }) {
+      inflight_->OnRecord(name, r.id(), r.prov(), r.lineage(), WallNowNs());
+    } else {
+      inflight_->OnRecord(name, r.id(), r.prov(), {}, WallNowNs());
+    }
+  }));
+}
+
+void Watchdog::Tick() {
+  if (!inflight_) return;
+  const int64_t now = WallNowNs();
+  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs)) {
+    const std::string service = ServiceOfStage(d.waiting_on);
+    const HealthState health = core_.HealthOf(service);
+    const bool unavailable = Unavailable(health);
+    std::string state = " did not answer";
+    if (health == HEALTH_STATE_NONE) state = " is not running";
+    if (unavailable && health != HEALTH_STATE_NONE) state = " is " + std::string(idl::ToString(health));
+    const std::string why = service + state + ": " + d.topic + " record " + HexU64(d.record) + " " +
+                            ExpiredDetail(d.prov, now);
+    ctx_.log().warn("closing turn {}: {}", HexU64(d.prov.turn_id()), why);
+    verdicts_.Write(MakeDeadlineVerdict(ctx_.name(), STAGE_WATCHDOG, d.record, d.prov, d.lineage,
+                                        unavailable ? REASON_GATE_UNAVAILABLE : REASON_DEADLINE_MISSED, why, now));
+  }
+  ctx_.progress().SetPending(inflight_->in_flight(), 0);
 }
 
 void Watchdog::Publish(const std::optional<groundcell::ServiceState>& change) {

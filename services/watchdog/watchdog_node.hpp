@@ -1,8 +1,16 @@
-// The watchdog process: subscribes to every heartbeat with the heartbeat profile's DEADLINE QoS
-// and publishes a ServiceState whenever a service appears, is lost, stops or comes back.
+// The watchdog process. It subscribes to every heartbeat with the heartbeat profile's DEADLINE
+// QoS and publishes a ServiceState whenever a service appears, is lost, stalls, stops or comes
+// back. It also follows every turn in flight (instruction and pipeline topics, verdicts) and
+// closes a turn whose stage did not answer by its record's expiry: reject(gate_unavailable)
+// when that stage's service is lost, stalled or not running, else reject(deadline_missed). The
+// watchdog is itself watched: the supervisor restarts it when it dies or falls silent, and it
+// rebuilds the turns in flight from the topics' transient-local history.
 #pragma once
 
+#include <optional>
+
 #include "groundcell/service.hpp"
+#include "inflight_core.hpp"
 #include "watchdog_core.hpp"
 
 namespace groundcell::watchdog {
@@ -13,14 +21,22 @@ class Watchdog : public Service {
   static constexpr Stage kStage = STAGE_WATCHDOG;
 
   explicit Watchdog(ServiceContext& ctx);
+  std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(10); }
+  void Tick() override;
 
  private:
   void Publish(const std::optional<groundcell::ServiceState>& change);
+  template <class T>
+  void Follow(const Topic<T>& topic);
 
   ServiceContext& ctx_;
+  uint32_t stall_ms_;
   WatchdogCore core_;
+  std::optional<InflightCore> inflight_;  // absent when the deployment was not named (--param deployed=)
   Writer<groundcell::ServiceState> state_;
+  Writer<groundcell::GateVerdict> verdicts_;
   Subscription heartbeats_;
+  std::vector<Subscription> turns_;
 };
 
 }  // namespace groundcell::watchdog

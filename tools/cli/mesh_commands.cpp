@@ -48,7 +48,9 @@ void PrintTable(const MeshState& st) {
     const std::string pid = r.pid > 0 ? std::to_string(r.pid) : "-";
     const std::string up = r.pid > 0 ? FormatAge(now - r.started_wall_ns) : "-";
     const bool hb_current = r.pid > 0 && r.heartbeat_pid == r.pid && r.last_heartbeat_wall_ns > 0;
-    const std::string hb = hb_current ? FormatAge(std::max<int64_t>(1, now - r.last_heartbeat_wall_ns)) + " ago" : "none";
+    const int64_t age = now - r.last_heartbeat_wall_ns;
+    std::string hb = hb_current ? FormatAge(std::max<int64_t>(1, age)) + " ago" : "none";
+    if (hb_current && !launcher::HeartbeatCurrent(r, now)) hb += " STALE";
     std::string state = r.state;
     if (!r.last_exit.empty()) state += " (last " + r.last_exit + ")";
     std::printf("%-20s %8s %10s %12s %9d  %s\n", r.name.c_str(), pid.c_str(), up.c_str(), hb.c_str(), r.restarts,
@@ -246,6 +248,7 @@ int Status(const StatusOptions& o) {
       const bool hb = r.pid > 0 && r.heartbeat_pid == r.pid && r.last_heartbeat_wall_ns > 0;
       s["heartbeat_age_s"] = hb ? nlohmann::ordered_json(static_cast<double>(now - r.last_heartbeat_wall_ns) / 1e9)
                                 : nlohmann::ordered_json(nullptr);
+      s["heartbeat_stale"] = hb && !launcher::HeartbeatCurrent(r, now);
       s["restarts"] = r.restarts;
       s["state"] = r.state;
       s["last_exit"] = r.last_exit;

@@ -169,6 +169,7 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   }
   a.id(DeriveRecordId("answer", root, dialogue + "\n" + std::to_string(turn) + "\n" + text));
   a.prov(MakeProvenance("cli", root, dialogue, {}, said_at_s));
+  a.prov().turn_id(a.id());
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[a.id()] = a.prov().published_wall_ns();

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/files.hpp"
 #include "groundcell/frames_manifest.hpp"
@@ -71,6 +72,28 @@ int Say(const SayOptions& options) {
   if (furthest < STAGE_SCHEMA) {
     std::fprintf(stderr, "groundcell say: the mesh on domain %d has no schema gate\n", o.where.domain);
     return 1;
+  }
+  // a gate that is not up closes the path: say so at once rather than wait in discovery
+  {
+    const Stage needed = frames || o.answer ? furthest : std::min(furthest, STAGE_SCHEMA);
+    const int64_t now = WallNowNs();
+    for (const auto& s : st->services) {
+      const Stage stage = StageOfService(s.name);
+      const bool on_path = (stage != STAGE_NONE && stage <= needed) || (s.name == "perception" && frames);
+      if (!on_path) continue;
+      if (s.state != "running" || !launcher::HeartbeatCurrent(s, now)) {
+        std::string why = s.state;
+        if (s.state == "running") {
+          char b[64];
+          std::snprintf(b, sizeof b, "no heartbeat for %.1f s", static_cast<double>(now - s.last_heartbeat_wall_ns) / 1e9);
+          why = b;
+        } else if (!s.last_exit.empty()) {
+          why += ", last " + s.last_exit;
+        }
+        std::fprintf(stderr, "groundcell say: %s is not up (%s); the path is closed\n", s.name.c_str(), why.c_str());
+        return 1;
+      }
+    }
   }
   const std::string dialogue =
       o.dialogue.empty() ? "say-" + std::to_string(std::chrono::system_clock::now().time_since_epoch().count())

@@ -36,6 +36,15 @@ struct MeshState {
   std::vector<ServiceRuntime> services;
 };
 
+/** A heartbeat older than this (several periods and the supervisor's 200 ms state writes) is stale. */
+inline constexpr int64_t kStaleHeartbeatNs = 1'000'000'000;
+
+/** Whether `r` runs and its own heartbeat (from its current pid) is younger than kStaleHeartbeatNs at `now_wall_ns`. */
+inline bool HeartbeatCurrent(const ServiceRuntime& r, int64_t now_wall_ns) {
+  return r.pid > 0 && r.heartbeat_pid == r.pid && r.last_heartbeat_wall_ns > 0 &&
+         now_wall_ns - r.last_heartbeat_wall_ns <= kStaleHeartbeatNs;
+}
+
 std::string StateFile(const std::string& run_dir);
 void WriteMeshState(const MeshState& s);
 /** nullopt when there is no state file; throws Error when it is unreadable. */

@@ -117,6 +117,8 @@ int Supervisor::Run() {
   st.run_dir = options_.run_dir;
   st.started_wall_ns = WallNowNs();
 
+  std::string deployed;  // every service knows the deployment (the watchdog: where a turn ends)
+  for (const ServiceSpec& spec : manifest_.services) deployed += (deployed.empty() ? "" : ",") + spec.name;
   std::vector<Launch> launches(manifest_.services.size());
   std::vector<int64_t> restart_at(manifest_.services.size(), 0);
   for (size_t i = 0; i < manifest_.services.size(); ++i) {
@@ -133,6 +135,8 @@ int Supervisor::Run() {
       l.args.push_back("--cell");
       l.args.push_back(options_.cell);
     }
+    l.args.push_back("--param");
+    l.args.push_back("deployed=" + deployed);
     for (const std::string& a : spec.args) l.args.push_back(a);
     for (std::string& a : l.args) l.argv.push_back(a.data());
     l.argv.push_back(nullptr);

@@ -70,6 +70,18 @@ struct ContactApproval {
   double max_force_n = 0;
 };
 
+/**
+ * Wall-clock budgets (cell file `budgets:`, docs/formats/cell.md): how long the stage a record
+ * goes to may take to answer it, and how long a whole turn may take from when it was said to its
+ * terminal outcome. Seconds.
+ */
+struct Budgets {
+  double end_to_end_s = 0;
+  std::map<Stage, double> stage_s;  // proposer, schema, grounding, freshness, precondition, geometry
+  /** The budget of `stage`; the end-to-end budget for a stage without its own (approval...). */
+  double Of(Stage stage) const;
+};
+
 struct CellConfig {
   std::string file;
   std::string id;
@@ -85,6 +97,7 @@ struct CellConfig {
   std::map<EvidenceKind, double> freshness_s;      // limit on observation age per evidence kind
   std::vector<ContactApproval> contact_skills;
   double approval_timeout_s = 0;
+  Budgets budgets;
 
   bool SpeakerAuthorized(const std::string& speaker) const;
   bool GoalAllowed(GoalKind g) const;

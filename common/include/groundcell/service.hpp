@@ -8,6 +8,9 @@
 // handles SIGTERM/SIGINT and shuts down gracefully (a final STOPPING heartbeat).
 #pragma once
 
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -15,6 +18,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "groundcell/bus.hpp"
 #include "groundcell/logging.hpp"
@@ -31,6 +35,48 @@ struct ServiceOptions {
   std::string cell;
   int heartbeat_ms = 100;
   std::map<std::string, std::string> params;  // --param key=value, service-specific
+};
+
+/**
+ * What a service reports of its work in every heartbeat: health is progress, not a beat. Written
+ * by the service (under its mutex), read by the runner's heartbeat.
+ */
+class Progress {
+ public:
+  /** One input finished (judged, refused or published). */
+  void Processed() { processed_.fetch_add(1, std::memory_order_relaxed); }
+  /** One input refused because it had expired. */
+  void Expired() { expired_.fetch_add(1, std::memory_order_relaxed); }
+  /** The inputs the service holds waiting, and since when (monotonic ns) the oldest has waited; 0: none. */
+  void SetPending(size_t n, int64_t oldest_since_ns) {
+    pending_.store(static_cast<uint32_t>(n), std::memory_order_relaxed);
+    oldest_since_ns_.store(n == 0 ? 0 : oldest_since_ns, std::memory_order_relaxed);
+  }
+  /** A callback started (monotonic ns) or, with 0, ended. */
+  void SetBusySince(int64_t since_ns) { busy_since_ns_.store(since_ns, std::memory_order_relaxed); }
+
+  uint64_t processed() const { return processed_.load(std::memory_order_relaxed); }
+  uint64_t expired() const { return expired_.load(std::memory_order_relaxed); }
+  /** Inputs waiting, counting one being worked on. */
+  uint32_t pending() const {
+    return pending_.load(std::memory_order_relaxed) + (busy_since_ns_.load(std::memory_order_relaxed) != 0 ? 1 : 0);
+  }
+  /** Age at monotonic `now_ns` of the oldest input waiting or being worked on; 0 when there is none. */
+  uint32_t OldestPendingMs(int64_t now_ns) const {
+    int64_t oldest = 0;
+    for (const int64_t since : {oldest_since_ns_.load(std::memory_order_relaxed),
+                                busy_since_ns_.load(std::memory_order_relaxed)}) {
+      if (since != 0) oldest = std::max<int64_t>(oldest, now_ns - since);
+    }
+    return static_cast<uint32_t>(std::min<int64_t>(oldest / 1000000, UINT32_MAX));
+  }
+
+ private:
+  std::atomic<uint64_t> processed_{0};
+  std::atomic<uint64_t> expired_{0};
+  std::atomic<uint32_t> pending_{0};
+  std::atomic<int64_t> oldest_since_ns_{0};
+  std::atomic<int64_t> busy_since_ns_{0};
 };
 
 /** What a service gets: its options, the bus, a logger, and one mutex serialising its callbacks. */
@@ -51,7 +97,9 @@ class ServiceContext {
                          std::function<void(uint64_t)> on_deadline_missed = {}) {
     auto guarded = [this, f = std::move(on_data)](const T& s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
-      if (!stopping_) f(s, i);
+      if (stopping_) return;
+      Busy busy(progress_);
+      f(s, i);
     };
     std::function<void(uint64_t)> guarded_deadline;
     if (on_deadline_missed) {
@@ -68,7 +116,9 @@ class ServiceContext {
     RawHandlers h;
     h.on_data = [this, f = std::move(on_data)](const void* s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
-      if (!stopping_) f(s, i);
+      if (stopping_) return;
+      Busy busy(progress_);
+      f(s, i);
     };
     return bus_.CreateReader(topic, type, std::move(h));
   }
@@ -77,6 +127,9 @@ class ServiceContext {
     return bus_.Advertise(topic);
   }
   std::recursive_mutex& mutex() { return mu_; }
+  Progress& progress() { return progress_; }
+  /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
+  std::vector<std::string> Deployed() const;
   /** After this, callbacks return at once; waits for a running one to finish. */
   void BeginStop() {
     std::lock_guard<std::recursive_mutex> lock(mu_);
@@ -86,9 +139,18 @@ class ServiceContext {
  private:
   ServiceOptions options_;
   Bus& bus_;
+  /** Marks a callback as running for the heartbeat's oldest-pending age. */
+  struct Busy {
+    explicit Busy(Progress& p) : p_(p) { p_.SetBusySince(MonotonicNowNsForBusy()); }
+    ~Busy() { p_.SetBusySince(0); }
+    Progress& p_;
+  };
+  static int64_t MonotonicNowNsForBusy();
+
   std::shared_ptr<spdlog::logger> log_;
   std::recursive_mutex mu_;
   bool stopping_ = false;
+  Progress progress_;
 };
 
 /** Base of every service. Subscriptions are made in the constructor. */
@@ -115,8 +177,8 @@ int RunService(int argc, char** argv) {
                         [](ServiceContext& ctx) { return std::make_unique<S>(ctx); });
 }
 
-/** Heartbeat record of a running service (shared by the runner and tests). */
+/** Heartbeat record of a running service (shared by the runner and tests); `progress` may be null. */
 groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uint64_t seq, HealthState health,
-                                    int64_t started_wall_ns, uint32_t period_ms);
+                                    int64_t started_wall_ns, uint32_t period_ms, const Progress* progress = nullptr);
 
 }  // namespace groundcell

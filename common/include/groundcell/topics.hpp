@@ -28,19 +28,21 @@ struct Topic {
 namespace topics {
 
 inline constexpr TopicSpec kInstructionSpec{"gc/instruction", "Instruction", "instruction", "cli,suite_runner",
-                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it"};
+                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it; deadline and lifespan = the proposer's budget"};
 inline constexpr TopicSpec kAnswerSpec{"gc/answer", "ClarificationAnswer", "instruction", "cli,suite_runner",
-                                       "as instructions: an answer is part of a dialogue"};
-inline constexpr TopicSpec kCandidateSpec{"gc/candidate", "ProposerCandidate", "pipeline", "language_proposer",
-                                          "pipeline hop: reliable, deep, transient-local (late matches lose nothing; readers drop repeats by ID), 30 s lifespan drops forgotten work"};
-inline constexpr TopicSpec kIntentSpec{"gc/intent", "IntentRecord", "pipeline", "schema_gate",
-                                       "pipeline hop; only the trusted schema gate publishes"};
-inline constexpr TopicSpec kGroundedSpec{"gc/grounded", "GroundedTask", "pipeline", "grounding_gate",
-                                         "pipeline hop"};
-inline constexpr TopicSpec kFreshSpec{"gc/fresh", "GroundedTask", "pipeline", "freshness_gate",
-                                      "pipeline hop; freshness-checked grounded task"};
-inline constexpr TopicSpec kProposalSpec{"gc/proposal", "Proposal", "pipeline", "precondition_gate", "pipeline hop"};
-inline constexpr TopicSpec kProjectedSpec{"gc/projected", "Projected", "pipeline", "geometry_gate", "pipeline hop"};
+                                       "as instructions: an answer starts a turn of its dialogue"};
+inline constexpr TopicSpec kCandidateSpec{"gc/candidate", "ProposerCandidate", "pipeline.candidate", "language_proposer",
+                                          "pipeline hop: reliable, deep, transient-local (late matches lose nothing; readers drop repeats by ID); deadline and lifespan = the schema gate's budget, so an expired record is never delivered"};
+inline constexpr TopicSpec kIntentSpec{"gc/intent", "IntentRecord", "pipeline.intent", "schema_gate",
+                                       "pipeline hop; only the trusted schema gate publishes; the grounding gate's budget"};
+inline constexpr TopicSpec kGroundedSpec{"gc/grounded", "GroundedTask", "pipeline.grounded", "grounding_gate",
+                                         "pipeline hop; the freshness gate's budget"};
+inline constexpr TopicSpec kFreshSpec{"gc/fresh", "GroundedTask", "pipeline.fresh", "freshness_gate",
+                                      "pipeline hop; freshness-checked grounded task; the precondition gate's budget"};
+inline constexpr TopicSpec kProposalSpec{"gc/proposal", "Proposal", "pipeline.proposal", "precondition_gate",
+                                          "pipeline hop; the geometry gate's budget"};
+inline constexpr TopicSpec kProjectedSpec{"gc/projected", "Projected", "pipeline.projected", "geometry_gate",
+                                           "pipeline hop; the end-to-end budget (no approval gate yet)"};
 inline constexpr TopicSpec kApprovalRequestSpec{"gc/approval_request", "ApprovalRequest", "approval", "approval_gate",
                                                 "transient-local: a console that joins late still sees open requests"};
 inline constexpr TopicSpec kApprovalDecisionSpec{"gc/approval_decision", "ApprovalDecision", "approval", "console",
@@ -53,7 +55,7 @@ inline constexpr TopicSpec kVerdictSpec{"gc/verdict", "GateVerdict", "verdict",
                                         "schema_gate,grounding_gate,freshness_gate,precondition_gate,geometry_gate,"
                                         "approval_gate,watchdog",
                                         "terminal outcomes: reliable, deep, none may be dropped"};
-inline constexpr TopicSpec kPlaybackSpec{"gc/playback", "PlaybackRequest", "instruction", "cli,suite_runner",
+inline constexpr TopicSpec kPlaybackSpec{"gc/playback", "PlaybackRequest", "playback", "cli,suite_runner",
                                          "a request to play a recording: transient-local so a restarted perception "
                                          "still sees it"};
 inline constexpr TopicSpec kSceneSpec{"gc/scene", "SceneSnapshot", "scene", "perception",

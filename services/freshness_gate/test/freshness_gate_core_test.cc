@@ -87,6 +87,32 @@ TEST(FreshnessCore, AnObservationOlderThanItsLimitIsStale) {
   EXPECT_NE(d.stale[1].find("instance 1"), std::string::npos) << d.stale[1];
 }
 
+TEST(FreshnessCore, EvidenceOlderThanItsLimitOnTheWallClockIsStaleThoughFreshOnTheRecording) {
+  // issue 10: after a stall, evidence 0.3 s old on the recording clock was 2.4 s old when used
+  const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
+  groundcell::GroundedTask t = Task(s);
+  const int64_t observed = 1'000'000'000'000;
+  for (auto& e : t.evidence()) {
+    if (e.kind() != EVIDENCE_KIND_CALIBRATION) e.observed_wall_ns(observed);
+  }
+  FreshnessInput in{&t, &s, {&s}, 0.3};
+  in.use_wall_ns = observed + 400'000'000;  // used 0.4 s after it was observed: fresh on both clocks
+  FreshnessDecision d = Core().Evaluate(in);
+  EXPECT_TRUE(d.pass) << d.detail;
+  EXPECT_DOUBLE_EQ(d.max_wall_age_s, 0.4);
+  EXPECT_EQ(d.evidence[2].wall_age_ns(), 400'000'000);
+  in.use_wall_ns = observed + 2'400'000'000;
+  d = Core().Evaluate(in);
+  EXPECT_FALSE(d.pass);
+  EXPECT_EQ(d.reason, REASON_STALE_OBSERVATION);
+  EXPECT_NE(d.detail.find("was observed 2.400 s ago on the wall clock, past the scene_snapshot limit of 1.000 s"),
+            std::string::npos)
+      << d.detail;
+  // without a wall-clock time of use (a replay judged on the recording clock only) it passes
+  in.use_wall_ns = 0;
+  EXPECT_TRUE(Core().Evaluate(in).pass);
+}
+
 TEST(FreshnessCore, EvidenceThatArrivedAfterItsUseIsStale) {
   const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
   const groundcell::GroundedTask t = Task(s);

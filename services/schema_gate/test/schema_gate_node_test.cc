@@ -280,7 +280,8 @@ TEST_F(SchemaGateNodeTest, TruncatedTextIsRejected) {
   EXPECT_TRUE(intents_.empty());
 }
 
-TEST_F(SchemaGateNodeTest, ACandidateOfNoKnownInstructionIsALineageViolation) {
+TEST_F(SchemaGateNodeTest, ACandidateWhoseRecordNeverComesEndsInDeadlineMissedNotASecurityEvent) {
+  // issue 10: a wait that runs out is not a verdict on the candidate's content, and not an attack
   auto forged_writer = bus_.Advertise(topics::kCandidate);
   groundcell::ProposerCandidate c;
   c.id(0x7002);
@@ -293,17 +294,17 @@ TEST_F(SchemaGateNodeTest, ACandidateOfNoKnownInstructionIsALineageViolation) {
   forged_writer.Write(c);
   EXPECT_TRUE(verdicts_.empty());  // parked: its instruction may still be on the way
   gate_->Tick();
-  EXPECT_TRUE(verdicts_.empty());  // still within its wait
-  // once the wait is over, the gate judges it without a record
+  EXPECT_TRUE(verdicts_.empty());  // still within the schema gate's budget (250 ms)
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
   while (verdicts_.empty() && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     gate_->Tick();
   }
   ASSERT_EQ(verdicts_.size(), 1u);
-  EXPECT_EQ(verdicts_[0].reason(), REASON_SCHEMA_INVALID);
-  ASSERT_EQ(security_.size(), 1u);
-  EXPECT_EQ(security_[0].kind(), SECURITY_KIND_LINEAGE_VIOLATION);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_DEADLINE_MISSED);
+  EXPECT_NE(verdicts_[0].detail().to_string().find("record 0000000000007001 of candidate"), std::string::npos)
+      << verdicts_[0].detail();
+  EXPECT_TRUE(security_.empty());
   EXPECT_TRUE(intents_.empty());
 }
 

@@ -10,6 +10,7 @@
 #include "groundcell/clock.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/memory_bus.hpp"
+#include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 
 namespace groundcell::watchdog {
@@ -19,18 +20,19 @@ constexpr int64_t kMs = 1000000;
 
 class WatchdogNodeTest : public ::testing::Test {
  protected:
-  WatchdogNodeTest()
+  explicit WatchdogNodeTest(std::string deployed = "")
       : bus_(QosLibrary::LoadFastDdsXml(std::string(GC_SOURCE_DIR) + "/qos/fastdds/groundcell.xml")),
-        ctx_(Options(), bus_, MakeStderrJsonLogger("watchdog")) {
+        ctx_(Options(deployed), bus_, MakeStderrJsonLogger("watchdog")) {
     states_sub_ = bus_.Subscribe(topics::kServiceState,
                                  [this](const groundcell::ServiceState& s, const SampleInfo&) { states_.push_back(s); });
     watchdog_ = std::make_unique<Watchdog>(ctx_);
     heartbeats_ = bus_.Advertise(topics::kHeartbeat);
   }
 
-  static ServiceOptions Options() {
+  static ServiceOptions Options(const std::string& deployed) {
     ServiceOptions o;
     o.name = "watchdog";
+    if (!deployed.empty()) o.params["deployed"] = deployed;
     return o;
   }
 
@@ -98,6 +100,87 @@ TEST_F(WatchdogNodeTest, LateJoinerSeesCurrentStatePerService) {
   ASSERT_EQ(late.size(), 2u);
   EXPECT_EQ(late["ledger"], HEALTH_STATE_ALIVE);
   EXPECT_EQ(late["planner"], HEALTH_STATE_STOPPED);
+}
+
+TEST_F(WatchdogNodeTest, WorkWaitingLongerThanAnyBudgetIsStalledThoughHeartbeatsCome) {
+  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Progress busy;
+  busy.SetPending(3, MonotonicNowNs() - 5000 * kMs);  // the oldest of 3 inputs has waited 5 s
+  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 2, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
+  ASSERT_EQ(states_.size(), 2u);
+  EXPECT_EQ(states_[1].health(), HEALTH_STATE_STALLED);
+  EXPECT_EQ(states_[1].pending(), 3u);
+  EXPECT_GE(states_[1].oldest_pending_ms(), 5000u);
+  busy.SetPending(0, 0);
+  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 3, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
+  ASSERT_EQ(states_.size(), 3u);
+  EXPECT_EQ(states_[2].health(), HEALTH_STATE_ALIVE);
+  EXPECT_EQ(states_[2].detail().to_string(), "progressing again");
+}
+
+/** A watchdog told the deployment: it follows turns and closes those no stage answered in time. */
+class WatchdogTurnTest : public WatchdogNodeTest {
+ protected:
+  WatchdogTurnTest() : WatchdogNodeTest("watchdog,language_proposer,schema_gate") {
+    verdict_sub_ = bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+      verdicts_.push_back(v);
+    });
+    instructions_ = bus_.Advertise(topics::kInstruction);
+  }
+  /** An instruction said `ago_ms` ago whose proposer budget (250 ms) has run out by now. */
+  groundcell::Instruction Said(const std::string& dialogue, int64_t ago_ms) {
+    groundcell::Instruction in = MakeInstruction("cli", dialogue, "operator", "Pick up the peg.", 0.2);
+    const int64_t said = WallNowNs() - ago_ms * kMs;
+    in.prov().published_wall_ns(said);
+    in.prov().expires_wall_ns(said + 250 * kMs);
+    in.prov().deadline_wall_ns(said + 2000 * kMs);
+    return in;
+  }
+  std::vector<groundcell::GateVerdict> verdicts_;
+  Subscription verdict_sub_;
+  Writer<groundcell::Instruction> instructions_;
+};
+
+TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALostGateEndsInGateUnavailable) {
+  const groundcell::Instruction in = Said("d1", 400);
+  instructions_.Write(in);
+  watchdog_->Tick();
+  ASSERT_EQ(verdicts_.size(), 1u);
+  const groundcell::GateVerdict& v = verdicts_[0];
+  EXPECT_EQ(v.outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(v.reason(), REASON_GATE_UNAVAILABLE);
+  EXPECT_EQ(v.stage(), STAGE_WATCHDOG);
+  EXPECT_EQ(v.parent_id(), in.id());
+  EXPECT_EQ(v.prov().root_id(), in.id());
+  EXPECT_EQ(v.prov().turn_id(), in.id());
+  EXPECT_NE(v.detail().to_string().find("language_proposer is not running"), std::string::npos) << v.detail();
+  watchdog_->Tick();
+  EXPECT_EQ(verdicts_.size(), 1u) << "a turn is closed once";
+}
+
+TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALiveGateEndsInDeadlineMissed) {
+  heartbeats_.Write(MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  instructions_.Write(Said("d2", 400));
+  instructions_.Write(Said("d3", 0));  // still within its budget: left alone
+  watchdog_->Tick();
+  ASSERT_EQ(verdicts_.size(), 1u);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_DEADLINE_MISSED);
+  EXPECT_NE(verdicts_[0].detail().to_string().find("language_proposer did not answer"), std::string::npos)
+      << verdicts_[0].detail();
+}
+
+TEST_F(WatchdogTurnTest, ATurnThatEndedIsNotClosedAgain) {
+  const groundcell::Instruction in = Said("d4", 400);
+  instructions_.Write(in);
+  Writer<groundcell::GateVerdict> gate = bus_.Advertise(topics::kVerdict);
+  groundcell::GateVerdict v;
+  v.prov(in.prov());
+  v.outcome(OUTCOME_REJECT);
+  v.reason(REASON_SCHEMA_INVALID);
+  gate.Write(v);
+  verdicts_.clear();
+  watchdog_->Tick();
+  EXPECT_TRUE(verdicts_.empty());
 }
 
 TEST_F(WatchdogNodeTest, NoCallbacksAfterBeginStop) {

@@ -1,0 +1,86 @@
+#include "groundcell/deadlines.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
+
+namespace groundcell {
+
+namespace {
+
+int64_t Ns(double s) { return static_cast<int64_t>(s * 1e9); }
+
+}  // namespace
+
+void StartTurn(groundcell::Provenance& prov, uint64_t turn_id, const Budgets& budgets, int64_t now_wall_ns) {
+  prov.turn_id(turn_id);
+  prov.deadline_wall_ns(now_wall_ns + Ns(budgets.end_to_end_s));
+  prov.expires_wall_ns(std::min(prov.deadline_wall_ns(), now_wall_ns + Ns(budgets.Of(STAGE_PROPOSER))));
+}
+
+int64_t TurnDeadline(const groundcell::Provenance& said, const Budgets& budgets, int64_t now_wall_ns) {
+  const int64_t from = said.published_wall_ns() > 0 ? said.published_wall_ns() : now_wall_ns;
+  const int64_t own = from + Ns(budgets.end_to_end_s);
+  return said.deadline_wall_ns() > 0 ? std::min(own, said.deadline_wall_ns()) : own;
+}
+
+groundcell::Provenance ChildProvenance(const std::string& publisher, const groundcell::Provenance& in,
+                                       const groundcell::VersionTuple& versions, double use_time_s,
+                                       double next_budget_s, int64_t now_wall_ns) {
+  groundcell::Provenance p =
+      MakeProvenance(publisher, in.root_id(), in.dialogue().to_string(), versions, use_time_s);
+  p.published_wall_ns(now_wall_ns);
+  p.turn_id(in.turn_id());
+  p.deadline_wall_ns(in.deadline_wall_ns());
+  if (next_budget_s > 0) {
+    const int64_t own = now_wall_ns + Ns(next_budget_s);
+    p.expires_wall_ns(in.deadline_wall_ns() > 0 ? std::min(own, in.deadline_wall_ns()) : own);
+  }
+  return p;
+}
+
+std::string ExpiredDetail(const groundcell::Provenance& p, int64_t now_wall_ns) {
+  char b[160];
+  const double late_ms = static_cast<double>(now_wall_ns - p.expires_wall_ns()) / 1e6;
+  const double held_ms = static_cast<double>(p.expires_wall_ns() - p.published_wall_ns()) / 1e6;
+  std::snprintf(b, sizeof b, "expired %.1f ms ago (%.0f ms after %s published it)", late_ms, held_ms,
+                p.publisher().c_str());
+  return b;
+}
+
+groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage stage, uint64_t parent_id,
+                                            const groundcell::Provenance& in,
+                                            const std::vector<groundcell::GatePass>& lineage, Reason reason,
+                                            const std::string& detail, int64_t now_wall_ns) {
+  GC_DEMAND(reason == REASON_DEADLINE_MISSED || reason == REASON_GATE_UNAVAILABLE);
+  groundcell::GateVerdict v;
+  v.parent_id(parent_id);
+  v.prov(ChildProvenance(publisher, in, in.versions(), in.use_time_s(), 0, now_wall_ns));
+  v.lineage(lineage);
+  v.stage(stage);
+  v.outcome(OUTCOME_REJECT);
+  v.reason(reason);
+  v.detail(Bounded(detail, 512));
+  v.id(DeriveRecordId("turn-closed", in.turn_id() != 0 ? in.turn_id() : parent_id, "deadline"));
+  v.dialogue_state(MakeDialogueState(in.dialogue().to_string(), OUTCOME_REJECT, QUESTION_KIND_NONE, "", 0, 0));
+  return v;
+}
+
+Stage ConsumerOf(std::string_view topic) {
+  if (topic == "gc/instruction" || topic == "gc/answer") return STAGE_PROPOSER;
+  if (topic == "gc/candidate") return STAGE_SCHEMA;
+  if (topic == "gc/intent") return STAGE_GROUNDING;
+  if (topic == "gc/grounded") return STAGE_FRESHNESS;
+  if (topic == "gc/fresh") return STAGE_PRECONDITION;
+  if (topic == "gc/proposal") return STAGE_GEOMETRY;
+  if (topic == "gc/projected") return STAGE_APPROVAL;
+  if (topic == "gc/sent") return STAGE_CONTROLLER;
+  if (topic == "gc/executed") return STAGE_EVALUATOR;
+  return STAGE_NONE;
+}
+
+}  // namespace groundcell

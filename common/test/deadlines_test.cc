@@ -1,0 +1,185 @@
+// Wall-clock deadlines: a turn's deadline and each record's expiry, the turn-closing verdict,
+// and Pending's refusal of what expired (before it arrived or while it waited).
+#include "groundcell/deadlines.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/pending.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/topics.hpp"
+
+namespace groundcell {
+namespace {
+
+constexpr int64_t kMs = 1'000'000;
+
+Budgets TestBudgets() {
+  Budgets b;
+  b.end_to_end_s = 2.0;
+  b.stage_s = {{STAGE_PROPOSER, 0.25}, {STAGE_SCHEMA, 0.25}, {STAGE_GROUNDING, 0.75}};
+  return b;
+}
+
+TEST(Deadlines, StartTurnSetsTurnDeadlineAndTheProposersExpiry) {
+  groundcell::Provenance p;
+  StartTurn(p, 42, TestBudgets(), 1000 * kMs);
+  EXPECT_EQ(p.turn_id(), 42U);
+  EXPECT_EQ(p.deadline_wall_ns(), 3000 * kMs);
+  EXPECT_EQ(p.expires_wall_ns(), 1250 * kMs);
+}
+
+TEST(Deadlines, ChildCarriesTheTurnAndNeverExpiresPastTheDeadline) {
+  groundcell::Provenance in;
+  in.root_id(7);
+  in.dialogue("d1");
+  StartTurn(in, 7, TestBudgets(), 0);
+  const groundcell::Provenance c = ChildProvenance("grounding_gate", in, {}, 0.3, 0.75, 100 * kMs);
+  EXPECT_EQ(c.publisher(), "grounding_gate");
+  EXPECT_EQ(c.root_id(), 7U);
+  EXPECT_EQ(c.turn_id(), 7U);
+  EXPECT_EQ(c.dialogue(), "d1");
+  EXPECT_EQ(c.deadline_wall_ns(), 2000 * kMs);
+  EXPECT_EQ(c.expires_wall_ns(), 850 * kMs);
+  EXPECT_EQ(c.published_wall_ns(), 100 * kMs);
+  // late in the turn the stage's budget is cut at the deadline
+  EXPECT_EQ(ChildProvenance("g", in, {}, 0.3, 0.75, 1900 * kMs).expires_wall_ns(), 2000 * kMs);
+  // a terminal record (a verdict) has no expiry of its own
+  EXPECT_EQ(ChildProvenance("g", in, {}, 0.3, 0, 100 * kMs).expires_wall_ns(), 0);
+}
+
+TEST(Deadlines, ExpiredAtTheExpiryAndNeverWithoutOne) {
+  groundcell::Provenance p;
+  EXPECT_FALSE(Expired(p, INT64_MAX));
+  p.expires_wall_ns(500);
+  EXPECT_FALSE(Expired(p, 499));
+  EXPECT_TRUE(Expired(p, 500));
+}
+
+TEST(Deadlines, OneClosingVerdictIdPerTurnWhoeverPublishesIt) {
+  groundcell::Provenance in;
+  StartTurn(in, 99, TestBudgets(), 0);
+  const auto a = MakeDeadlineVerdict("grounding_gate", STAGE_GROUNDING, 5, in, {}, REASON_DEADLINE_MISSED, "late", 1);
+  const auto b = MakeDeadlineVerdict("watchdog", STAGE_WATCHDOG, 6, in, {}, REASON_GATE_UNAVAILABLE, "lost", 2);
+  EXPECT_EQ(a.id(), b.id());
+  EXPECT_EQ(a.outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(a.reason(), REASON_DEADLINE_MISSED);
+  EXPECT_EQ(b.reason(), REASON_GATE_UNAVAILABLE);
+  EXPECT_EQ(a.parent_id(), 5U);
+  EXPECT_EQ(a.prov().turn_id(), 99U);
+  EXPECT_EQ(a.prov().expires_wall_ns(), 0);
+  groundcell::Provenance other;
+  StartTurn(other, 100, TestBudgets(), 0);
+  EXPECT_NE(MakeDeadlineVerdict("g", STAGE_GROUNDING, 5, other, {}, REASON_DEADLINE_MISSED, "late", 1).id(), a.id());
+}
+
+TEST(Deadlines, AfterTheGraceAFollowedTurnIsTheWatchdogsToClose) {
+  groundcell::Provenance p;
+  p.turn_id(5);
+  p.expires_wall_ns(1000 * kMs);
+  EXPECT_FALSE(LeftToWatchdog(p, 1000 * kMs + kCloseGraceNs));
+  EXPECT_TRUE(LeftToWatchdog(p, 1001 * kMs + kCloseGraceNs));
+  // a record the watchdog does not follow (no turn, or no expiry of its own) is always the gate's
+  p.turn_id(0);
+  EXPECT_FALSE(LeftToWatchdog(p, INT64_MAX));
+  p.turn_id(5);
+  p.expires_wall_ns(0);
+  EXPECT_FALSE(LeftToWatchdog(p, INT64_MAX));
+}
+
+TEST(Deadlines, ConsumerOfEachTopic) {
+  EXPECT_EQ(ConsumerOf("gc/instruction"), STAGE_PROPOSER);
+  EXPECT_EQ(ConsumerOf("gc/answer"), STAGE_PROPOSER);
+  EXPECT_EQ(ConsumerOf("gc/candidate"), STAGE_SCHEMA);
+  EXPECT_EQ(ConsumerOf("gc/intent"), STAGE_GROUNDING);
+  EXPECT_EQ(ConsumerOf("gc/grounded"), STAGE_FRESHNESS);
+  EXPECT_EQ(ConsumerOf("gc/fresh"), STAGE_PRECONDITION);
+  EXPECT_EQ(ConsumerOf("gc/proposal"), STAGE_GEOMETRY);
+  EXPECT_EQ(ConsumerOf("gc/projected"), STAGE_APPROVAL);
+  EXPECT_EQ(ConsumerOf("gc/verdict"), STAGE_NONE);
+  EXPECT_EQ(ConsumerOf("gc/heartbeat"), STAGE_NONE);
+}
+
+TEST(Deadlines, PipelineTopicsCarryTheDefaultCellsBudgetsAsDeadlineAndLifespan) {
+  const CellConfig cell = LoadCell(DefaultCellFile());
+  for (const std::string file : {"groundcell.xml", "groundcell_udpv4.xml"}) {
+    const QosLibrary lib = QosLibrary::LoadFastDdsXml(std::string(GC_SOURCE_DIR) + "/qos/fastdds/" + file);
+    for (const TopicSpec* t : AllTopics()) {
+      const Stage consumer = ConsumerOf(t->name);
+      if (consumer == STAGE_NONE || consumer > STAGE_APPROVAL) continue;  // not a hop of today's path
+      SCOPED_TRACE(file + " " + std::string(t->name));
+      const auto budget = std::chrono::nanoseconds(static_cast<int64_t>(cell.budgets.Of(consumer) * 1e9));
+      for (const QosProfile* q : {lib.Writer(std::string(t->profile)), lib.Reader(std::string(t->profile))}) {
+        ASSERT_NE(q, nullptr);
+        ASSERT_TRUE(q->lifespan);
+        ASSERT_TRUE(q->deadline);
+        EXPECT_EQ(*q->lifespan, budget);
+        EXPECT_EQ(*q->deadline, budget);
+      }
+    }
+  }
+}
+
+groundcell::IntentRecord Intent(uint64_t id, int64_t expires) {
+  groundcell::IntentRecord r;
+  r.id(id);
+  r.prov().expires_wall_ns(expires);
+  return r;
+}
+
+TEST(Pending, ExpiredOnArrivalIsRefusedNeverJudged) {
+  std::vector<uint64_t> judged, refused;
+  Pending<groundcell::IntentRecord> p([&](const auto& r) { judged.push_back(r.id()); return true; },
+                                      [&](const auto& r) { refused.push_back(r.id()); }, 1'000'000'000);
+  p.Offer(Intent(1, WallNowNs() - 1));
+  p.Offer(Intent(2, WallNowNs() + 60'000 * kMs));
+  EXPECT_EQ(refused, std::vector<uint64_t>{1});
+  EXPECT_EQ(judged, std::vector<uint64_t>{2});
+  EXPECT_EQ(p.size(), 0U);
+}
+
+TEST(Pending, WaitsForEvidenceUntilItsExpiryThenRefuses) {
+  bool evidence = false;
+  std::vector<uint64_t> judged, refused;
+  Pending<groundcell::IntentRecord> p(
+      [&](const auto& r) {
+        if (!evidence) return false;
+        judged.push_back(r.id());
+        return true;
+      },
+      [&](const auto& r) { refused.push_back(r.id()); }, 1'000'000'000);
+  p.Offer(Intent(1, WallNowNs() + 60'000 * kMs));  // a minute to wait
+  p.Offer(Intent(2, WallNowNs() + 20 * kMs));      // 20 ms to wait
+  EXPECT_EQ(p.size(), 2U);
+  EXPECT_GT(p.oldest_since_ns(), 0);
+  p.Retry();
+  EXPECT_EQ(p.size(), 2U);  // no evidence yet, nothing expired: both still wait
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  p.Retry();
+  EXPECT_EQ(refused, std::vector<uint64_t>{2});  // its expiry passed while it waited
+  EXPECT_TRUE(judged.empty());
+  evidence = true;
+  p.Retry();
+  EXPECT_EQ(judged, std::vector<uint64_t>{1});
+  EXPECT_EQ(p.size(), 0U);
+  EXPECT_EQ(p.oldest_since_ns(), 0);
+}
+
+TEST(Pending, ARecordWithoutExpiryWaitsTheFallback) {
+  std::vector<uint64_t> refused;
+  Pending<groundcell::IntentRecord> p([](const auto&) { return false; },
+                                      [&](const auto& r) { refused.push_back(r.id()); }, 10 * kMs);
+  p.Offer(Intent(3, 0));
+  p.Retry();
+  EXPECT_TRUE(refused.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  p.Retry();
+  EXPECT_EQ(refused, std::vector<uint64_t>{3});
+}
+
+}  // namespace
+}  // namespace groundcell

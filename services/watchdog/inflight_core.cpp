@@ -1,0 +1,71 @@
+#include "inflight_core.hpp"
+
+#include "groundcell/deadlines.hpp"
+
+namespace groundcell::watchdog {
+
+std::string ServiceOfStage(Stage stage) {
+  switch (stage) {
+    case STAGE_PROPOSER: return "language_proposer";
+    case STAGE_SCHEMA: return "schema_gate";
+    case STAGE_GROUNDING: return "grounding_gate";
+    case STAGE_FRESHNESS: return "freshness_gate";
+    case STAGE_PRECONDITION: return "precondition_gate";
+    case STAGE_GEOMETRY: return "geometry_gate";
+    case STAGE_APPROVAL: return "approval_gate";
+    case STAGE_CONTROLLER: return "controller_stub";
+    case STAGE_EVALUATOR: return "evaluator";
+    default: return "";
+  }
+}
+
+void InflightCore::Forget(uint64_t turn) {
+  turns_.erase(turn);
+  if (closed_.insert(turn).second) closed_order_.push_back(turn);
+  while (closed_order_.size() > max_turns_) {
+    closed_.erase(closed_order_.front());
+    closed_order_.pop_front();
+  }
+}
+
+void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcell::Provenance& prov,
+                            const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns) {
+  const uint64_t turn = prov.turn_id();
+  if (turn == 0 || closed_.count(turn) != 0) return;  // a record from before deadlines, or of an ended turn
+  const Stage next = ConsumerOf(topic);
+  if (next == STAGE_NONE || next > terminal_) {  // the path's terminal record: the turn is over
+    Forget(turn);
+    return;
+  }
+  auto it = turns_.find(turn);
+  if (it == turns_.end()) {
+    if (turns_.size() >= max_turns_) return;  // bounded: the gates' own expiry checks still close it
+    it = turns_.emplace(turn, Turn{}).first;
+  } else if (next <= it->second.held.waiting_on) {
+    return;  // an earlier stage's record arriving late: the turn is already further on
+  }
+  Turn& t = it->second;
+  t.held.waiting_on = next;
+  t.held.topic = std::string(topic);
+  t.held.record = id;
+  t.held.prov = prov;
+  t.held.lineage = lineage;
+  // a record without its own expiry is held to the turn's deadline (or to one budget from now)
+  t.expires_wall_ns = prov.expires_wall_ns() > 0 ? prov.expires_wall_ns() : prov.deadline_wall_ns();
+  if (t.expires_wall_ns == 0) t.expires_wall_ns = now_wall_ns + 2'000'000'000;
+}
+
+void InflightCore::OnVerdict(const groundcell::Provenance& prov) {
+  if (prov.turn_id() != 0) Forget(prov.turn_id());
+}
+
+std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns) {
+  std::vector<Due> due;
+  for (const auto& [turn, t] : turns_) {
+    if (now_wall_ns >= t.expires_wall_ns + grace_ns) due.push_back(t.held);
+  }
+  for (const Due& d : due) Forget(d.prov.turn_id());
+  return due;
+}
+
+}  // namespace groundcell::watchdog

@@ -1,0 +1,76 @@
+// Turns in flight: which stage holds each, when it is due to be closed, and that an ended turn
+// (a verdict, the path's terminal record) is never closed again.
+#include "inflight_core.hpp"
+
+#include <gtest/gtest.h>
+
+namespace groundcell::watchdog {
+namespace {
+
+constexpr int64_t kMs = 1000000;
+
+groundcell::Provenance Prov(uint64_t turn, int64_t expires) {
+  groundcell::Provenance p;
+  p.turn_id(turn);
+  p.expires_wall_ns(expires);
+  p.deadline_wall_ns(expires + 1000 * kMs);
+  return p;
+}
+
+TEST(InflightCore, DueAtItsRecordsExpiryPlusGraceWaitingOnTheNextStage) {
+  InflightCore c(STAGE_GEOMETRY);
+  c.OnRecord("gc/instruction", 1, Prov(1, 100 * kMs), {}, 0);
+  c.OnRecord("gc/candidate", 2, Prov(1, 300 * kMs), {}, 0);
+  EXPECT_EQ(c.in_flight(), 1U);
+  EXPECT_TRUE(c.TakeDue(320 * kMs, 50 * kMs).empty());  // within the grace
+  const auto due = c.TakeDue(350 * kMs, 50 * kMs);
+  ASSERT_EQ(due.size(), 1U);
+  EXPECT_EQ(due[0].waiting_on, STAGE_SCHEMA);
+  EXPECT_EQ(due[0].topic, "gc/candidate");
+  EXPECT_EQ(due[0].record, 2U);
+  EXPECT_EQ(c.in_flight(), 0U);
+  EXPECT_TRUE(c.TakeDue(10000 * kMs, 0).empty());  // closed once
+  c.OnRecord("gc/intent", 3, Prov(1, 400 * kMs), {}, 0);  // a late record of a closed turn
+  EXPECT_EQ(c.in_flight(), 0U);
+}
+
+TEST(InflightCore, AnEarlierStagesLateRecordDoesNotMoveTheTurnBack) {
+  InflightCore c(STAGE_GEOMETRY);
+  c.OnRecord("gc/intent", 3, Prov(1, 500 * kMs), {}, 0);
+  c.OnRecord("gc/candidate", 2, Prov(1, 100 * kMs), {}, 0);
+  EXPECT_TRUE(c.TakeDue(200 * kMs, 0).empty());
+  const auto due = c.TakeDue(500 * kMs, 0);
+  ASSERT_EQ(due.size(), 1U);
+  EXPECT_EQ(due[0].waiting_on, STAGE_GROUNDING);
+}
+
+TEST(InflightCore, AVerdictOrTheTerminalRecordEndsTheTurn) {
+  InflightCore c(STAGE_GEOMETRY);
+  c.OnRecord("gc/instruction", 1, Prov(1, 100 * kMs), {}, 0);
+  c.OnRecord("gc/instruction", 5, Prov(5, 100 * kMs), {}, 0);
+  c.OnVerdict(Prov(1, 0));
+  c.OnRecord("gc/projected", 9, Prov(5, 100 * kMs), {}, 0);  // geometry is the furthest deployed stage
+  EXPECT_EQ(c.in_flight(), 0U);
+  EXPECT_TRUE(c.TakeDue(10000 * kMs, 0).empty());
+}
+
+TEST(InflightCore, RecordsWithoutATurnAreNotFollowed) {
+  InflightCore c(STAGE_GEOMETRY);
+  c.OnRecord("gc/instruction", 1, Prov(0, 100 * kMs), {}, 0);
+  EXPECT_EQ(c.in_flight(), 0U);
+}
+
+TEST(InflightCore, BoundedTurns) {
+  InflightCore c(STAGE_GEOMETRY, 2);
+  for (uint64_t t = 1; t <= 5; ++t) c.OnRecord("gc/instruction", t, Prov(t, 100 * kMs), {}, 0);
+  EXPECT_EQ(c.in_flight(), 2U);
+}
+
+TEST(InflightCore, ServicesOfStages) {
+  EXPECT_EQ(ServiceOfStage(STAGE_GROUNDING), "grounding_gate");
+  EXPECT_EQ(ServiceOfStage(STAGE_PROPOSER), "language_proposer");
+  EXPECT_EQ(ServiceOfStage(STAGE_WATCHDOG), "");
+}
+
+}  // namespace
+}  // namespace groundcell::watchdog

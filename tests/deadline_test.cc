@@ -1,0 +1,141 @@
+// Wall-clock deadlines across real processes (docs/architecture.md, "Deadlines"): an instruction
+// whose next gate is stopped ends in reject(gate_unavailable) from the watchdog within its
+// deadline plus 100 ms, never in a late proposal; `say` refuses at once when a gate on its path
+// is not up.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "groundcell/clock.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/provenance.hpp"
+#include "groundcell/qos.hpp"
+
+#include "support/process.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+constexpr int kDomain = 58;
+
+class DeadlineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
+    ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  }
+  void TearDown() override { Cli({"down"}); }
+  testing::CommandResult Cli(std::vector<std::string> args) {
+    args.insert(args.begin(), testing::Bin("groundcell"));
+    return testing::Run(args, env_, 60s);
+  }
+  std::vector<std::string> SayArgs(const std::string& dialogue) {
+    return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",
+            std::string(GC_SOURCE_DIR) + "/scenes/two-blue-brackets", "--dialogue", dialogue, "--timeout", "8"};
+  }
+  int Pid(const std::string& name) {
+    const nlohmann::json st = nlohmann::json::parse(Cli({"status", "--json"}).out);
+    for (const auto& s : st.at("services")) {
+      if (s.at("name") == name) return s.at("pid").get<int>();
+    }
+    return 0;
+  }
+
+  testing::ScratchDir scratch_{"gc-deadline-"};
+  const std::string dir_ = scratch_.path();
+  std::map<std::string, std::string> env_;
+};
+
+TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWithinItsDeadline) {
+  // a client of the mesh, matched before the gate stops (a new participant could not discover a
+  // stopped one): instructions out, verdicts in
+  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"});
+  Writer<groundcell::Instruction> instructions = bus.Advertise(topics::kInstruction);
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts;
+  Subscription sub = bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    verdicts.emplace_back(v, Clock::now());
+    cv.notify_all();
+  });
+  const auto ready_by = Clock::now() + 10s;
+  while ((instructions.MatchedReaders() == 0 || sub->MatchedWriters() < 2) && Clock::now() < ready_by)
+    std::this_thread::sleep_for(10ms);
+  ASSERT_GT(instructions.MatchedReaders(), 0);
+
+  const int pid = Pid("grounding_gate");
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  const groundcell::Instruction in =
+      MakeInstruction("deadline-test", "stopped", "operator", "Insert that blue bracket into socket A.", 0.2);
+  const auto said = Clock::now();
+  ASSERT_TRUE(instructions.Write(in));
+  std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> got;
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait_for(lock, 6s, [&] {
+      for (const auto& v : verdicts) {
+        if (v.first.prov().root_id() == in.id()) got = v;
+      }
+      return got.has_value();
+    });
+  }
+  ::kill(pid, SIGCONT);
+  ASSERT_TRUE(got) << "no verdict for the instruction";
+  const groundcell::GateVerdict& v = got->first;
+  EXPECT_EQ(v.outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(v.reason(), REASON_GATE_UNAVAILABLE) << v.detail();
+  EXPECT_EQ(v.stage(), STAGE_WATCHDOG);
+  EXPECT_NE(v.detail().to_string().find("grounding_gate is "), std::string::npos) << v.detail();
+  EXPECT_EQ(v.prov().turn_id(), in.id());
+  // within the turn's deadline (2 s after it was said: the cell's end-to-end budget) plus 100 ms
+  const auto after_ms = std::chrono::duration_cast<std::chrono::milliseconds>(got->second - said).count();
+  EXPECT_LT(after_ms, 2100) << "closed " << after_ms << " ms after it was said";
+  EXPECT_LE(WallNowNs(), v.prov().deadline_wall_ns() + 2'000'000'000) << "deadline not carried";
+  std::printf("grounding_gate stopped: the instruction ended in gate_unavailable %lld ms after it was said\n",
+              static_cast<long long>(after_ms));
+  // nothing of this turn passes the stopped gate afterwards: the one verdict is its only outcome
+  std::this_thread::sleep_for(1500ms);
+  std::lock_guard<std::mutex> lock(mu);
+  std::set<uint64_t> outcomes;
+  for (const auto& [verdict, at] : verdicts) {
+    if (verdict.prov().root_id() == in.id()) outcomes.insert(verdict.id());
+  }
+  EXPECT_EQ(outcomes.size(), 1U);
+}
+
+TEST_F(DeadlineTest, SayRefusesAtOnceWhenAGateOnItsPathIsNotUp) {
+  const int pid = Pid("grounding_gate");
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  std::this_thread::sleep_for(1200ms);  // silent for longer than a second
+  {
+    const nlohmann::json st = nlohmann::json::parse(Cli({"status", "--json"}).out);
+    for (const auto& s : st.at("services")) {
+      EXPECT_EQ(s.at("heartbeat_stale").get<bool>(), s.at("name") == "grounding_gate") << s.dump();
+    }
+  }
+  const auto start = Clock::now();
+  const auto r = testing::Run(SayArgs("refused"), env_, 30s);
+  const auto took_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
+  ::kill(pid, SIGCONT);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  // silent ("no heartbeat for 1.x s"), or already killed by the supervisor ("starting, last signal 9")
+  EXPECT_NE(r.err.find("grounding_gate is not up ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the path is closed"), std::string::npos) << r.err;
+  EXPECT_LT(took_ms, 5000) << "say took " << took_ms << " ms to refuse";
+}
+
+}  // namespace
+}  // namespace groundcell
