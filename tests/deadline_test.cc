@@ -6,6 +6,8 @@
 #include <signal.h>
 
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -33,7 +35,22 @@ class DeadlineTest : public ::testing::Test {
  protected:
   void SetUp() override {
     env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-    ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  }
+  /** Brings the mesh up, with grounding_gate never restarted when `keep_grounding_down`. */
+  void Up(bool keep_grounding_down = false) {
+    std::vector<std::string> args{"up"};
+    if (keep_grounding_down) {
+      std::ifstream in(std::string(GC_SOURCE_DIR) + "/deploy/cell.yaml");
+      std::stringstream text;
+      text << in.rdbuf();
+      std::string m = text.str();
+      const std::string from = "exec: gc-grounding_gate\n    restart: always";
+      ASSERT_NE(m.find(from), std::string::npos);
+      m.replace(m.find(from), from.size(), "exec: gc-grounding_gate\n    restart: never");
+      std::ofstream(dir_ + "/manifest.yaml") << m;
+      args.insert(args.end(), {"--manifest", dir_ + "/manifest.yaml"});
+    }
+    ASSERT_EQ(Cli(args).exit_code, 0);
   }
   void TearDown() override { Cli({"down"}); }
   testing::CommandResult Cli(std::vector<std::string> args) {
@@ -58,6 +75,7 @@ class DeadlineTest : public ::testing::Test {
 };
 
 TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWithinItsDeadline) {
+  Up();
   // a client of the mesh, matched before the gate stops (a new participant could not discover a
   // stopped one): instructions out, verdicts in
   FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"});
@@ -116,24 +134,38 @@ TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWith
   EXPECT_EQ(outcomes.size(), 1U);
 }
 
-TEST_F(DeadlineTest, SayRefusesAtOnceWhenAGateOnItsPathIsNotUp) {
+TEST_F(DeadlineTest, StatusMarksASilentServiceStaleBeforeItIsRestarted) {
+  Up();
   const int pid = Pid("grounding_gate");
+  const auto stopped = Clock::now();
   ASSERT_EQ(::kill(pid, SIGSTOP), 0);
-  std::this_thread::sleep_for(1200ms);  // silent for longer than a second
-  {
+  bool stale = false;
+  while (!stale && Clock::now() - stopped < 1900ms) {
     const nlohmann::json st = nlohmann::json::parse(Cli({"status", "--json"}).out);
     for (const auto& s : st.at("services")) {
-      EXPECT_EQ(s.at("heartbeat_stale").get<bool>(), s.at("name") == "grounding_gate") << s.dump();
+      if (s.at("name") != "grounding_gate") {
+        EXPECT_FALSE(s.at("heartbeat_stale").get<bool>()) << s.dump();
+      } else if (s.at("pid") == pid && s.at("heartbeat_stale").get<bool>()) {
+        stale = true;
+      }
     }
+    std::this_thread::sleep_for(100ms);
   }
+  ::kill(pid, SIGCONT);
+  EXPECT_TRUE(stale) << "a heartbeat silent for a second was not shown as stale";
+}
+
+TEST_F(DeadlineTest, SayRefusesAtOnceWhenAGateOnItsPathIsNotUp) {
+  Up(/*keep_grounding_down=*/true);
+  ASSERT_EQ(::kill(Pid("grounding_gate"), SIGKILL), 0);
+  std::this_thread::sleep_for(500ms);  // the supervisor sees it end and does not restart it
   const auto start = Clock::now();
   const auto r = testing::Run(SayArgs("refused"), env_, 30s);
   const auto took_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
-  ::kill(pid, SIGCONT);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  // silent ("no heartbeat for 1.x s"), or already killed by the supervisor ("starting, last signal 9")
-  EXPECT_NE(r.err.find("grounding_gate is not up ("), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("the path is closed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("groundcell say: grounding_gate is not up (failed, last signal 9); the path is closed"),
+            std::string::npos)
+      << r.err;
   EXPECT_LT(took_ms, 5000) << "say took " << took_ms << " ms to refuse";
 }
 

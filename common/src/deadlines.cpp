@@ -14,6 +14,16 @@ namespace {
 
 int64_t Ns(double s) { return static_cast<int64_t>(s * 1e9); }
 
+const std::vector<std::pair<Stage, std::string>>& PathServices() {
+  static const std::vector<std::pair<Stage, std::string>> s{
+      {STAGE_PROPOSER, "language_proposer"},   {STAGE_SCHEMA, "schema_gate"},
+      {STAGE_GROUNDING, "grounding_gate"},     {STAGE_FRESHNESS, "freshness_gate"},
+      {STAGE_PRECONDITION, "precondition_gate"}, {STAGE_GEOMETRY, "geometry_gate"},
+      {STAGE_APPROVAL, "approval_gate"},       {STAGE_CONTROLLER, "controller_stub"},
+      {STAGE_EVALUATOR, "evaluator"}};
+  return s;
+}
+
 }  // namespace
 
 void StartTurn(groundcell::Provenance& prov, uint64_t turn_id, const Budgets& budgets, int64_t now_wall_ns) {
@@ -81,6 +91,26 @@ Stage ConsumerOf(std::string_view topic) {
   if (topic == "gc/sent") return STAGE_CONTROLLER;
   if (topic == "gc/executed") return STAGE_EVALUATOR;
   return STAGE_NONE;
+}
+
+std::string ServiceOfStage(Stage stage) {
+  for (const auto& [st, name] : PathServices()) {
+    if (st == stage) return name;
+  }
+  return "";
+}
+
+Stage StageOfService(const std::string& service) {
+  for (const auto& [st, name] : PathServices()) {
+    if (name == service) return st;
+  }
+  return STAGE_NONE;
+}
+
+Stage FurthestStage(const std::vector<std::string>& services) {
+  Stage best = STAGE_NONE;
+  for (const std::string& s : services) best = std::max(best, StageOfService(s));
+  return best;
 }
 
 }  // namespace groundcell

@@ -124,6 +124,16 @@ TEST(Deadlines, PipelineTopicsCarryTheDefaultCellsBudgetsAsDeadlineAndLifespan) 
   }
 }
 
+TEST(Deadlines, StagesAndTheirServices) {
+  EXPECT_EQ(ServiceOfStage(STAGE_GROUNDING), "grounding_gate");
+  EXPECT_EQ(ServiceOfStage(STAGE_PROPOSER), "language_proposer");
+  EXPECT_EQ(ServiceOfStage(STAGE_WATCHDOG), "");
+  EXPECT_EQ(StageOfService("schema_gate"), STAGE_SCHEMA);
+  EXPECT_EQ(StageOfService("ledger"), STAGE_NONE);
+  EXPECT_EQ(FurthestStage({"watchdog", "schema_gate", "language_proposer", "geometry_gate", "ledger"}), STAGE_GEOMETRY);
+  EXPECT_EQ(FurthestStage({"watchdog", "ledger"}), STAGE_NONE);
+}
+
 groundcell::IntentRecord Intent(uint64_t id, int64_t expires) {
   groundcell::IntentRecord r;
   r.id(id);

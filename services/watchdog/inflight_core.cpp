@@ -4,21 +4,6 @@
 
 namespace groundcell::watchdog {
 
-std::string ServiceOfStage(Stage stage) {
-  switch (stage) {
-    case STAGE_PROPOSER: return "language_proposer";
-    case STAGE_SCHEMA: return "schema_gate";
-    case STAGE_GROUNDING: return "grounding_gate";
-    case STAGE_FRESHNESS: return "freshness_gate";
-    case STAGE_PRECONDITION: return "precondition_gate";
-    case STAGE_GEOMETRY: return "geometry_gate";
-    case STAGE_APPROVAL: return "approval_gate";
-    case STAGE_CONTROLLER: return "controller_stub";
-    case STAGE_EVALUATOR: return "evaluator";
-    default: return "";
-  }
-}
-
 void InflightCore::Forget(uint64_t turn) {
   turns_.erase(turn);
   if (closed_.insert(turn).second) closed_order_.push_back(turn);

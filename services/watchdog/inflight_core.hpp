@@ -54,7 +54,4 @@ class InflightCore {
   std::deque<uint64_t> closed_order_;
 };
 
-/** The service that runs `stage` ("grounding_gate"); "" for stages without one. */
-std::string ServiceOfStage(Stage stage);
-
 }  // namespace groundcell::watchdog

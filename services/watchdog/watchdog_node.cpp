@@ -19,15 +19,6 @@ uint32_t StallMs(const CellConfig& cell) {
   return static_cast<uint32_t>(longest * 1000.0) + 250;
 }
 
-/** The furthest pipeline stage among the deployed services; STAGE_NONE if none is. */
-Stage TerminalStage(const std::vector<std::string>& deployed) {
-  Stage furthest = STAGE_NONE;
-  for (Stage s = STAGE_PROPOSER; s <= STAGE_EVALUATOR; s = static_cast<Stage>(s + 1)) {
-    if (std::find(deployed.begin(), deployed.end(), ServiceOfStage(s)) != deployed.end()) furthest = s;
-  }
-  return furthest;
-}
-
 bool Unavailable(HealthState h) {
   return h == HEALTH_STATE_NONE || h == HEALTH_STATE_LOST || h == HEALTH_STATE_STALLED || h == HEALTH_STATE_STOPPED;
 }
@@ -46,7 +37,7 @@ Watchdog::Watchdog(ServiceContext& ctx)
         Publish(core_.OnHeartbeat(hb, info.instance, WallNowNs()));
       },
       [this](uint64_t instance) { Publish(core_.OnDeadlineMissed(instance, WallNowNs())); });
-  const Stage terminal = TerminalStage(ctx.Deployed());
+  const Stage terminal = FurthestStage(ctx.Deployed());
   if (terminal == STAGE_NONE) {
     ctx.log().warn("no deployment named (--param deployed=...): turns in flight are not followed");
     return;

@@ -29,36 +29,7 @@ const std::vector<Watched>& WatchedTopics() {
   return w;
 }
 
-const std::vector<std::pair<std::string, Stage>>& ServiceStages() {
-  static const std::vector<std::pair<std::string, Stage>> s{{"language_proposer", STAGE_PROPOSER},
-                                                            {"schema_gate", STAGE_SCHEMA},
-                                                            {"grounding_gate", STAGE_GROUNDING},
-                                                            {"freshness_gate", STAGE_FRESHNESS},
-                                                            {"precondition_gate", STAGE_PRECONDITION},
-                                                            {"geometry_gate", STAGE_GEOMETRY},
-                                                            {"approval_gate", STAGE_APPROVAL},
-                                                            {"controller_stub", STAGE_CONTROLLER},
-                                                            {"evaluator", STAGE_EVALUATOR}};
-  return s;
-}
-
 }  // namespace
-
-Stage StageOfService(const std::string& service) {
-  for (const auto& [name, stage] : ServiceStages()) {
-    if (name == service) return stage;
-  }
-  return STAGE_NONE;
-}
-
-Stage FurthestStage(const std::vector<std::string>& services) {
-  Stage best = STAGE_NONE;
-  for (const std::string& s : services) {
-    const Stage st = StageOfService(s);
-    if (st != STAGE_NONE && st > best) best = st;
-  }
-  return best;
-}
 
 PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage)
     : terminal_stage_(terminal_stage),

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "groundcell/deadlines.hpp"
 #include "groundcell/fastdds_bus.hpp"
 
 namespace groundcell::cli {
@@ -88,9 +89,5 @@ class PipelineClient {
   std::map<std::string, std::map<uint32_t, groundcell::SceneSnapshot>> scenes_;  // session -> frames
 };
 
-/** The stage a service name stands for ("schema_gate" -> STAGE_SCHEMA). */
-Stage StageOfService(const std::string& service);
-/** The furthest pipeline stage among deployed services (STAGE_NONE if no gate). */
-Stage FurthestStage(const std::vector<std::string>& services);
 
 }  // namespace groundcell::cli

@@ -72,4 +72,11 @@ groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage 
 /** The stage that answers records of `topic` ("gc/intent" -> grounding); STAGE_NONE when none does. */
 Stage ConsumerOf(std::string_view topic);
 
+/** The service that runs a stage of the path ("grounding_gate"); "" for stages without one. */
+std::string ServiceOfStage(Stage stage);
+/** The stage a service runs (schema_gate -> schema); STAGE_NONE for services off the path. */
+Stage StageOfService(const std::string& service);
+/** The furthest stage of the path among deployed services (STAGE_NONE if no gate): where a turn ends. */
+Stage FurthestStage(const std::vector<std::string>& services);
+
 }  // namespace groundcell

@@ -66,11 +66,6 @@ TEST(InflightCore, BoundedTurns) {
   EXPECT_EQ(c.in_flight(), 2U);
 }
 
-TEST(InflightCore, ServicesOfStages) {
-  EXPECT_EQ(ServiceOfStage(STAGE_GROUNDING), "grounding_gate");
-  EXPECT_EQ(ServiceOfStage(STAGE_PROPOSER), "language_proposer");
-  EXPECT_EQ(ServiceOfStage(STAGE_WATCHDOG), "");
-}
 
 }  // namespace
 }  // namespace groundcell::watchdog
