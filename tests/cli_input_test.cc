@@ -130,6 +130,22 @@ TEST_F(CliInputTest, BadCellFileNamesLineAndKey) {
   ExpectNothingStarted();
 }
 
+TEST_F(CliInputTest, CellBudgetsTheQosProfilesDoNotCarryAreRefused) {
+  std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cell = text.str();
+  cell.replace(cell.find("grounding: 750 ms"), 17, "grounding: 500 ms");
+  const std::string path = Write("fast_cell.yaml", cell);
+  const auto r = Cli({"up", "--cell", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ": budgets do not match the QoS profiles of "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gc/intent: writer profile 'pipeline.intent' has lifespan 750 ms, the grounding budget is 500 ms"),
+            std::string::npos)
+      << r.err;
+  ExpectNothingStarted();
+}
+
 TEST_F(CliInputTest, StatusAndDownWithoutMesh) {
   auto r = Cli({"status"});
   EXPECT_EQ(r.exit_code, 1);

@@ -7,6 +7,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/topics.hpp"
 
 namespace groundcell {
 
@@ -91,6 +92,27 @@ Stage ConsumerOf(std::string_view topic) {
   if (topic == "gc/sent") return STAGE_CONTROLLER;
   if (topic == "gc/executed") return STAGE_EVALUATOR;
   return STAGE_NONE;
+}
+
+std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLibrary& qos) {
+  std::vector<std::string> out;
+  for (const TopicSpec* t : AllTopics()) {
+    const Stage reader = ConsumerOf(t->name);
+    if (reader == STAGE_NONE || reader > STAGE_APPROVAL) continue;  // not a hop of today's path
+    const auto budget = std::chrono::nanoseconds(Ns(budgets.Of(reader)));
+    const std::string profile(t->profile);
+    for (const auto& [side, q] : {std::pair{"writer", qos.Writer(profile)}, std::pair{"reader", qos.Reader(profile)}}) {
+      if (q == nullptr) continue;  // a missing profile is reported where the topic is created
+      for (const auto& [policy, value] : {std::pair{"lifespan", q->lifespan}, std::pair{"deadline", q->deadline}}) {
+        if (value != budget) {
+          out.push_back(std::string(t->name) + ": " + side + " profile '" + profile + "' has " + policy + " " +
+                        FormatDuration(value) + ", the " + std::string(idl::ToString(reader)) + " budget is " +
+                        FormatDuration(budget));
+        }
+      }
+    }
+  }
+  return out;
 }
 
 std::string ServiceOfStage(Stage stage) {

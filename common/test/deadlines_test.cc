@@ -108,20 +108,17 @@ TEST(Deadlines, PipelineTopicsCarryTheDefaultCellsBudgetsAsDeadlineAndLifespan) 
   const CellConfig cell = LoadCell(DefaultCellFile());
   for (const std::string file : {"groundcell.xml", "groundcell_udpv4.xml"}) {
     const QosLibrary lib = QosLibrary::LoadFastDdsXml(std::string(GC_SOURCE_DIR) + "/qos/fastdds/" + file);
-    for (const TopicSpec* t : AllTopics()) {
-      const Stage consumer = ConsumerOf(t->name);
-      if (consumer == STAGE_NONE || consumer > STAGE_APPROVAL) continue;  // not a hop of today's path
-      SCOPED_TRACE(file + " " + std::string(t->name));
-      const auto budget = std::chrono::nanoseconds(static_cast<int64_t>(cell.budgets.Of(consumer) * 1e9));
-      for (const QosProfile* q : {lib.Writer(std::string(t->profile)), lib.Reader(std::string(t->profile))}) {
-        ASSERT_NE(q, nullptr);
-        ASSERT_TRUE(q->lifespan);
-        ASSERT_TRUE(q->deadline);
-        EXPECT_EQ(*q->lifespan, budget);
-        EXPECT_EQ(*q->deadline, budget);
-      }
-    }
+    EXPECT_EQ(BudgetQosMismatches(cell.budgets, lib), std::vector<std::string>{}) << file;
+    const QosProfile* intent = lib.Writer("pipeline.intent");
+    ASSERT_NE(intent, nullptr);
+    EXPECT_EQ(*intent->lifespan, std::chrono::nanoseconds(750'000'000));
   }
+  // a cell whose grounding budget differs from the profile is named, both policies, both sides
+  Budgets other = cell.budgets;
+  other.stage_s[STAGE_GROUNDING] = 0.5;
+  const auto m = BudgetQosMismatches(other, QosLibrary::LoadFastDdsXml(DefaultQosFile()));
+  ASSERT_EQ(m.size(), 4U);
+  EXPECT_EQ(m[0], "gc/intent: writer profile 'pipeline.intent' has lifespan 750 ms, the grounding budget is 500 ms");
 }
 
 TEST(Deadlines, StagesAndTheirServices) {

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "groundcell/cell_config.hpp"
 #include "groundcell/clock.hpp"
+#include "groundcell/deadlines.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/qos.hpp"
 #include "manifest.hpp"
@@ -96,13 +97,18 @@ int Up(const UpOptions& o) {
     // the cell every service will load: checked here, so a bad cell stops `up` with its error
     const std::string cell_file = o.cell.empty() ? DefaultCellFile() : o.cell;
     if (!std::filesystem::is_regular_file(cell_file)) throw Error(cell_file + ": no such cell file");
-    LoadCell(cell_file);
+    const CellConfig loaded = LoadCell(cell_file);
     cell = std::filesystem::absolute(cell_file).string();
     if (!std::filesystem::is_regular_file(o.qos_file)) throw Error(o.qos_file + ": no such QoS profile file");
+    const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
+    // the transport enforces the cell's budgets only if the topics' profiles carry them
+    if (const auto m = BudgetQosMismatches(loaded.budgets, qos); !m.empty()) {
+      throw Error(cell_file + ": budgets do not match the QoS profiles of " + o.qos_file + ": " + m.front() +
+                  (m.size() > 1 ? " (+" + std::to_string(m.size() - 1) + " more)" : ""));
+    }
     // a stopped service must be restarted before its peers drop its participant (lease minus one
     // announcement after it fell silent), or it would come back half-connected
-    const auto dropped_after =
-        QosLibrary::LoadFastDdsXml(o.qos_file).ParticipantDroppedAfter("groundcell.participant");
+    const auto dropped_after = qos.ParticipantDroppedAfter("groundcell.participant");
     if (dropped_after) {
       const double drop_s = std::chrono::duration<double>(*dropped_after).count();
       const double kill_s = manifest.stall_restart_s + 2.0 * manifest.heartbeat_ms / 1000.0;

@@ -13,6 +13,7 @@
 
 #include "gcidl_fast/pipeline.h"
 #include "groundcell/cell_config.hpp"
+#include "groundcell/qos.hpp"
 
 namespace groundcell {
 
@@ -71,6 +72,13 @@ groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage 
 
 /** The stage that answers records of `topic` ("gc/intent" -> grounding); STAGE_NONE when none does. */
 Stage ConsumerOf(std::string_view topic);
+
+/**
+ * Where the QoS profiles of the path's topics disagree with the cell's budgets (each topic's
+ * DEADLINE and LIFESPAN must equal the budget of the stage that reads it), one line each; empty
+ * when they agree.
+ */
+std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLibrary& qos);
 
 /** The service that runs a stage of the path ("grounding_gate"); "" for stages without one. */
 std::string ServiceOfStage(Stage stage);
