@@ -108,8 +108,17 @@ TEST_F(StallTest, GateStoppedPastItsLeaseIsRestartedNotLeftHalfConnected) {
   ASSERT_FALSE(g.is_null());
   EXPECT_EQ(g.at("restarts"), 1) << g.dump();
   EXPECT_EQ(g.at("last_exit"), "signal 9") << g.dump();
-  EXPECT_NE(g.at("last_stall").get<std::string>().find("no heartbeat for"), std::string::npos) << g.dump();
-  EXPECT_LT(killed_ms, 3000) << "restarted after " << killed_ms << " ms";
+  // the supervisor's own measure of the silence it acted on ("no heartbeat for 2.0 s ..."): it
+  // must act before peers may drop the participant (lease 3 s minus one 0.5 s announcement)
+  const std::string why = g.at("last_stall").get<std::string>();
+  const std::string prefix = "no heartbeat for ";
+  ASSERT_EQ(why.rfind(prefix, 0), 0u) << g.dump();
+  const double silent_s = std::stod(why.substr(prefix.size()));
+  EXPECT_GE(silent_s, 2.0) << why;
+  EXPECT_LT(silent_s, 2.5) << why;
+  EXPECT_LT(killed_ms, 6000) << "status showed the restart only after " << killed_ms << " ms";
+  std::printf("stopped past the lease: killed after %.1f s of silence, restart seen in status after %lld ms\n",
+              silent_s, static_cast<long long>(killed_ms));
   // the restarted gate is a new participant, discovered whole by its peers
   ExpectAsked(testing::Run(SayArgs("after"), env_, 30s));
 }
