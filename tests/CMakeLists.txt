@@ -53,3 +53,9 @@ target_link_libraries(deadline_test PRIVATE groundcell::bus gc_test_support GTes
 target_compile_definitions(deadline_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(deadline_test groundcell)
 gtest_discover_tests(deadline_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)
+
+add_executable(restart_test restart_test.cc)
+target_link_libraries(restart_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(restart_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(restart_test groundcell)
+gtest_discover_tests(restart_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)

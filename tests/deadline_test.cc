@@ -6,6 +6,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -22,6 +23,7 @@
 #include "groundcell/qos.hpp"
 
 #include "support/process.hpp"
+#include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -31,11 +33,9 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 constexpr int kDomain = 58;
 
-class DeadlineTest : public ::testing::Test {
+class DeadlineTest : public testing::MeshFixture {
  protected:
-  void SetUp() override {
-    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-  }
+  DeadlineTest() : MeshFixture(kDomain, "gc-deadline-") {}
   /** Brings the mesh up, with grounding_gate never restarted when `keep_grounding_down`. */
   void Up(bool keep_grounding_down = false) {
     std::vector<std::string> args{"up"};
@@ -52,11 +52,6 @@ class DeadlineTest : public ::testing::Test {
     }
     ASSERT_EQ(Cli(args).exit_code, 0);
   }
-  void TearDown() override { Cli({"down"}); }
-  testing::CommandResult Cli(std::vector<std::string> args) {
-    args.insert(args.begin(), testing::Bin("groundcell"));
-    return testing::Run(args, env_, 60s);
-  }
   std::vector<std::string> SayArgs(const std::string& dialogue) {
     return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",
             std::string(GC_SOURCE_DIR) + "/scenes/two-blue-brackets", "--dialogue", dialogue, "--timeout", "8"};
@@ -69,9 +64,6 @@ class DeadlineTest : public ::testing::Test {
     return 0;
   }
 
-  testing::ScratchDir scratch_{"gc-deadline-"};
-  const std::string dir_ = scratch_.path();
-  std::map<std::string, std::string> env_;
 };
 
 TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWithinItsDeadline) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <thread>
@@ -15,6 +16,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "support/process.hpp"
+#include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -23,16 +25,9 @@ namespace {
 using namespace std::chrono_literals;
 constexpr int kDomain = 53;
 
-class LanguageMeshTest : public ::testing::Test {
+class LanguageMeshTest : public testing::MeshFixture {
  protected:
-  void SetUp() override {
-    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-  }
-  void TearDown() override { Cli({"down"}); }
-  testing::CommandResult Cli(std::vector<std::string> args) {
-    args.insert(args.begin(), testing::Bin("groundcell"));
-    return testing::Run(args, env_, 120s);
-  }
+  LanguageMeshTest() : MeshFixture(kDomain, "gc-language-mesh-") {}
   nlohmann::json Say(std::vector<std::string> args) {
     args.insert(args.begin(), "say");
     const auto r = Cli(args);
@@ -40,9 +35,6 @@ class LanguageMeshTest : public ::testing::Test {
     return r.out.empty() ? nlohmann::json() : nlohmann::json::parse(r.out);
   }
 
-  testing::ScratchDir scratch_{"gc-language-mesh-"};
-  const std::string dir_ = scratch_.path();
-  std::map<std::string, std::string> env_;
 };
 
 TEST_F(LanguageMeshTest, SayThroughTaskClarifyAnswerAndForbidden) {

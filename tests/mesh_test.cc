@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -31,7 +32,10 @@ using namespace std::chrono_literals;
 class MeshTest : public ::testing::Test {
  protected:
   void SetUp() override { env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", run_dir_}}; }
-  void TearDown() override { Cli({"down"}); }
+  void TearDown() override {
+    if (HasFailure()) std::printf("%s", testing::LogTails(run_dir_).c_str());
+    Cli({"down"});
+  }
 
   testing::CommandResult Cli(std::vector<std::string> args) {
     args.insert(args.begin(), testing::Bin("groundcell"));

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
+#include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -17,16 +19,9 @@ namespace {
 using namespace std::chrono_literals;
 constexpr int kDomain = 54;
 
-class SceneMeshTest : public ::testing::Test {
+class SceneMeshTest : public testing::MeshFixture {
  protected:
-  void SetUp() override {
-    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-  }
-  void TearDown() override { Cli({"down"}); }
-  testing::CommandResult Cli(std::vector<std::string> args) {
-    args.insert(args.begin(), testing::Bin("groundcell"));
-    return testing::Run(args, env_, 240s);
-  }
+  SceneMeshTest() : MeshFixture(kDomain, "gc-scene-mesh-") {}
   static nlohmann::json Case(const nlohmann::json& report, const std::string& id) {
     for (const auto& c : report.at("cases")) {
       if (c.at("id") == id) return c;
@@ -35,9 +30,6 @@ class SceneMeshTest : public ::testing::Test {
     return {};
   }
 
-  testing::ScratchDir scratch_{"gc-scene-mesh-"};
-  const std::string dir_ = scratch_.path();
-  std::map<std::string, std::string> env_;
 };
 
 TEST_F(SceneMeshTest, RunGroundsAndJudgesFreshnessOverRenderedAndRealScenes) {

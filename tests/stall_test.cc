@@ -8,11 +8,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
+#include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace groundcell {
@@ -22,16 +24,9 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 constexpr int kDomain = 57;
 
-class StallTest : public ::testing::Test {
+class StallTest : public testing::MeshFixture {
  protected:
-  void SetUp() override {
-    env_ = {{"GROUNDCELL_DOMAIN", std::to_string(kDomain)}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}};
-  }
-  void TearDown() override { Cli({"down"}); }
-  testing::CommandResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = 60s) {
-    args.insert(args.begin(), testing::Bin("groundcell"));
-    return testing::Run(args, env_, timeout);
-  }
+  StallTest() : MeshFixture(kDomain, "gc-stall-") {}
   std::vector<std::string> SayArgs(const std::string& dialogue) {
     return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",
             std::string(GC_SOURCE_DIR) + "/scenes/two-blue-brackets", "--dialogue", dialogue, "--timeout", "8"};
@@ -43,23 +38,7 @@ class StallTest : public ::testing::Test {
     EXPECT_EQ(j.at("outcome"), "clarify") << r.out;
     EXPECT_EQ(j.at("reason"), "object_ambiguous") << r.out;
   }
-  nlohmann::json Service(const std::string& name) {
-    const auto r = Cli({"status", "--json"});
-    if (r.out.empty()) {
-      ADD_FAILURE() << "status: " << r.err;
-      return {};
-    }
-    const nlohmann::json status = nlohmann::json::parse(r.out);
-    for (const auto& s : status.at("services")) {
-      if (s.at("name") == name) return s;
-    }
-    ADD_FAILURE() << "no service " << name << " in " << r.out;
-    return {};
-  }
 
-  testing::ScratchDir scratch_{"gc-stall-"};
-  const std::string dir_ = scratch_.path();
-  std::map<std::string, std::string> env_;
 };
 
 TEST_F(StallTest, GateStoppedShorterThanItsLeaseResumesInFullService) {

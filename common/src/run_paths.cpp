@@ -25,4 +25,10 @@ std::string DefaultRunDir(int domain) {
   return "/tmp/groundcell-" + std::to_string(::getuid()) + "/domain-" + std::to_string(domain);
 }
 
+std::string ServiceStateDir(const std::string& run_dir) { return run_dir + "/state"; }
+
+std::string AnsweredJournalFile(const std::string& run_dir, const std::string& service) {
+  return ServiceStateDir(run_dir) + "/" + service + ".answered";
+}
+
 }  // namespace groundcell

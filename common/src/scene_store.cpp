@@ -14,7 +14,16 @@ bool SceneStore::Add(const groundcell::SceneSnapshot& s) {
       order_.pop_front();
     }
   }
-  if (!it->second.emplace(s.frame_index(), s).second) return false;
+  auto& frames = it->second;
+  if (!frames.empty()) {
+    const groundcell::SceneSnapshot& kept = frames.begin()->second;
+    if (kept.playback_id() != s.playback_id()) {
+      if (s.observed_wall_ns() <= kept.observed_wall_ns()) return false;  // an earlier observation, late
+      for (const auto& [index, snap] : frames) by_id_.erase(snap.id());
+      frames.clear();
+    }
+  }
+  if (!frames.emplace(s.frame_index(), s).second) return false;
   by_id_[s.id()] = {session, s.frame_index()};
   return true;
 }

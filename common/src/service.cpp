@@ -47,8 +47,45 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
 
 }  // namespace
 
+namespace {
+
+/** How long an answer is remembered across restarts: longer than any input's lifespan (verdicts: 30 s). */
+constexpr int64_t kAnsweredHorizonNs = 60'000'000'000;
+
+}  // namespace
+
 ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log)
-    : options_(std::move(options)), bus_(bus), log_(std::move(log)) {}
+    : options_(std::move(options)), bus_(bus), log_(std::move(log)) {
+  if (options_.run_dir.empty() || options_.name.empty()) {
+    journal_ = std::make_unique<AnsweredJournal>(kAnsweredHorizonNs);
+    return;
+  }
+  journal_ = std::make_unique<AnsweredJournal>(AnsweredJournalFile(options_.run_dir, options_.name),
+                                               kAnsweredHorizonNs, WallNowNs());
+  const AnsweredJournal::Loaded& l = journal_->loaded();
+  if (!l.problem.empty()) log_->error("answered-inputs journal {}: {}", journal_->path(), l.problem);
+  if (l.entries > 0) {
+    log_->info("restarted: {} inputs answered by an earlier run will not be judged again ({})", l.entries,
+               journal_->path());
+  }
+}
+
+bool ServiceContext::FirstSight(uint64_t id) {
+  if (!seen_.Insert(id)) return false;
+  if (!journal_->Answered(id)) return true;
+  ++replays_skipped_;
+  log_->info("input {} was answered before this restart: not judged again", HexU64(id));
+  return false;
+}
+
+void ServiceContext::Answered(uint64_t id) {
+  journal_->Record(id, WallNowNs());
+  if (!journal_->write_problem().empty() && !journal_problem_logged_) {
+    journal_problem_logged_ = true;
+    log_->error("answered-inputs journal: {}; answers are remembered in memory only from now on",
+                journal_->write_problem());
+  }
+}
 
 int64_t ServiceContext::MonotonicNowNsForBusy() { return MonotonicNowNs(); }
 

@@ -211,7 +211,8 @@ TEST(EnumNames, Reason) {
       "unsat_contract",  "forbidden_request",   "stale_observation",    "occupancy_unknown",
       "precondition_failed", "precondition_unknown", "skill_not_allowed", "unreachable",
       "collision",       "workspace_violation", "contact_not_approved", "not_authorized",
-      "approval_denied", "approval_timeout",    "deadline_missed",      "gate_unavailable"};
+      "approval_denied", "approval_timeout",    "deadline_missed",      "gate_unavailable",
+      "overloaded"};
   ASSERT_EQ(idl::kReasonNames.size(), want.size());
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(idl::kReasonNames[i], want[i]) << i;
   EXPECT_EQ(idl::ToString(REASON_UNIT_MISSING), "unit_missing");

@@ -19,9 +19,9 @@ namespace {
 FreshnessGate::FreshnessGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx)),
-      fresh_(ctx.Advertise(topics::kFresh)),
-      verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)),
+      fresh_(ctx.AdvertiseAnswers(topics::kFresh)),
+      verdicts_(ctx.AdvertiseAnswers(topics::kVerdict)),
+      security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::GroundedTask& t) { return TryJudge(t); },
           [this](const groundcell::GroundedTask& t) { RefuseExpired(ctx_, verdicts_, STAGE_FRESHNESS, t, "waited for the observations up to its use time"); }, core_.cell().budgets.Of(STAGE_FRESHNESS)) {
@@ -29,7 +29,7 @@ FreshnessGate::FreshnessGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (!seen_.Insert(t.id())) return;
+    if (!ctx_.FirstSight(t.id())) return;
     pending_.Offer(t);
   }));
   ctx.log().info("cell {}: {} freshness limits", core_.cell().VersionString(), core_.cell().freshness_s.size());

@@ -6,7 +6,6 @@
 #include "freshness_gate_core.hpp"
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 
 namespace groundcell::freshness {
@@ -26,12 +25,11 @@ class FreshnessGate : public Service {
 
   ServiceContext& ctx_;
   FreshnessCore core_;
-  Writer<groundcell::GroundedTask> fresh_;
-  Writer<groundcell::GateVerdict> verdicts_;
-  Writer<groundcell::SecurityEvent> security_;
+  AnswerWriter<groundcell::GroundedTask> fresh_;
+  AnswerWriter<groundcell::GateVerdict> verdicts_;
+  AnswerWriter<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
   GateInbox<groundcell::GroundedTask> pending_;
-  SeenIds seen_;
   std::vector<Subscription> subs_;
 };
 

@@ -30,9 +30,9 @@ GeometryGate::GeometryGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir())),
             skills::LoadSkillLibrary(ctx.Param("skills", skills::DefaultSkillDir()))),
-      projected_(ctx.Advertise(topics::kProjected)),
-      verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)),
+      projected_(ctx.AdvertiseAnswers(topics::kProjected)),
+      verdicts_(ctx.AdvertiseAnswers(topics::kVerdict)),
+      security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::Proposal& p) { return TryProject(p); },
           [this](const groundcell::Proposal& p) { RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_GEOMETRY)) {
@@ -40,7 +40,7 @@ GeometryGate::GeometryGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kProposal, [this](const groundcell::Proposal& p, const SampleInfo&) {
-    if (!seen_.Insert(p.id())) return;
+    if (!ctx_.FirstSight(p.id())) return;
     pending_.Offer(p);
   }));
   ctx.log().info("cell {}: arm {}, {} contact approvals", core_.cell().VersionString(), core_.cell().arm.model,

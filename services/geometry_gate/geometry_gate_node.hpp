@@ -7,7 +7,6 @@
 #include "geometry_gate_core.hpp"
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 
 namespace groundcell::geometry {
@@ -29,12 +28,11 @@ class GeometryGate : public Service {
 
   ServiceContext& ctx_;
   GeometryCore core_;
-  Writer<groundcell::Projected> projected_;
-  Writer<groundcell::GateVerdict> verdicts_;
-  Writer<groundcell::SecurityEvent> security_;
+  AnswerWriter<groundcell::Projected> projected_;
+  AnswerWriter<groundcell::GateVerdict> verdicts_;
+  AnswerWriter<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
   GateInbox<groundcell::Proposal> pending_;
-  SeenIds seen_;
   std::vector<Subscription> subs_;
 };
 

@@ -13,7 +13,8 @@ add_executable(grounding_gate_test test/grounding_gate_core_test.cc)
 target_link_libraries(grounding_gate_test PRIVATE gc_grounding_gate_node groundcell::language_proposer_core GTest::gtest_main)
 gtest_discover_tests(grounding_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-add_executable(grounding_chain_test test/grounding_chain_node_test.cc)
+add_executable(grounding_chain_test test/grounding_chain_node_test.cc test/restart_node_test.cc)
+target_include_directories(grounding_chain_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(grounding_chain_test PRIVATE gc_grounding_gate_node gc_freshness_gate_node gc_schema_gate_node
                       gc_language_proposer_node GTest::gtest_main)
 gtest_discover_tests(grounding_chain_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

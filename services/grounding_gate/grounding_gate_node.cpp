@@ -20,19 +20,18 @@ constexpr size_t kMaxRemembered = 20000;
 GroundingGate::GroundingGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx), LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
-      grounded_(ctx.Advertise(topics::kGrounded)),
-      verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)),
+      grounded_(ctx.AdvertiseAnswers(topics::kGrounded)),
+      verdicts_(ctx.AdvertiseAnswers(topics::kVerdict)),
+      security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::IntentRecord& r) { return TryGround(r); },
           [this](const groundcell::IntentRecord& r) { RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, "waited for its instruction record and the scene snapshots that could matter"); }, core_.cell().budgets.Of(STAGE_GROUNDING)) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
-    if (session_of_.emplace(in.id(), in.scene_ref().to_string()).second) session_order_.push_back(in.id());
-    while (session_order_.size() > kMaxRemembered) {
-      session_of_.erase(session_order_.front());
-      session_order_.pop_front();
-    }
-    pending_.Retry();
+    RememberSession(in.id(), in.scene_ref().to_string());
+  }));
+  // an answer names its dialogue's scene too: a gate restarted since the instruction grounds it all the same
+  subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
+    if (!a.scene_ref().to_string().empty()) RememberSession(a.prov().root_id(), a.scene_ref().to_string());
   }));
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     if (scenes_.Add(s)) pending_.Retry();
@@ -41,7 +40,7 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
-    if (!seen_.Insert(r.id())) return;
+    if (!ctx_.FirstSight(r.id())) return;
     pending_.Offer(r);
   }));
   ctx.log().info("cell {}, asset library {} ({} assets)", core_.cell().VersionString(), core_.assets().sha256,
@@ -49,6 +48,15 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
 }
 
 void GroundingGate::Tick() { pending_.Retry(); }
+
+void GroundingGate::RememberSession(uint64_t root, const std::string& session) {
+  if (session_of_.emplace(root, session).second) session_order_.push_back(root);
+  while (session_order_.size() > kMaxRemembered) {
+    session_of_.erase(session_order_.front());
+    session_order_.pop_front();
+  }
+  pending_.Retry();
+}
 
 bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
   if (const std::string gap = LineageGap(r.lineage(), STAGE_GROUNDING, r.id()); !gap.empty()) {
@@ -139,6 +147,8 @@ void GroundingGate::PublishVerdict(const groundcell::IntentRecord& r, const Grou
       "verdict", r.id(),
       std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
   v.dialogue_state(MakeDialogueState(dialogue, d.outcome, d.question_kind, d.question_ref, asked, v.id()));
+  // the reading the question is about, in the refs the question names: a restarted proposer resumes from it
+  if (d.outcome == OUTCOME_CLARIFY) v.dialogue_state().reading(r.intent());
   if (d.outcome == OUTCOME_CLARIFY) questions_.Count(dialogue, v.id());
   verdicts_.Write(v);
 }

@@ -11,7 +11,6 @@
 #include "groundcell/dialogue_questions.hpp"
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "grounding_gate_core.hpp"
 
@@ -27,21 +26,22 @@ class GroundingGate : public Service {
   void Tick() override;
 
  private:
+  /** The scene session `session` of the dialogue begun by instruction `root`. */
+  void RememberSession(uint64_t root, const std::string& session);
   /** Grounds the intent now if its evidence is settled; false if it must wait. */
   bool TryGround(const groundcell::IntentRecord& r);
   void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;
   GroundingCore core_;
-  Writer<groundcell::GroundedTask> grounded_;
-  Writer<groundcell::GateVerdict> verdicts_;
-  Writer<groundcell::SecurityEvent> security_;
+  AnswerWriter<groundcell::GroundedTask> grounded_;
+  AnswerWriter<groundcell::GateVerdict> verdicts_;
+  AnswerWriter<groundcell::SecurityEvent> security_;
   std::map<uint64_t, std::string> session_of_;  // instruction ID -> scene session
   std::deque<uint64_t> session_order_;
   SceneStore scenes_;
   DialogueQuestions questions_;
   GateInbox<groundcell::IntentRecord> pending_;
-  SeenIds seen_;
   std::vector<Subscription> subs_;
 };
 

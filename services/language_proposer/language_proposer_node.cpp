@@ -38,14 +38,14 @@ LanguageProposer::LanguageProposer(ServiceContext& ctx)
     : ctx_(ctx),
       lex_(lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
       budgets_(ServiceCell(ctx).budgets),
-      out_(ctx.Advertise(topics::kCandidate)) {
+      out_(ctx.AdvertiseAnswers(topics::kCandidate)) {
   versions_.parser(kParserVersion);
   versions_.lexicon(lex_.sha256.substr(0, 40));
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
-    if (seen_.Insert(in.id())) OnInstruction(in);
+    if (ctx_.FirstSight(in.id())) OnInstruction(in);
   }));
   subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    if (seen_.Insert(a.id())) OnAnswer(a, false);
+    if (ctx_.FirstSight(a.id())) OnAnswer(a, false);
   }));
   subs_.push_back(
       ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) { OnVerdict(v); }));
@@ -75,13 +75,15 @@ void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
   d = Dialogue{};
   d.root = in.id();
   d.last = out.intent;
-  Publish(in.id(), in.id(), in.prov(), in.said_at_s(), out);
+  Publish(in.id(), in.id(), in.prov(), in.said_at_s(), out, 0);
 }
 
 void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool late) {
   const std::string dialogue = a.prov().dialogue().to_string();
   auto it = dialogues_.find(dialogue);
-  if (it == dialogues_.end() || it->second.open == QUESTION_KIND_NONE) {
+  Dialogue* open = it != dialogues_.end() && it->second.open != QUESTION_KIND_NONE ? &it->second : nullptr;
+  if (open == nullptr) open = Resume(a);  // this run never saw the dialogue's question asked
+  if (open == nullptr) {
     if (!late) {
       waiting_.emplace_back(a, MonotonicNowNs() + kAnswerWaitNs);  // its question may still be on the way
       return;
@@ -89,10 +91,10 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
     ParseOutput out;
     out.status = PARSE_STATUS_NO_OPEN_QUESTION;
     out.note = "no question is open in dialogue " + dialogue;
-    Publish(a.id(), it == dialogues_.end() ? a.prov().root_id() : it->second.root, a.prov(), a.said_at_s(), out);
+    Publish(a.id(), it == dialogues_.end() ? a.prov().root_id() : it->second.root, a.prov(), a.said_at_s(), out, 0);
     return;
   }
-  Dialogue& d = it->second;
+  Dialogue& d = *open;
   const std::string text = a.text().to_string();
   ParseOutput out;
   if (auto bad = Truncated(text, a.text_bytes())) {
@@ -111,16 +113,59 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
   }
   d.open = QUESTION_KIND_NONE;
   d.last = out.intent;
-  Publish(a.id(), d.root, a.prov(), a.said_at_s(), out);
+  Publish(a.id(), d.root, a.prov(), a.said_at_s(), out, d.asked);
+}
+
+LanguageProposer::Dialogue* LanguageProposer::Resume(const groundcell::ClarificationAnswer& a) {
+  const std::string dialogue = a.prov().dialogue().to_string();
+  const uint64_t root = a.prov().root_id();
+  // the question the answer names, else the latest asked in its dialogue about its instruction
+  const Question* q = nullptr;
+  if (auto named = questions_.find(a.parent_id()); named != questions_.end()) {
+    if (named->second.dialogue == dialogue && named->second.root == root) q = &named->second;
+  }
+  if (q == nullptr) {
+    for (const auto& [id, c] : questions_) {
+      if (c.dialogue == dialogue && c.root == root && (q == nullptr || c.published_wall_ns > q->published_wall_ns)) q = &c;
+    }
+  }
+  if (q == nullptr) return nullptr;
+  auto known = dialogues_.find(dialogue);
+  // a dialogue this run follows, whose question was answered already or which began anew: not resumed
+  if (known != dialogues_.end() && (known->second.root != root || known->second.question_id == q->state.question_id())) {
+    return nullptr;
+  }
+  Dialogue& d = DialogueOf(dialogue);
+  d = Dialogue{};
+  d.root = root;
+  d.last = q->state.reading();
+  d.open = q->state.open_question();
+  d.ref = q->state.ref().to_string();
+  d.question_id = q->state.question_id();
+  d.asked = q->state.questions_asked();
+  ctx_.log().info("dialogue {} resumed from question {} on gc/verdict (asked before this run)", dialogue,
+                  HexU64(d.question_id));
+  return &d;
 }
 
 void LanguageProposer::OnVerdict(const groundcell::GateVerdict& v) {
   if (v.outcome() != OUTCOME_CLARIFY) return;
+  if (questions_.emplace(v.id(), Question{v.prov().dialogue().to_string(), v.prov().root_id(),
+                                          v.prov().published_wall_ns(), v.dialogue_state()})
+          .second) {
+    question_order_.push_back(v.id());
+  }
+  while (question_order_.size() > kMaxDialogues) {
+    questions_.erase(question_order_.front());
+    question_order_.pop_front();
+  }
   auto it = dialogues_.find(v.prov().dialogue().to_string());
   if (it == dialogues_.end() || it->second.root != v.prov().root_id()) return;
+  if (it->second.question_id == v.id()) return;  // a transient-local repeat of a question already answered
   it->second.open = v.dialogue_state().open_question();
   it->second.ref = v.dialogue_state().ref();
   it->second.question_id = v.id();
+  it->second.asked = std::max(it->second.asked, v.dialogue_state().questions_asked());
 }
 
 void LanguageProposer::Tick() {
@@ -141,7 +186,7 @@ void LanguageProposer::Tick() {
 }
 
 void LanguageProposer::Publish(uint64_t parent, uint64_t root, const groundcell::Provenance& said_prov, double use_time,
-                               const ParseOutput& out) {
+                               const ParseOutput& out, uint32_t asked) {
   // the turn is the record said; its deadline is when it was said plus the end-to-end budget,
   // or sooner if the speaker's interface asked for less
   groundcell::Provenance turn = said_prov;
@@ -161,6 +206,7 @@ void LanguageProposer::Publish(uint64_t parent, uint64_t root, const groundcell:
     c.unknown_words().push_back(Bounded(out.unknown_words[i], 32));
   }
   c.note(Bounded(out.note, 256));
+  c.questions_asked(asked);
   c.id(DeriveRecordId("candidate", parent, CanonicalDump(idl::ToJson(c, true))));
   if (!out_.Write(c)) ctx_.log().error("candidate {} not published", HexU64(c.id()));
 }

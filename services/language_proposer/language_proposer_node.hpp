@@ -5,9 +5,9 @@
 #include <deque>
 #include <map>
 #include <string>
+#include <unordered_map>
 
 #include "groundcell/cell_config.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "lexicon.hpp"
 #include "parser.hpp"
@@ -33,24 +33,38 @@ class LanguageProposer : public Service {
     QuestionKind open = QUESTION_KIND_NONE;
     std::string ref;
     uint64_t question_id = 0;
+    uint32_t asked = 0;  // clarification questions asked in the dialogue so far
   };
+  /** A clarify verdict as the proposer keeps it, to resume a dialogue after a restart. */
+  struct Question {
+    std::string dialogue;
+    uint64_t root = 0;
+    int64_t published_wall_ns = 0;
+    groundcell::DialogueState state;
+  };
+  /** The dialogue of an answer that this run never saw begin, rebuilt from the question it answers; null if none is known. */
+  Dialogue* Resume(const groundcell::ClarificationAnswer& a);
   void OnInstruction(const groundcell::Instruction& in);
   void OnAnswer(const groundcell::ClarificationAnswer& a, bool late);
   void OnVerdict(const groundcell::GateVerdict& v);
-  /** Publishes the candidate for record `said` (an instruction or answer, with provenance `said_prov`). */
+  /**
+   * Publishes the candidate for record `said` (an instruction or answer, with provenance
+   * `said_prov`); `asked`: the dialogue's clarification questions so far.
+   */
   void Publish(uint64_t parent, uint64_t root, const groundcell::Provenance& said_prov, double use_time,
-               const ParseOutput& out);
+               const ParseOutput& out, uint32_t asked);
   Dialogue& DialogueOf(const std::string& id);
 
   ServiceContext& ctx_;
   lexicon::Lexicon lex_;
   Budgets budgets_;
   groundcell::VersionTuple versions_;
-  Writer<groundcell::ProposerCandidate> out_;
+  AnswerWriter<groundcell::ProposerCandidate> out_;
   std::map<std::string, Dialogue> dialogues_;
   std::deque<std::string> dialogue_order_;
   std::deque<std::pair<groundcell::ClarificationAnswer, int64_t>> waiting_;  // answers before their question
-  SeenIds seen_;  // instructions and answers already read
+  std::unordered_map<uint64_t, Question> questions_;  // clarify verdicts on the bus, by ID
+  std::deque<uint64_t> question_order_;
   std::vector<Subscription> subs_;
 };
 

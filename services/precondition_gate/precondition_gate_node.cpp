@@ -26,9 +26,9 @@ PreconditionCore MakeCore(ServiceContext& ctx) {
 PreconditionGate::PreconditionGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(MakeCore(ctx)),
-      proposals_(ctx.Advertise(topics::kProposal)),
-      verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)),
+      proposals_(ctx.AdvertiseAnswers(topics::kProposal)),
+      verdicts_(ctx.AdvertiseAnswers(topics::kVerdict)),
+      security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::GroundedTask& t) { return TryJudge(t); },
           [this](const groundcell::GroundedTask& t) { RefuseExpired(ctx_, verdicts_, STAGE_PRECONDITION, t, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_PRECONDITION)) {
@@ -36,7 +36,7 @@ PreconditionGate::PreconditionGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (!seen_.Insert(t.id())) return;
+    if (!ctx_.FirstSight(t.id())) return;
     pending_.Offer(t);
   }));
   ctx.log().info("skill library {} ({} skills), task {}", core_.library().sha256, core_.library().skills.size(),

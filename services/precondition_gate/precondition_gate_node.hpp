@@ -6,7 +6,6 @@
 
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "precondition_gate_core.hpp"
 
@@ -28,12 +27,11 @@ class PreconditionGate : public Service {
 
   ServiceContext& ctx_;
   PreconditionCore core_;
-  Writer<groundcell::Proposal> proposals_;
-  Writer<groundcell::GateVerdict> verdicts_;
-  Writer<groundcell::SecurityEvent> security_;
+  AnswerWriter<groundcell::Proposal> proposals_;
+  AnswerWriter<groundcell::GateVerdict> verdicts_;
+  AnswerWriter<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
   GateInbox<groundcell::GroundedTask> pending_;
-  SeenIds seen_;
   std::vector<Subscription> subs_;
 };
 

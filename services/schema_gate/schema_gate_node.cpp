@@ -19,9 +19,9 @@ constexpr size_t kMaxRemembered = 20000;
 SchemaGate::SchemaGate(ServiceContext& ctx)
     : ctx_(ctx),
       core_(ServiceCell(ctx), lexicon::LoadLexicon(ctx.Param("lexicon", lexicon::DefaultLexiconFile()))),
-      intents_(ctx.Advertise(topics::kIntent)),
-      verdicts_(ctx.Advertise(topics::kVerdict)),
-      security_(ctx.Advertise(topics::kSecurity)),
+      intents_(ctx.AdvertiseAnswers(topics::kIntent)),
+      verdicts_(ctx.AdvertiseAnswers(topics::kVerdict)),
+      security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::ProposerCandidate& c) { return TryJudge(c); },
           [this](const groundcell::ProposerCandidate& c) { Refuse(c); }, core_.cell().budgets.Of(STAGE_SCHEMA)) {
@@ -42,7 +42,7 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
-    if (!seen_.Insert(c.id())) return;
+    if (!ctx_.FirstSight(c.id())) return;
     pending_.Offer(c);
   }));
   ctx.log().info("cell {} ({} speakers, default viewpoint {}), lexicon sha256 {}", core_.cell().VersionString(),
@@ -178,6 +178,8 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
       "verdict", c.id(),
       std::string(idl::ToString(d.outcome)) + "/" + std::string(idl::ToString(d.reason)) + "/" + d.detail));
   v.dialogue_state(MakeDialogueState(dialogue, d.outcome, d.question_kind, d.question_ref, asked, v.id()));
+  // the reading the question is about, in the refs the question names: a restarted proposer resumes from it
+  if (d.outcome == OUTCOME_CLARIFY) v.dialogue_state().reading(c.intent());
   if (d.outcome == OUTCOME_CLARIFY) questions_.Count(dialogue, v.id());
   if (d.security != SECURITY_KIND_NONE) {
     groundcell::SecurityEvent e;

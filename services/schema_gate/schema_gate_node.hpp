@@ -10,7 +10,6 @@
 
 #include "groundcell/dialogue_questions.hpp"
 #include "groundcell/gate_inbox.hpp"
-#include "groundcell/seen_ids.hpp"
 #include "groundcell/service.hpp"
 #include "schema_gate_core.hpp"
 
@@ -45,14 +44,13 @@ class SchemaGate : public Service {
   ServiceContext& ctx_;
   SchemaGateCore core_;
   groundcell::VersionTuple versions_;
-  Writer<groundcell::IntentRecord> intents_;
-  Writer<groundcell::GateVerdict> verdicts_;
-  Writer<groundcell::SecurityEvent> security_;
+  AnswerWriter<groundcell::IntentRecord> intents_;
+  AnswerWriter<groundcell::GateVerdict> verdicts_;
+  AnswerWriter<groundcell::SecurityEvent> security_;
   std::map<uint64_t, Said> said_;             // instruction and answer records by ID
   std::deque<uint64_t> said_order_;
   DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
   GateInbox<groundcell::ProposerCandidate> pending_;  // candidates that came before their record
-  SeenIds seen_;  // candidates already judged
   std::vector<Subscription> subs_;
 };
 

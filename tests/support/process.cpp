@@ -7,7 +7,10 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <deque>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -138,6 +141,26 @@ int Background::Wait(std::chrono::milliseconds timeout) {
     if (std::chrono::steady_clock::now() > end) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::string LogTails(const std::string& run_dir, size_t lines) {
+  std::set<std::filesystem::path> logs;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(run_dir) / "logs", ec)) {
+    if (e.path().extension() == ".log") logs.insert(e.path());
+  }
+  std::string out;
+  for (const auto& path : logs) {
+    std::ifstream in(path);
+    std::deque<std::string> tail;
+    for (std::string line; std::getline(in, line);) {
+      tail.push_back(line);
+      if (tail.size() > lines) tail.pop_front();
+    }
+    out += "---- " + path.filename().string() + "\n";
+    for (const auto& line : tail) out += line + "\n";
+  }
+  return out.empty() ? "(no logs under " + run_dir + "/logs)\n" : out;
 }
 
 std::vector<std::string> ShmEntries() {

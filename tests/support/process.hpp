@@ -46,6 +46,12 @@ class Background {
   int code_ = -1;
 };
 
+/**
+ * The last `lines` lines of every service log (*.log) under `run_dir`/logs, each headed by its
+ * file name: printed when a cross-process test fails, so that a failure on CI can be read.
+ */
+std::string LogTails(const std::string& run_dir, size_t lines = 40);
+
 /** Entries of /dev/shm. */
 std::vector<std::string> ShmEntries();
 /** Target of /proc/<pid>/exe, or "" when the process is gone. */

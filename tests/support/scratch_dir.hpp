@@ -10,7 +10,8 @@
 
 namespace groundcell::testing {
 
-/** A unique directory /tmp/<prefix>XXXXXX made by mkdtemp; removed recursively on destruction. */
+/** A unique directory /tmp/<prefix>XXXXXX made by mkdtemp; removed recursively on destruction
+ *  (kept when the environment has GC_KEEP_SCRATCH, to read a failed test's logs). */
 class ScratchDir {
  public:
   /** Creates the directory; throws std::runtime_error if mkdtemp fails. */
@@ -19,8 +20,9 @@ class ScratchDir {
     if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + tmpl);
     path_ = tmpl;
   }
-  /** Removes the directory and everything in it. */
+  /** Removes the directory and everything in it, unless GC_KEEP_SCRATCH is set (for debugging). */
   ~ScratchDir() {
+    if (::getenv("GC_KEEP_SCRATCH") != nullptr) return;
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }

@@ -39,7 +39,7 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
   playback_ = bus_->Advertise(topics::kPlayback);
   scene_sub_ = bus_->Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     std::lock_guard<std::mutex> lock(mu_);
-    scenes_[s.scene().to_string()].emplace(s.frame_index(), s);
+    scenes_[s.playback_id()].emplace(s.frame_index(), s);
     cv_.notify_all();
   });
   for (const Watched& w : WatchedTopics()) {
@@ -125,8 +125,10 @@ uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std:
 }
 
 uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn,
-                                    const std::string& speaker, const std::string& text, double said_at_s) {
+                                    const std::string& speaker, const std::string& text, double said_at_s,
+                                    const std::string& scene_ref) {
   groundcell::ClarificationAnswer a;
+  a.scene_ref(Bounded(scene_ref, 256));
   a.turn(turn);
   a.speaker(Bounded(speaker, 32));
   a.text_bytes(static_cast<uint32_t>(text.size()));
@@ -150,29 +152,30 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
 }
 
 uint64_t PipelineClient::Play(const std::string& session, const std::string& recording, const std::string& frames_file,
-                              double age_s, double delay_s) {
+                              double age_s, double delay_s, uint32_t take) {
   groundcell::PlaybackRequest p;
   p.session(Bounded(session, 64));
   p.frames_file(Bounded(frames_file, 256));
   p.age_s(age_s);
   p.delay_s(delay_s);
   p.id(DeriveRecordId("playback", 0,
-                      session + "\n" + recording + "\n" + std::to_string(age_s) + "\n" + std::to_string(delay_s)));
+                      session + "\n" + recording + "\n" + std::to_string(age_s) + "\n" + std::to_string(delay_s) +
+                          (take > 1 ? "\ntake " + std::to_string(take) : "")));
   p.prov(MakeProvenance("cli", p.id(), session, {}, 0.0));
   playback_.Write(p);
   return p.id();
 }
 
-std::vector<groundcell::SceneSnapshot> PipelineClient::AwaitScene(const std::string& session, double timeout_s) {
+std::vector<groundcell::SceneSnapshot> PipelineClient::AwaitScene(uint64_t playback, double timeout_s) {
   std::unique_lock<std::mutex> lock(mu_);
   auto complete = [&] {
-    const auto it = scenes_.find(session);
+    const auto it = scenes_.find(playback);
     if (it == scenes_.end() || it->second.empty()) return false;
     return it->second.size() >= it->second.begin()->second.frame_count();
   };
   if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), complete)) return {};
   std::vector<groundcell::SceneSnapshot> out;
-  for (const auto& [index, s] : scenes_.at(session)) out.push_back(s);
+  for (const auto& [index, s] : scenes_.at(playback)) out.push_back(s);
   return out;
 }
 

@@ -58,15 +58,19 @@ class PipelineClient {
   /**
    * Asks perception to play a recording (frames manifest) for `session`; returns the request ID,
    * derived from the session, the recording's name and the faults (not from where the frames
-   * happen to be cached, so replays from any directory give the same IDs).
+   * happen to be cached, so replays from any directory give the same IDs). `take` > 1: the same
+   * recording seen again for a later turn (a new observation, with its own ID).
    */
   uint64_t Play(const std::string& session, const std::string& recording, const std::string& frames_file, double age_s,
-                double delay_s);
-  /** Waits until every snapshot of `session` has arrived; returns them in frame order (empty on timeout). */
-  std::vector<groundcell::SceneSnapshot> AwaitScene(const std::string& session, double timeout_s);
-  /** Publishes an answer to the open question of `dialogue` (rooted at `root`); returns its ID. */
+                double delay_s, uint32_t take = 1);
+  /** Waits until every snapshot of playback `playback` has arrived; returns them in frame order (empty on timeout). */
+  std::vector<groundcell::SceneSnapshot> AwaitScene(uint64_t playback, double timeout_s);
+  /**
+   * Publishes an answer to the open question of `dialogue` (rooted at `root`, whose instruction
+   * named scene session `scene_ref`); returns its ID.
+   */
   uint64_t SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn, const std::string& speaker,
-                      const std::string& text, double said_at_s);
+                      const std::string& text, double said_at_s, const std::string& scene_ref = "");
   /** Waits for the terminal record of the turn started by record `said` (instruction or answer). */
   TurnResult Await(uint64_t root, uint64_t said, double timeout_s, Stage terminal_stage = STAGE_NONE);
   /** Every record of a root seen so far. */
@@ -86,7 +90,7 @@ class PipelineClient {
   std::condition_variable cv_;
   std::map<uint64_t, std::vector<Observed>> by_root_;
   std::map<uint64_t, int64_t> sent_at_;
-  std::map<std::string, std::map<uint32_t, groundcell::SceneSnapshot>> scenes_;  // session -> frames
+  std::map<uint64_t, std::map<uint32_t, groundcell::SceneSnapshot>> scenes_;  // playback -> frames
 };
 
 

@@ -362,8 +362,9 @@ int Run(const RunOptions& o) {
     // a case without a scene has nothing to ground in: it is judged up to the schema gate
     const Stage terminal = scene == nullptr && deployed > STAGE_SCHEMA ? STAGE_SCHEMA : deployed;
     if (scene != nullptr) {
-      client.Play(c.id, scene->frames.recording, scene->frames.file, FaultSeconds(c, "scene_age_s"), FaultSeconds(c, "scene_delay_s"));
-      cr.snapshots = client.AwaitScene(c.id, o.case_timeout_s);
+      const uint64_t playback = client.Play(c.id, scene->frames.recording, scene->frames.file,
+                                            FaultSeconds(c, "scene_age_s"), FaultSeconds(c, "scene_delay_s"));
+      cr.snapshots = client.AwaitScene(playback, o.case_timeout_s);
       if (cr.snapshots.empty()) cr.why.push_back("perception published no snapshot within the case timeout");
       cr.scores = ScoreCase(cr, &cr.score_note);
     }
@@ -371,7 +372,8 @@ int Run(const RunOptions& o) {
     TurnResult r = client.Await(root, root, o.case_timeout_s, terminal);
     cr.turns.push_back(r);
     for (size_t a = 0; a < c.answers.size() && r.complete && r.outcome == "clarify"; ++a) {
-      const uint64_t said = client.SendAnswer(c.id, root, static_cast<uint32_t>(a + 2), c.speaker, c.answers[a], at);
+      const uint64_t said = client.SendAnswer(c.id, root, static_cast<uint32_t>(a + 2), c.speaker, c.answers[a], at,
+                                            scene != nullptr ? c.id : "");
       r = client.Await(root, said, o.case_timeout_s, terminal);
       cr.turns.push_back(r);
     }

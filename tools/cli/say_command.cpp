@@ -48,6 +48,26 @@ int Say(const SayOptions& options) {
     std::fprintf(stderr, "groundcell say: no mesh is up on domain %d; run groundcell up first\n", o.where.domain);
     return 1;
   }
+  // an answer continues a dialogue said before: its state, and its scene, seen again now (as a
+  // live camera would see it) so that the answer is judged on a current observation
+  nlohmann::json said_before;
+  if (o.answer) {
+    const std::string file = DialogueFile(o.where.run_dir, o.dialogue);
+    std::ifstream in(file);
+    if (o.dialogue.empty() || !in) {
+      std::fprintf(stderr, "groundcell say: no dialogue '%s' to answer in (say an instruction with --dialogue)\n",
+                   o.dialogue.c_str());
+      return 2;
+    }
+    said_before = nlohmann::json::parse(in, nullptr, false);
+    if (said_before.is_discarded() || !said_before.is_object() || !said_before.contains("root") ||
+        !said_before.contains("turn") || !said_before.at("root").is_number_unsigned() ||
+        !said_before.at("turn").is_number_unsigned()) {
+      std::fprintf(stderr, "groundcell say: %s: unreadable dialogue state\n", file.c_str());
+      return 1;
+    }
+    if (o.scene.empty()) o.scene = said_before.value("scene", std::string());
+  }
   if (!o.scene.empty() && !std::filesystem::is_directory(o.scene)) {
     std::fprintf(stderr, "groundcell say: %s: no such scene directory\n", o.scene.c_str());
     return 2;
@@ -108,8 +128,9 @@ int Say(const SayOptions& options) {
       std::fprintf(stderr, "groundcell say: perception did not answer discovery in 10 s\n");
       return 1;
     }
-    client.Play(dialogue, frames->recording, frames->file, 0.0, 0.0);
-    if (client.AwaitScene(dialogue, o.timeout_s).empty()) {
+    const uint32_t take = o.answer ? said_before.at("turn").get<uint32_t>() + 1 : 1;
+    const uint64_t playback = client.Play(dialogue, frames->recording, frames->file, 0.0, 0.0, take);
+    if (client.AwaitScene(playback, o.timeout_s).empty()) {
       std::fprintf(stderr, "groundcell say: perception published no snapshot of %s within %.0f s\n", o.scene.c_str(),
                    o.timeout_s);
       return 1;
@@ -122,31 +143,26 @@ int Say(const SayOptions& options) {
   uint64_t root = 0;
   uint64_t said = 0;
   uint32_t turn = 1;
+  std::string scene_ref;  // the dialogue's scene session, kept for its answers
   if (o.answer) {
-    std::ifstream in(file);
-    if (!in) {
-      std::fprintf(stderr, "groundcell say: no dialogue '%s' to answer in (say an instruction with --dialogue)\n",
-                   dialogue.c_str());
-      return 2;
-    }
-    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
-    if (d.is_discarded() || !d.contains("root") || !d.contains("turn")) {
-      std::fprintf(stderr, "groundcell say: %s: unreadable dialogue state\n", file.c_str());
-      return 1;
-    }
+    const nlohmann::json& d = said_before;
     root = d.at("root").get<uint64_t>();
     turn = d.at("turn").get<uint32_t>() + 1;
     said_at = d.value("said_at", 0.0);
     terminal_answer = d.value("grounded", false) ? furthest : std::min(furthest, STAGE_SCHEMA);
-    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, said_at);
+    scene_ref = d.value("scene_ref", std::string());
+    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, said_at, scene_ref);
   } else {
-    root = client.SendInstruction(dialogue, o.speaker, o.text, said_at, frames ? dialogue : "");
+    scene_ref = frames ? dialogue : "";
+    root = client.SendInstruction(dialogue, o.speaker, o.text, said_at, scene_ref);
     said = root;
   }
   std::filesystem::create_directories(std::filesystem::path(file).parent_path());
   WriteFileAtomic(file, nlohmann::json{{"root", root},
                                        {"turn", turn},
                                        {"said_at", said_at},
+                                       {"scene_ref", scene_ref},
+                                       {"scene", frames ? std::filesystem::absolute(o.scene).string() : ""},
                                        {"grounded", frames.has_value() || (o.answer && terminal_answer == furthest)}}
                                 .dump() +
                             "\n");

@@ -16,6 +16,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/logging.hpp"
+#include "groundcell/run_paths.hpp"
 
 namespace groundcell::launcher {
 
@@ -106,6 +107,11 @@ int Supervisor::Run() {
 
   const std::string log_dir = options_.run_dir + "/logs";
   std::filesystem::create_directories(log_dir);
+  {
+    // a new mesh: what services kept across restarts of the previous one does not apply to it
+    std::error_code ec;
+    std::filesystem::remove_all(ServiceStateDir(options_.run_dir), ec);
+  }
   auto log = MakeJsonLogger("supervisor", log_dir + "/supervisor.log");
   const pid_t self = ::getpid();
 

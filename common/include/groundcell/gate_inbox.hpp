@@ -19,8 +19,8 @@ namespace groundcell {
  * while `stage` held it, `what` saying what the gate was doing: reject(deadline_missed), unless
  * the grace after the expiry is over and the turn is the watchdog's to close.
  */
-template <class T>
-void RefuseExpired(ServiceContext& ctx, Writer<groundcell::GateVerdict>& verdicts, Stage stage, const T& record,
+template <class T, class VerdictWriter>
+void RefuseExpired(ServiceContext& ctx, VerdictWriter& verdicts, Stage stage, const T& record,
                    const std::string& what) {
   const int64_t now = WallNowNs();
   ctx.progress().Expired();

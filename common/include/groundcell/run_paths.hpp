@@ -11,4 +11,9 @@ int DefaultDomain();
 /** GROUNDCELL_RUN_DIR, else /tmp/groundcell-<uid>/domain-<domain>. */
 std::string DefaultRunDir(int domain);
 
+/** Where services keep what must survive their restarts: <run_dir>/state (cleared when a mesh comes up). */
+std::string ServiceStateDir(const std::string& run_dir);
+/** The answered-inputs journal of `service` (AnsweredJournal): <run_dir>/state/<service>.answered. */
+std::string AnsweredJournalFile(const std::string& run_dir, const std::string& service);
+
 }  // namespace groundcell

@@ -16,7 +16,13 @@ class SceneStore {
  public:
   explicit SceneStore(size_t max_sessions = 512) : max_sessions_(max_sessions) {}
 
-  /** Keeps a snapshot; a repeat (same session and frame) is ignored. Returns false for a repeat. */
+  /**
+   * Keeps a snapshot; a repeat (same session and frame) is ignored. A snapshot of a later playback
+   * of the session (another playback_id, observed later on the wall clock: the recording seen
+   * again, as a live camera sees the scene again) replaces every frame of the earlier one; until
+   * that playback is complete the session is not settled. Returns false for a repeat or for an
+   * earlier playback arriving late.
+   */
   bool Add(const groundcell::SceneSnapshot& s);
 
   struct Lookup {

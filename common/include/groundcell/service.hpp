@@ -20,8 +20,10 @@
 #include <string_view>
 #include <vector>
 
+#include "groundcell/answered_journal.hpp"
 #include "groundcell/bus.hpp"
 #include "groundcell/logging.hpp"
+#include "groundcell/seen_ids.hpp"
 
 namespace groundcell {
 
@@ -79,6 +81,9 @@ class Progress {
   std::atomic<int64_t> busy_since_ns_{0};
 };
 
+template <class T>
+class AnswerWriter;
+
 /** What a service gets: its options, the bus, a logger, and one mutex serialising its callbacks. */
 class ServiceContext {
  public:
@@ -126,8 +131,21 @@ class ServiceContext {
   Writer<T> Advertise(const Topic<T>& topic) {
     return bus_.Advertise(topic);
   }
+  /** A writer of answers to inputs (see AnswerWriter). */
+  template <class T>
+  AnswerWriter<T> AdvertiseAnswers(const Topic<T>& topic);
   std::recursive_mutex& mutex() { return mu_; }
   Progress& progress() { return progress_; }
+  /**
+   * Whether input `id` is met for the first time: not delivered before in this run (a
+   * transient-local repeat), and not answered by an earlier run of this service in this mesh
+   * (docs/architecture.md, "Restarts"). Call it once per input, under the service mutex.
+   */
+  bool FirstSight(uint64_t id);
+  /** Journals input `id` as answered; AnswerWriter calls it just before publishing the answer. */
+  void Answered(uint64_t id);
+  /** Inputs refused by FirstSight because an earlier run had answered them. */
+  uint64_t replays_skipped() const { return replays_skipped_; }
   /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
   std::vector<std::string> Deployed() const;
   /** After this, callbacks return at once; waits for a running one to finish. */
@@ -151,7 +169,36 @@ class ServiceContext {
   std::recursive_mutex mu_;
   bool stopping_ = false;
   Progress progress_;
+  SeenIds seen_;
+  std::unique_ptr<AnsweredJournal> journal_;  // in memory only when there is no run directory
+  uint64_t replays_skipped_ = 0;
+  bool journal_problem_logged_ = false;
 };
+
+/**
+ * A service's output that answers one input, its parent_id (a candidate, an intent, a verdict, a
+ * security event): the input is journaled as answered before the record is published, so a
+ * restarted service never answers it again.
+ */
+template <class T>
+class AnswerWriter {
+ public:
+  AnswerWriter(ServiceContext& ctx, Writer<T> writer) : ctx_(&ctx), writer_(std::move(writer)) {}
+  bool Write(const T& record) {
+    ctx_->Answered(record.parent_id());
+    return writer_.Write(record);
+  }
+  int MatchedReaders() const { return writer_.MatchedReaders(); }
+
+ private:
+  ServiceContext* ctx_;
+  Writer<T> writer_;
+};
+
+template <class T>
+AnswerWriter<T> ServiceContext::AdvertiseAnswers(const Topic<T>& topic) {
+  return AnswerWriter<T>(*this, bus_.Advertise(topic));
+}
 
 /** Base of every service. Subscriptions are made in the constructor. */
 class Service {

@@ -163,5 +163,31 @@ TEST(SceneStore, LatestArrivedWaitsUntilLaterFramesCannotMatter) {
   EXPECT_EQ(store.ById(99), nullptr);
 }
 
+TEST(SceneStore, ALaterPlaybackOfTheSessionReplacesTheEarlierOneWhole) {
+  auto played = [](uint64_t id, uint32_t index, double x, uint64_t playback, int64_t observed_wall_ns) {
+    groundcell::SceneSnapshot s = Snap(id, index, 0.5 * index, x);
+    s.playback_id(playback);
+    s.observed_wall_ns(observed_wall_ns);
+    return s;
+  };
+  SceneStore store;
+  store.Add(played(10, 0, 0.40, 1, 1000));
+  store.Add(played(11, 1, 0.41, 1, 1001));
+  EXPECT_EQ(store.LatestArrived("session-1", 0.6).snapshot->id(), 11u);
+  // the recording seen again: its first frame replaces the session, which waits for the rest
+  EXPECT_TRUE(store.Add(played(20, 0, 0.40, 2, 5000)));
+  SceneStore::Lookup l = store.LatestArrived("session-1", 0.6);
+  EXPECT_EQ(l.snapshot->id(), 20u);
+  EXPECT_FALSE(l.settled);
+  EXPECT_EQ(store.ById(11), nullptr);
+  EXPECT_TRUE(store.Add(played(21, 1, 0.41, 2, 5001)));
+  l = store.LatestArrived("session-1", 0.6);
+  EXPECT_EQ(l.snapshot->id(), 21u);
+  EXPECT_TRUE(l.settled);
+  // the earlier playback delivered late (a transient-local replay) changes nothing
+  EXPECT_FALSE(store.Add(played(10, 0, 0.40, 1, 1000)));
+  EXPECT_EQ(store.LatestArrived("session-1", 0.6).snapshot->id(), 21u);
+}
+
 }  // namespace
 }  // namespace groundcell::freshness

@@ -15,6 +15,7 @@
 #include "groundcell/topics.hpp"
 #include "grounding_gate_node.hpp"
 #include "language_proposer_node.hpp"
+#include "scene_frames.hpp"
 #include "schema_gate_node.hpp"
 
 namespace groundcell {
@@ -29,48 +30,9 @@ ServiceOptions Options(const std::string& name) {
 
 /** Frame `index` of `count` of session "s1": a blue bracket at (x, 0.12) and a red cap, seen at `at`. */
 groundcell::SceneSnapshot Frame(uint32_t index, uint32_t count, double at, double x) {
-  groundcell::SceneSnapshot s;
-  s.id(0x5000 + index);
-  s.scene("s1");
-  s.camera("cam-1");
-  s.frame_index(index);
-  s.frame_count(count);
-  s.event_time_s(at);
-  s.arrival_time_s(at + 0.05);
-  s.calibrated(true);
-  s.calibration_generation(1);
-  auto add = [&](uint32_t id, const char* asset, const char* color, double px, double py) {
-    groundcell::SceneInstance in;
-    in.instance_id(id);
-    in.label("inst-" + std::to_string(id));
-    groundcell::Pose3 p;
-    p.valid(true);
-    p.frame().kind(FRAME_KIND_BASE);
-    p.position({px, py, 0.01});
-    p.orientation({0, 0, 0, 1});
-    in.pose(p);
-    in.pose_camera(p);
-    in.size({0.08, 0.04, 0.02});
-    groundcell::ColorEstimate c;
-    c.name(color);
-    in.color(c);
-    groundcell::CategoryScore cs;
-    cs.asset(asset);
-    cs.score(0.9);
-    in.categories().push_back(cs);
-    in.event_time_s(at);
-    in.last_verified_s(at);
-    s.instances().push_back(in);
-  };
-  add(1, "bracket_slotted", "blue", x, 0.12);
-  add(2, "cap", "red", 0.45, -0.15);
-  for (const char* label : {"A", "B", "C"}) {
-    groundcell::FixtureObservation f;
-    f.label(label);
-    f.occupancy(OCCUPANCY_STATE_EMPTY);
-    f.last_verified_s(at);
-    s.fixtures().push_back(f);
-  }
+  groundcell::SceneSnapshot s = testing::EmptyFrame(0x5000 + index, index, count, at);
+  testing::AddObject(s, 1, "bracket_slotted", "blue", x, 0.12);
+  testing::AddObject(s, 2, "cap", "red", 0.45, -0.15);
   return s;
 }
 
