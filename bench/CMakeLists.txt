@@ -7,6 +7,11 @@ target_link_libraries(gc_bench_pingpong PUBLIC groundcell::core groundcell::qos 
 add_library(gc_bench_mesh STATIC mesh_client.cpp)
 target_link_libraries(gc_bench_mesh PUBLIC gc_bench_pingpong)
 
+# gc_bench_scene: the calibrated snapshot of the cell the mesh benchmarks show the gates
+add_library(gc_bench_scene STATIC cell_scene.cpp)
+target_include_directories(gc_bench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_bench_scene PUBLIC groundcell::config)
+
 add_executable(gc-bench-bus bus_latency.cpp)
 target_link_libraries(gc-bench-bus PRIVATE gc_bench_pingpong groundcell::bus)
 add_dependencies(gc-bench-bus gc-watchdog gc-ledger)
@@ -19,7 +24,7 @@ add_dependencies(gc-bench-gates gc-language_proposer gc-schema_gate)
 # the grounding, freshness, precondition and geometry gates behind the first two, as processes: hop
 # latency per outcome, against raw one-hop ping-pongs and the gates' cores in process; sustained throughput
 add_executable(gc-bench-grounding grounding_latency.cpp)
-target_link_libraries(gc-bench-grounding PRIVATE gc_bench_mesh groundcell::grounding_gate_core
+target_link_libraries(gc-bench-grounding PRIVATE gc_bench_mesh gc_bench_scene groundcell::grounding_gate_core
                       groundcell::precondition_gate_core groundcell::geometry_gate_core groundcell::bus)
 add_dependencies(gc-bench-grounding gc-language_proposer gc-schema_gate gc-grounding_gate gc-freshness_gate
                  gc-precondition_gate gc-geometry_gate)
@@ -34,3 +39,9 @@ target_include_directories(gc-bench-perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 # of the straight joint-space segment, in process
 add_executable(gc-bench-geometry geometry_latency.cpp)
 target_link_libraries(gc-bench-geometry PRIVATE groundcell::geometry)
+
+# the whole mesh as groundcell up runs it, offered instructions at fixed rates: every outcome the
+# one the evidence deserves or an honest overload reject; none lost, wrong or doubled
+add_executable(gc-bench-overload overload.cpp)
+target_link_libraries(gc-bench-overload PRIVATE gc_bench_mesh gc_bench_scene groundcell::bus)
+add_dependencies(gc-bench-overload groundcell)

@@ -81,3 +81,6 @@ budgets:
   freshness: 500 ms
   precondition: 500 ms
   geometry: 750 ms
+  # admission control: turns let past the schema gate at once (Little's law: at 250 turns/s and
+  # 250 ms each, 64 are in flight); a turn beyond them is reject(overloaded) at once
+  in_flight: 64

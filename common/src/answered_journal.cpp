@@ -41,8 +41,8 @@ AnsweredJournal::AnsweredJournal(std::string path, int64_t horizon_ns, int64_t n
     } else {
       const size_t whole = (bytes.size() - kHeader) / kEntry;
       if ((bytes.size() - kHeader) % kEntry != 0) {
-        loaded_.problem = "a partial last entry (" + std::to_string((bytes.size() - kHeader) % kEntry) +
-                          " bytes) was dropped";
+        loaded_.problem =
+            "a partial last entry (" + std::to_string((bytes.size() - kHeader) % kEntry) + " bytes) was dropped";
       }
       for (size_t i = 0; i < whole; ++i) {
         Entry e{};

@@ -206,6 +206,10 @@ CellConfig LoadCell(const std::string& path) {
       if (v > c.budgets.end_to_end_s) b.Fail(key, "a stage's budget cannot exceed the end-to-end budget");
       c.budgets.stage_s[s] = v;
     }
+    if (const auto n = b.OptInt("in_flight")) {
+      if (*n < 1 || *n > 100000) b.Fail("in_flight", "must be a count of turns between 1 and 100000");
+      c.budgets.in_flight = static_cast<size_t>(*n);
+    }
     b.Finish();
   }
   root.Finish();

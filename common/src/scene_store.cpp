@@ -2,6 +2,12 @@
 
 namespace groundcell {
 
+namespace {
+
+constexpr size_t kRetiredKept = 256;
+
+}  // namespace
+
 bool SceneStore::Add(const groundcell::SceneSnapshot& s) {
   const std::string session = s.scene().to_string();
   auto it = sessions_.find(session);
@@ -19,8 +25,16 @@ bool SceneStore::Add(const groundcell::SceneSnapshot& s) {
     const groundcell::SceneSnapshot& kept = frames.begin()->second;
     if (kept.playback_id() != s.playback_id()) {
       if (s.observed_wall_ns() <= kept.observed_wall_ns()) return false;  // an earlier observation, late
-      for (const auto& [index, snap] : frames) by_id_.erase(snap.id());
+      for (auto& [index, snap] : frames) {
+        const uint64_t id = snap.id();
+        by_id_.erase(id);
+        if (retired_.emplace(id, std::move(snap)).second) retired_order_.push_back(id);
+      }
       frames.clear();
+      while (retired_order_.size() > kRetiredKept) {
+        retired_.erase(retired_order_.front());
+        retired_order_.pop_front();
+      }
     }
   }
   if (!frames.emplace(s.frame_index(), s).second) return false;
@@ -30,7 +44,10 @@ bool SceneStore::Add(const groundcell::SceneSnapshot& s) {
 
 const groundcell::SceneSnapshot* SceneStore::ById(uint64_t id) const {
   const auto it = by_id_.find(id);
-  if (it == by_id_.end()) return nullptr;
+  if (it == by_id_.end()) {
+    const auto r = retired_.find(id);
+    return r == retired_.end() ? nullptr : &r->second;
+  }
   const auto s = sessions_.find(it->second.first);
   if (s == sessions_.end()) return nullptr;
   const auto f = s->second.find(it->second.second);

@@ -7,9 +7,14 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <mutex>
+#include <thread>
 
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
@@ -68,6 +73,18 @@ ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr
     log_->info("restarted: {} inputs answered by an earlier run will not be judged again ({})", l.entries,
                journal_->path());
   }
+}
+
+void ServiceContext::Tick() {
+  std::unique_lock<std::recursive_mutex> lock(mu_, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    tick_due_.store(true, std::memory_order_release);  // the callback holding the mutex runs it
+    // the callback may have ended between the try and the store: take the mutex then
+    if (!mu_.try_lock()) return;
+    lock = std::unique_lock<std::recursive_mutex>(mu_, std::adopt_lock);
+    if (!tick_due_.exchange(false, std::memory_order_acq_rel)) return;
+  }
+  if (tick_ && !stopping_) tick_();
 }
 
 bool ServiceContext::FirstSight(uint64_t id) {
@@ -218,42 +235,71 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
     const int64_t started = WallNowNs();
     std::unique_ptr<Service> service = make(ctx);
+    ctx.SetTick([&service] { service->Tick(); });
     log->info("started pid={} domain={} qos={} heartbeat_ms={}", ::getpid(), o.domain, o.qos_file, o.heartbeat_ms);
 
     const int64_t hb_period = static_cast<int64_t>(o.heartbeat_ms) * 1000000;
     const int64_t tick_period = std::chrono::nanoseconds(service->TickPeriod()).count();
+    // Heartbeats have their own thread: a service flooded with records, or blocked in a write,
+    // still beats (its progress says whether it moves); only a stopped or hung process falls
+    // silent. The same thread sees a stop past the lease (its own sleep overran) and asks the
+    // main loop to exit for a restart.
     uint64_t seq = 0;
-    int64_t next_hb = MonotonicNowNs();
+    std::atomic<bool> rejoin{false};
+    std::mutex beat_mu;
+    std::condition_variable beat_cv;
+    bool beating = true;
+    std::thread beats([&] {
+      std::unique_lock<std::mutex> lock(beat_mu);
+      int64_t next = MonotonicNowNs();
+      int64_t last = next;
+      while (beating) {
+        const int64_t now = MonotonicNowNs();
+        if (now - last >= rejoin_gap_ns) {
+          log->error("stalled for {:.1f} s, past the participant lease: peers have dropped this participant; "
+                     "exiting to be restarted (code {})",
+                     static_cast<double>(now - last) / 1e9, kExitRejoin);
+          rejoin = true;
+          ::kill(::getpid(), SIGTERM);
+          return;
+        }
+        last = now;
+        if (now >= next) {
+          heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
+                                        static_cast<uint32_t>(o.heartbeat_ms), &ctx.progress()));
+          next += hb_period;
+          if (next < now) next = now + hb_period;  // after a stall (SIGSTOP), do not burst
+        }
+        beat_cv.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(0, next - MonotonicNowNs())));
+      }
+    });
+    auto stop_beats = [&] {
+      {
+        std::lock_guard<std::mutex> lock(beat_mu);
+        beating = false;
+      }
+      beat_cv.notify_all();
+      beats.join();
+    };
     int64_t next_tick = tick_period > 0 ? MonotonicNowNs() + tick_period : INT64_MAX;
     int stop_signal = 0;
-    int64_t last_wake = MonotonicNowNs();
     while (stop_signal == 0) {
       const int64_t now = MonotonicNowNs();
-      if (now - last_wake >= rejoin_gap_ns) {
-        log->error("stalled for {:.1f} s, past the participant lease: peers have dropped this participant; exiting "
-                   "to be restarted (code {})",
-                   static_cast<double>(now - last_wake) / 1e9, kExitRejoin);
-        ctx.BeginStop();
-        service.reset();
-        return kExitRejoin;
-      }
-      last_wake = now;
-      if (now >= next_hb) {
-        heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
-                                      static_cast<uint32_t>(o.heartbeat_ms), &ctx.progress()));
-        next_hb += hb_period;
-        if (next_hb < now) next_hb = now + hb_period;  // after a stall (SIGSTOP), do not burst
-      }
       if (now >= next_tick) {
-        std::lock_guard<std::recursive_mutex> lock(ctx.mutex());
-        service->Tick();
+        ctx.Tick();
         next_tick += tick_period;
         if (next_tick < now) next_tick = now + tick_period;
       }
-      const int64_t wait = std::max<int64_t>(0, std::min(next_hb, next_tick) - MonotonicNowNs());
+      const int64_t wait = std::clamp<int64_t>(next_tick - MonotonicNowNs(), 0, 1'000'000'000);
       timespec ts{static_cast<time_t>(wait / 1000000000), static_cast<long>(wait % 1000000000)};
       const int sig = sigtimedwait(&stop_set, nullptr, &ts);
       if (sig > 0) stop_signal = sig;
+    }
+    stop_beats();
+    if (rejoin) {
+      ctx.BeginStop();
+      service.reset();
+      return kExitRejoin;
     }
     log->info("stopping on signal {}", stop_signal);
     heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_STOPPING, started,

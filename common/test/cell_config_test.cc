@@ -70,6 +70,7 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GROUNDING), 0.75);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GEOMETRY), 0.75);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_APPROVAL), 2.0);  // no budget of its own: the end-to-end one
+  EXPECT_EQ(c.budgets.in_flight, 64u);
 }
 
 class CellErrorTest : public ::testing::Test {
@@ -100,6 +101,8 @@ TEST_F(CellErrorTest, BudgetsNeedUnitsEveryStageAndFitTheEndToEnd) {
               "'budgets.grounding': a stage's budget cannot exceed the end-to-end budget");
   ExpectError("  geometry: 750 ms\n", "", 0, "'budgets.geometry'");
   ExpectError("  geometry: 750 ms", "  geometry: 750 ms\n  planning: 1 s", 0, "'budgets.planning': unknown key");
+  ExpectError("  in_flight: 64", "  in_flight: 0", 0, "'budgets.in_flight': must be a count of turns between 1 and 100000");
+  ExpectError("  in_flight: 64", "  in_flight: many", 0, "'budgets.in_flight'");
 }
 
 TEST_F(CellErrorTest, UnknownEvidenceKind) {

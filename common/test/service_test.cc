@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "groundcell/clock.hpp"
@@ -195,6 +196,26 @@ TEST_F(ServiceContextTest, SubscribeRawDeliversUntilBeginStop) {
   ctx_.BeginStop();
   w.Write(MakeHeartbeat("raw_two", STAGE_NONE, 2, HEALTH_STATE_RUNNING, 0, 100));
   EXPECT_EQ(data, 1);
+}
+
+TEST_F(ServiceContextTest, ATickHeldBackByABusyCallbackRunsWhenTheCallbackEnds) {
+  int ticks = 0;
+  ctx_.SetTick([&] { ++ticks; });
+  ctx_.Tick();  // the mutex is free: the tick runs now
+  EXPECT_EQ(ticks, 1);
+  int ticks_during_callback = -1;
+  Subscription sub = ctx_.Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat&, const SampleInfo&) {
+    // the runner's tick, while this callback holds the service mutex: it must not wait for it
+    std::thread runner([&] { ctx_.Tick(); });
+    runner.join();
+    ticks_during_callback = ticks;
+  });
+  Writer<groundcell::Heartbeat> w = ctx_.Advertise(topics::kHeartbeat);
+  w.Write(MakeHeartbeat("svc_test", STAGE_NONE, 1, HEALTH_STATE_RUNNING, 0, 100));
+  EXPECT_EQ(ticks_during_callback, 1) << "the tick ran inside another callback";
+  EXPECT_EQ(ticks, 2) << "the tick held back was not run when the callback ended";
+  w.Write(MakeHeartbeat("svc_test", STAGE_NONE, 2, HEALTH_STATE_RUNNING, 0, 100));
+  EXPECT_EQ(ticks, 3);  // held back once more, and run once more
 }
 
 }  // namespace

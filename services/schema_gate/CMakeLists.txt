@@ -9,7 +9,8 @@ target_link_libraries(gc_schema_gate_node PUBLIC gc_schema_gate_core groundcell:
 add_executable(gc-schema_gate main.cpp)
 target_link_libraries(gc-schema_gate PRIVATE gc_schema_gate_node)
 
-add_executable(schema_gate_test test/schema_gate_core_test.cc test/schema_gate_node_test.cc)
+add_executable(schema_gate_test test/schema_gate_core_test.cc test/schema_gate_node_test.cc test/admission_test.cc)
+target_include_directories(schema_gate_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(schema_gate_test PRIVATE gc_schema_gate_node gc_language_proposer_node groundcell::language_proposer_core
                       GTest::gtest_main)
 gtest_discover_tests(schema_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

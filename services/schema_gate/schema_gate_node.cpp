@@ -24,23 +24,30 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
       security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::ProposerCandidate& c) { return TryJudge(c); },
-          [this](const groundcell::ProposerCandidate& c) { Refuse(c); }, core_.cell().budgets.Of(STAGE_SCHEMA)) {
+          [this](const groundcell::ProposerCandidate& c) { Refuse(c); }, core_.cell().budgets.Of(STAGE_SCHEMA)),
+      admission_(core_.cell().budgets.in_flight) {
   versions_.lexicon(core_.lexicon().sha256.substr(0, 40));
   versions_.cell(Bounded(core_.cell().VersionString(), 40));
   // a turn's deadline comes from the record as said: when it was published plus the end-to-end
   // budget, or sooner if the speaker's interface asked for less
-  auto deadline = [this](const groundcell::Provenance& p) { return TurnDeadline(p, core_.cell().budgets, WallNowNs()); };
-  subs_.push_back(ctx.Subscribe(topics::kInstruction, [this, deadline](const groundcell::Instruction& in, const SampleInfo&) {
-    Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id(),
-                       in.id(), deadline(in.prov())});
-  }));
-  subs_.push_back(ctx.Subscribe(topics::kAnswer, [this, deadline](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(),
-                      a.prov().root_id(), a.id(), deadline(a.prov())});
-  }));
+  auto deadline = [this](const groundcell::Provenance& p) {
+    return TurnDeadline(p, core_.cell().budgets, WallNowNs());
+  };
+  subs_.push_back(
+      ctx.Subscribe(topics::kInstruction, [this, deadline](const groundcell::Instruction& in, const SampleInfo&) {
+        Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id(),
+                           in.id(), deadline(in.prov())});
+      }));
+  subs_.push_back(
+      ctx.Subscribe(topics::kAnswer, [this, deadline](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
+        Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(),
+                          a.prov().root_id(), a.id(), deadline(a.prov())});
+      }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
+    admission_.Ended(v.prov().turn_id());
   }));
+  FollowOutcomes();
   subs_.push_back(ctx.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
     if (!ctx_.FirstSight(c.id())) return;
     pending_.Offer(c);
@@ -57,6 +64,31 @@ void SchemaGate::Remember(uint64_t id, Said s) {
   }
   // a candidate that arrived before this record is judged now, not at the next tick
   pending_.Retry();
+}
+
+void SchemaGate::FollowOutcomes() {
+  // a turn ends at the deployed path's last stage when no gate closes it before
+  auto ended = [this](const groundcell::Provenance& p) { admission_.Ended(p.turn_id()); };
+  switch (FurthestStage(ctx_.Deployed())) {
+    case STAGE_GEOMETRY:
+      subs_.push_back(ctx_.Subscribe(topics::kProjected,
+                                     [ended](const groundcell::Projected& r, const SampleInfo&) { ended(r.prov()); }));
+      break;
+    case STAGE_PRECONDITION:
+      subs_.push_back(ctx_.Subscribe(topics::kProposal,
+                                     [ended](const groundcell::Proposal& r, const SampleInfo&) { ended(r.prov()); }));
+      break;
+    case STAGE_FRESHNESS:
+      subs_.push_back(ctx_.Subscribe(
+          topics::kFresh, [ended](const groundcell::GroundedTask& r, const SampleInfo&) { ended(r.prov()); }));
+      break;
+    case STAGE_GROUNDING:
+      subs_.push_back(ctx_.Subscribe(
+          topics::kGrounded, [ended](const groundcell::GroundedTask& r, const SampleInfo&) { ended(r.prov()); }));
+      break;
+    default:
+      break;  // not told the deployment, or nothing after the schema gate: admitted turns end by their deadline
+  }
 }
 
 void SchemaGate::Tick() {
@@ -89,8 +121,8 @@ void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
   versions.lexicon(versions_.lexicon());
   versions.cell(versions_.cell());
   p.versions(versions);
-  groundcell::GateVerdict v = MakeDeadlineVerdict(ctx_.name(), STAGE_SCHEMA, c.id(), p, {}, REASON_DEADLINE_MISSED,
-                                                  why, now);
+  groundcell::GateVerdict v =
+      MakeDeadlineVerdict(ctx_.name(), STAGE_SCHEMA, c.id(), p, {}, REASON_DEADLINE_MISSED, why, now);
   v.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
   ctx_.progress().Expired();
   ctx_.progress().Processed();
@@ -111,8 +143,8 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
     SchemaDecision d;
     d.outcome = OUTCOME_REJECT;
     d.reason = REASON_SCHEMA_INVALID;
-    d.detail = "candidate " + HexU64(c.id()) + " names instruction " + HexU64(c.parent_id()) +
-               " but another root or dialogue";
+    d.detail =
+        "candidate " + HexU64(c.id()) + " names instruction " + HexU64(c.parent_id()) + " but another root or dialogue";
     d.security = SECURITY_KIND_LINEAGE_VIOLATION;
     d.security_match = HexU64(c.parent_id());
     PublishVerdict(c, d, 0);
@@ -135,6 +167,17 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
   }
   if (!d.pass) {
     PublishVerdict(c, d, asked);
+    return true;
+  }
+  if (!admission_.Admit(turn.turn_id(), turn.deadline_wall_ns(), WallNowNs(), kCloseGraceNs)) {
+    SchemaDecision o;
+    o.outcome = OUTCOME_REJECT;
+    o.reason = REASON_OVERLOADED;
+    o.detail = std::to_string(admission_.in_flight()) +
+               " turns are in flight past the schema gate, as many as the cell admits "
+               "(budgets.in_flight); this one was not let in";
+    ctx_.progress().Processed();
+    PublishVerdict(c, o, asked);
     return true;
   }
   groundcell::IntentRecord r;

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "admission.hpp"
 #include "groundcell/dialogue_questions.hpp"
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/service.hpp"
@@ -40,6 +41,8 @@ class SchemaGate : public Service {
   /** The candidate's provenance with the turn and deadline of the record it answers (if known) and an expiry within the schema budget. */
   groundcell::Provenance TurnOf(const groundcell::ProposerCandidate& c, const Said* said) const;
   void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
+  /** Follows the outcomes of admitted turns: verdicts, and the record of the deployed path's last stage. */
+  void FollowOutcomes();
 
   ServiceContext& ctx_;
   SchemaGateCore core_;
@@ -51,6 +54,7 @@ class SchemaGate : public Service {
   std::deque<uint64_t> said_order_;
   DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
   GateInbox<groundcell::ProposerCandidate> pending_;  // candidates that came before their record
+  Admission admission_;
   std::vector<Subscription> subs_;
 };
 

@@ -47,7 +47,10 @@ void InflightCore::OnVerdict(const groundcell::Provenance& prov) {
 std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns) {
   std::vector<Due> due;
   for (const auto& [turn, t] : turns_) {
-    if (now_wall_ns >= t.expires_wall_ns + grace_ns) due.push_back(t.held);
+    if (now_wall_ns < t.expires_wall_ns + grace_ns) continue;
+    due.push_back(t.held);
+    // a record without its own expiry was held to the turn's deadline: say that one
+    if (due.back().prov.expires_wall_ns() == 0) due.back().prov.expires_wall_ns(t.expires_wall_ns);
   }
   for (const Due& d : due) Forget(d.prov.turn_id());
   return due;

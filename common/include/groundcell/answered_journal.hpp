@@ -20,9 +20,9 @@ class AnsweredJournal {
  public:
   /** What loading found, for the service's log. */
   struct Loaded {
-    size_t entries = 0;      // answers kept (younger than the horizon)
-    size_t expired = 0;      // older entries dropped
-    std::string problem;     // a damaged file: what was wrong (the file was set aside), else empty
+    size_t entries = 0;   // answers kept (younger than the horizon)
+    size_t expired = 0;   // older entries dropped
+    std::string problem;  // a damaged file: what was wrong (the file was set aside), else empty
   };
 
   /** In memory only, for `horizon_ns`: nothing survives the process. */

@@ -78,6 +78,8 @@ struct ContactApproval {
 struct Budgets {
   double end_to_end_s = 0;
   std::map<Stage, double> stage_s;  // proposer, schema, grounding, freshness, precondition, geometry
+  /** Admission control: turns the schema gate lets past it at once; a turn beyond is reject(overloaded). */
+  size_t in_flight = 64;
   /** The budget of `stage`; the end-to-end budget for a stage without its own (approval...). */
   double Of(Stage stage) const;
 };

@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "gc_records_fast.hpp"
@@ -38,7 +39,10 @@ class SceneStore {
 
   bool Has(const std::string& session) const { return sessions_.count(session) != 0; }
 
-  /** A kept snapshot by its record ID; nullptr if unknown or forgotten. */
+  /**
+   * A kept snapshot by its record ID, also one a later playback replaced (the last 256 of those:
+   * a task bound to it is still judged against it); nullptr if unknown or forgotten.
+   */
   const groundcell::SceneSnapshot* ById(uint64_t id) const;
 
  private:
@@ -49,6 +53,8 @@ class SceneStore {
   std::map<std::string, std::map<uint32_t, groundcell::SceneSnapshot>> sessions_;
   std::deque<std::string> order_;
   std::map<uint64_t, std::pair<std::string, uint32_t>> by_id_;  // record ID -> session, frame
+  std::unordered_map<uint64_t, groundcell::SceneSnapshot> retired_;  // replaced by a later playback
+  std::deque<uint64_t> retired_order_;
 };
 
 }  // namespace groundcell

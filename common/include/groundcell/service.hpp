@@ -103,8 +103,11 @@ class ServiceContext {
     auto guarded = [this, f = std::move(on_data)](const T& s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       if (stopping_) return;
-      Busy busy(progress_);
-      f(s, i);
+      {
+        Busy busy(progress_);
+        f(s, i);
+      }
+      RunDeferredTick();
     };
     std::function<void(uint64_t)> guarded_deadline;
     if (on_deadline_missed) {
@@ -122,8 +125,11 @@ class ServiceContext {
     h.on_data = [this, f = std::move(on_data)](const void* s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       if (stopping_) return;
-      Busy busy(progress_);
-      f(s, i);
+      {
+        Busy busy(progress_);
+        f(s, i);
+      }
+      RunDeferredTick();
     };
     return bus_.CreateReader(topic, type, std::move(h));
   }
@@ -144,6 +150,14 @@ class ServiceContext {
   bool FirstSight(uint64_t id);
   /** Journals input `id` as answered; AnswerWriter calls it just before publishing the answer. */
   void Answered(uint64_t id);
+  /**
+   * Runs the service's tick under the service mutex: now if the mutex is free, else by the
+   * callback holding it, as soon as that callback ends. A service flooded with records thus still
+   * ticks (its timeouts, the watchdog's closing of turns), and the runner's heartbeats never wait
+   * for the mutex. `tick` is set once by the runner.
+   */
+  void Tick();
+  void SetTick(std::function<void()> tick) { tick_ = std::move(tick); }
   /** Inputs refused by FirstSight because an earlier run had answered them. */
   uint64_t replays_skipped() const { return replays_skipped_; }
   /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
@@ -170,6 +184,12 @@ class ServiceContext {
   bool stopping_ = false;
   Progress progress_;
   SeenIds seen_;
+  /** Called with the mutex held, after a callback: the tick the runner could not run. */
+  void RunDeferredTick() {
+    if (tick_due_.exchange(false, std::memory_order_acq_rel) && tick_ && !stopping_) tick_();
+  }
+  std::function<void()> tick_;
+  std::atomic<bool> tick_due_{false};
   std::unique_ptr<AnsweredJournal> journal_;  // in memory only when there is no run directory
   uint64_t replays_skipped_ = 0;
   bool journal_problem_logged_ = false;

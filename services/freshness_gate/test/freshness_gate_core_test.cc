@@ -179,7 +179,9 @@ TEST(SceneStore, ALaterPlaybackOfTheSessionReplacesTheEarlierOneWhole) {
   SceneStore::Lookup l = store.LatestArrived("session-1", 0.6);
   EXPECT_EQ(l.snapshot->id(), 20u);
   EXPECT_FALSE(l.settled);
-  EXPECT_EQ(store.ById(11), nullptr);
+  // a task bound to a replaced frame is still judged against that frame
+  ASSERT_NE(store.ById(11), nullptr);
+  EXPECT_EQ(store.ById(11)->playback_id(), 1u);
   EXPECT_TRUE(store.Add(played(21, 1, 0.41, 2, 5001)));
   l = store.LatestArrived("session-1", 0.6);
   EXPECT_EQ(l.snapshot->id(), 21u);

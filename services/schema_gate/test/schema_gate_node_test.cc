@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <thread>
@@ -13,9 +15,11 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/cell_config.hpp"
 #include "groundcell/memory_bus.hpp"
+#include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
 #include "language_proposer_node.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace groundcell::schema {
 namespace {
@@ -37,18 +41,14 @@ class SchemaGateNodeTest : public ::testing::Test {
       : bus_(QosLibrary::LoadFastDdsXml(DefaultQosFile())),
         gate_ctx_(Options("schema_gate"), bus_, MakeStderrJsonLogger("schema_gate")),
         proposer_ctx_(Options("language_proposer"), bus_, MakeStderrJsonLogger("language_proposer")) {
-    subs_.push_back(bus_.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
-      intents_.push_back(r);
-    }));
-    subs_.push_back(bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
-      verdicts_.push_back(v);
-    }));
-    subs_.push_back(bus_.Subscribe(topics::kSecurity, [this](const groundcell::SecurityEvent& e, const SampleInfo&) {
-      security_.push_back(e);
-    }));
-    subs_.push_back(bus_.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
-      candidates_.push_back(c);
-    }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) { intents_.push_back(r); }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) { verdicts_.push_back(v); }));
+    subs_.push_back(bus_.Subscribe(
+        topics::kSecurity, [this](const groundcell::SecurityEvent& e, const SampleInfo&) { security_.push_back(e); }));
+    subs_.push_back(bus_.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c,
+                                                              const SampleInfo&) { candidates_.push_back(c); }));
     // the gate first, so it has read each instruction before the proposer's candidate arrives
     gate_ = std::make_unique<SchemaGate>(gate_ctx_);
     proposer_ = std::make_unique<proposer::LanguageProposer>(proposer_ctx_);
@@ -315,7 +315,8 @@ TEST_F(SchemaGateNodeTest, ACandidateBeforeItsInstructionWaitsForIt) {
   ServiceContext gate_ctx(Options("schema_gate"), bus, MakeStderrJsonLogger("schema_gate"));
   ServiceContext proposer_ctx(Options("language_proposer"), bus, MakeStderrJsonLogger("language_proposer"));
   std::vector<groundcell::IntentRecord> intents;
-  auto sub = bus.Subscribe(topics::kIntent, [&](const groundcell::IntentRecord& r, const SampleInfo&) { intents.push_back(r); });
+  auto sub = bus.Subscribe(topics::kIntent,
+                           [&](const groundcell::IntentRecord& r, const SampleInfo&) { intents.push_back(r); });
   proposer::LanguageProposer proposer(proposer_ctx);  // reads instructions before the gate does
   SchemaGate gate(gate_ctx);
   auto writer = bus.Advertise(topics::kInstruction);
@@ -334,6 +335,48 @@ TEST_F(SchemaGateNodeTest, ACandidateBeforeItsInstructionWaitsForIt) {
   EXPECT_EQ(intents[0].prov().root_id(), 0x8001u);
   gate.Tick();
   EXPECT_EQ(intents.size(), 1u);  // judged once
+}
+
+TEST(SchemaGateAdmissionTest, ATurnBeyondTheCellsInFlightLimitIsRefusedAsOverloaded) {
+  testing::ScratchDir dir("gc-admission-");
+  std::ifstream in(DefaultCellFile());
+  std::string cell((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "in_flight: 64";
+  ASSERT_NE(cell.find(from), std::string::npos);
+  cell.replace(cell.find(from), from.size(), "in_flight: 1");
+  ServiceOptions o = Options("schema_gate");
+  o.cell = dir.Write("cell.yaml", cell);
+  ServiceOptions p = Options("language_proposer");
+  p.cell = o.cell;
+  MemoryBus bus(QosLibrary::LoadFastDdsXml(DefaultQosFile()));
+  ServiceContext gate_ctx(o, bus, MakeStderrJsonLogger("schema_gate"));
+  ServiceContext proposer_ctx(p, bus, MakeStderrJsonLogger("language_proposer"));
+  std::vector<groundcell::IntentRecord> intents;
+  std::vector<groundcell::GateVerdict> verdicts;
+  Subscription a = bus.Subscribe(topics::kIntent,
+                                 [&](const groundcell::IntentRecord& r, const SampleInfo&) { intents.push_back(r); });
+  Subscription b = bus.Subscribe(topics::kVerdict,
+                                 [&](const groundcell::GateVerdict& v, const SampleInfo&) { verdicts.push_back(v); });
+  SchemaGate gate(gate_ctx);
+  proposer::LanguageProposer proposer(proposer_ctx);
+  Writer<groundcell::Instruction> say = bus.Advertise(topics::kInstruction);
+  say.Write(MakeInstruction("cli", "d-first", "operator", kThroughTask, 0.2, ""));
+  ASSERT_EQ(intents.size(), 1u);
+  say.Write(MakeInstruction("cli", "d-second", "operator", kThroughTask, 0.2, ""));
+  EXPECT_EQ(intents.size(), 1u);
+  ASSERT_EQ(verdicts.size(), 1u);
+  EXPECT_EQ(verdicts[0].outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(verdicts[0].reason(), REASON_OVERLOADED);
+  EXPECT_NE(verdicts[0].detail().to_string().find("1 turns are in flight"), std::string::npos) << verdicts[0].detail();
+  // the first turn's outcome frees its place
+  groundcell::GateVerdict done;
+  done.id(0x77);
+  done.prov(intents[0].prov());
+  done.outcome(OUTCOME_REJECT);
+  done.reason(REASON_PRECONDITION_FAILED);
+  bus.Advertise(topics::kVerdict).Write(done);
+  say.Write(MakeInstruction("cli", "d-third", "operator", kThroughTask, 0.2, ""));
+  EXPECT_EQ(intents.size(), 2u);
 }
 
 }  // namespace
