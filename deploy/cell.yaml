@@ -3,7 +3,7 @@
 manifest: default-cell
 version: 1
 heartbeat_period: 100 ms
-stall_restart: 2 s          # a running service silent this long is killed and restarted (below the 3 s participant lease)
+stall_restart: 2 s          # a stopped service silent this long is killed and restarted (below the 3 s participant lease)
 services:
   - name: watchdog
     exec: gc-watchdog

@@ -41,15 +41,30 @@ std::optional<MeshState> ReadMeshState(const std::string& run_dir) {
   }
 }
 
+namespace {
+
+/** The state letter of /proc/<pid>/stat (R, S, D, T, t, Z...), or 0 when it cannot be read. */
+char ProcState(int pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return 0;
+  const auto close = line.rfind(')');
+  return close == std::string::npos || close + 2 >= line.size() ? 0 : line[close + 2];
+}
+
+}  // namespace
+
 bool ProcessAlive(int pid) {
   if (pid <= 0) return false;
   if (::kill(pid, 0) != 0 && errno != EPERM) return false;
   // a zombie is not alive (its parent may never reap it, e.g. when PID 1 does not)
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return false;
-  const auto close = line.rfind(')');
-  return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';
+  const char state = ProcState(pid);
+  return state != 0 && state != 'Z';
+}
+
+bool ProcessStopped(int pid) {
+  const char state = pid > 0 ? ProcState(pid) : 0;
+  return state == 'T' || state == 't';
 }
 
 }  // namespace groundcell::launcher

@@ -50,5 +50,7 @@ void WriteMeshState(const MeshState& s);
 /** nullopt when there is no state file; throws Error when it is unreadable. */
 std::optional<MeshState> ReadMeshState(const std::string& run_dir);
 bool ProcessAlive(int pid);
+/** Whether `pid` is stopped (SIGSTOP, or stopped by a debugger): it runs no thread at all. */
+bool ProcessStopped(int pid);
 
 }  // namespace groundcell::launcher

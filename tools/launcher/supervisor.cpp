@@ -22,6 +22,9 @@ namespace groundcell::launcher {
 
 namespace {
 
+/** A service that runs (not stopped) with no heartbeat this long is hung. */
+constexpr int64_t kHungRestartNs = 10'000'000'000;
+
 std::string DescribeExit(int status) {
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
@@ -163,9 +166,12 @@ int Supervisor::Run() {
     });
   };
   join();
-  // A running service silent this long is stopped (SIGSTOP) or hung: it is killed and restarted
-  // before its peers' lease on its participant runs out, since a process that outlives that lease
-  // comes back half-connected (its peers forget its endpoints and are never told them again).
+  // A stopped service (SIGSTOP) silent this long is killed and restarted before its peers' lease
+  // on its participant runs out, since a process that outlives that lease stopped comes back
+  // half-connected (its peers forget its endpoints and are never told them again). A service that
+  // runs but is silent is starved (a flooded machine) or hung: it still reads its peers'
+  // announcements, so it cannot end half-connected, and killing it would only add a restart to
+  // the load; it is killed as hung after kHungRestartNs.
   const int64_t stall_ns = static_cast<int64_t>(manifest_.stall_restart_s * 1e9);
   int64_t last_iteration = MonotonicNowNs();
   int64_t judge_after_wall = 0;  // no stall judgements before this (after the supervisor's own stall)
@@ -263,10 +269,13 @@ int Supervisor::Run() {
         }
         const int64_t wall_now = WallNowNs();
         const int64_t silent = wall_now - r.last_heartbeat_wall_ns;
-        if (!stop && r.state == "running" && r.pid > 0 && r.heartbeat_pid == r.pid && wall_now > judge_after_wall &&
-            silent > stall_ns) {
+        const bool judged = !stop && r.state == "running" && r.pid > 0 && r.heartbeat_pid == r.pid &&
+                            wall_now > judge_after_wall;
+        const bool stopped = judged && silent > stall_ns && ProcessStopped(r.pid);
+        if (stopped || (judged && silent > kHungRestartNs)) {
           char why[160];
-          std::snprintf(why, sizeof why, "no heartbeat for %.1f s (stopped or hung)", static_cast<double>(silent) / 1e9);
+          std::snprintf(why, sizeof why, "no heartbeat for %.1f s (%s)", static_cast<double>(silent) / 1e9,
+                        stopped ? "stopped" : "running but hung");
           log->warn("{}: {}; killing pid {} to restart it", r.name, why, r.pid);
           ::kill(r.pid, SIGKILL);
           r.state = "killed";

@@ -1,6 +1,7 @@
 #include "mesh_state.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/wait.h>
@@ -132,6 +133,34 @@ TEST(ProcessAlive, SelfAndInvalid) {
   EXPECT_TRUE(ProcessAlive(::getpid()));
   EXPECT_FALSE(ProcessAlive(0));
   EXPECT_FALSE(ProcessAlive(-1));
+}
+
+TEST(ProcessStopped, TellsAStoppedProcessFromARunningOne) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    for (;;) ::pause();
+  }
+  EXPECT_FALSE(ProcessStopped(pid));  // sleeping in pause(): running, not stopped
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  bool stopped = false;
+  for (int i = 0; i < 200 && !stopped; ++i) {
+    stopped = ProcessStopped(pid);
+    if (!stopped) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(stopped);
+  ASSERT_EQ(::kill(pid, SIGCONT), 0);
+  bool resumed = false;
+  for (int i = 0; i < 200 && !resumed; ++i) {
+    resumed = !ProcessStopped(pid);
+    if (!resumed) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(resumed);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_FALSE(ProcessStopped(pid));
+  EXPECT_FALSE(ProcessStopped(0));
 }
 
 TEST(ProcessAlive, ReapedChild) {
