@@ -252,25 +252,27 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     std::thread beats([&] {
       std::unique_lock<std::mutex> lock(beat_mu);
       int64_t next = MonotonicNowNs();
-      int64_t last = next;
       while (beating) {
         const int64_t now = MonotonicNowNs();
-        if (now - last >= rejoin_gap_ns) {
-          log->error("stalled for {:.1f} s, past the participant lease: peers have dropped this participant; "
-                     "exiting to be restarted (code {})",
-                     static_cast<double>(now - last) / 1e9, kExitRejoin);
-          rejoin = true;
-          ::kill(::getpid(), SIGTERM);
-          return;
-        }
-        last = now;
         if (now >= next) {
           heartbeat.Write(MakeHeartbeat(o.name, stage, ++seq, HEALTH_STATE_RUNNING, started,
                                         static_cast<uint32_t>(o.heartbeat_ms), &ctx.progress()));
           next += hb_period;
           if (next < now) next = now + hb_period;  // after a stall (SIGSTOP), do not burst
         }
-        beat_cv.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(0, next - MonotonicNowNs())));
+        // a sleep of at most one period that lasted past the lease: the process was stopped (a
+        // write that waited long under load is not counted)
+        const int64_t asleep = MonotonicNowNs();
+        beat_cv.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(0, next - asleep)));
+        const int64_t slept = MonotonicNowNs() - asleep;
+        if (beating && slept >= rejoin_gap_ns) {
+          log->error("stalled for {:.1f} s, past the participant lease: peers have dropped this participant; "
+                     "exiting to be restarted (code {})",
+                     static_cast<double>(slept) / 1e9, kExitRejoin);
+          rejoin = true;
+          ::kill(::getpid(), SIGTERM);
+          return;
+        }
       }
     });
     auto stop_beats = [&] {
