@@ -59,3 +59,9 @@ target_link_libraries(restart_test PRIVATE gc_test_support GTest::gtest_main nlo
 target_compile_definitions(restart_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(restart_test groundcell)
 gtest_discover_tests(restart_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)
+
+add_executable(fault_test fault_test.cc)
+target_link_libraries(fault_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(fault_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(fault_test groundcell)
+gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 600 RUN_SERIAL TRUE)

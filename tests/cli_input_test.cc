@@ -213,5 +213,32 @@ TEST_F(CliInputTest, ServiceWithUnloadableProfilesExitsWithError) {
   EXPECT_NE(r.err.find("broken.xml:1: cannot load QoS profiles"), std::string::npos) << r.err;
 }
 
+TEST_F(CliInputTest, BadSuiteFaultsNameTheLineAndTheKeyAndNothingRuns) {
+  auto suite = [&](const std::string& faults) {
+    return Write("faults.yaml", "suite: f\nversion: 1\ncases:\n  - id: a\n    class: fault\n    say: \"Pick up the peg.\"\n"
+                                "    faults: " + faults + "\n    expect: {outcome: reject}\n");
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{kill: grounding_gate, stop: schema_gate, for: 1}", "one fault per case"},
+      {"{stop: schema_gate}", "for"},
+      {"{kill: grounding_gate, for: 2}", "only a stop has a duration"},
+      {"{delay_ms: 500}", "service"},
+      {"{delay_ms: 0, service: schema_gate}", "1 to 60000"},
+      {"{kill: grounding_gate, at: 0, on: gc/intent}", "not both"},
+      {"{kill: grounding_gate, on: gc/heartbeat}", "expected a pipeline topic"},
+      {"{kill: \"rm -rf\"}", "expected a service name"},
+      {"{drop: 1.5}", "loss rate"},
+      {"{at: 0.5}", "no fault to time"},
+      {"{kil: grounding_gate}", "kil"},
+  };
+  for (const auto& [faults, message] : cases) {
+    const auto r = Cli({"run", suite(faults), "--out", dir_ + "/o"});
+    EXPECT_EQ(r.exit_code, 2) << faults << ": " << r.err;
+    EXPECT_NE(r.err.find("faults.yaml:7"), std::string::npos) << faults << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << faults << ": " << r.err;
+  }
+  ExpectNothingStarted();
+}
+
 }  // namespace
 }  // namespace groundcell

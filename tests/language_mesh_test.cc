@@ -104,11 +104,16 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   });
   auto instructions = bus.Advertise(topics::kInstruction);
   auto candidates = bus.Advertise(topics::kCandidate);
+  // every reader that matters must have matched before the first write: a reader matched later
+  // than a record's lifespan (250 ms) never gets it. gc/candidate: schema gate, watchdog, ledger;
+  // gc/instruction: those and the proposer and the grounding gate.
   const auto ready = std::chrono::steady_clock::now() + 10s;
-  while ((candidates.MatchedReaders() == 0 || instructions.MatchedReaders() < 2 || sub->MatchedWriters() == 0) &&
+  while ((candidates.MatchedReaders() < 3 || instructions.MatchedReaders() < 5 || sub->MatchedWriters() == 0) &&
          std::chrono::steady_clock::now() < ready) {
     std::this_thread::sleep_for(10ms);
   }
+  ASSERT_GE(candidates.MatchedReaders(), 3);
+  ASSERT_GE(instructions.MatchedReaders(), 5);
   // 1. a candidate that belongs to no instruction
   groundcell::ProposerCandidate orphan;
   orphan.id(1001);

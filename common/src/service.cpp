@@ -19,6 +19,8 @@
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/ids.hpp"
+#include "groundcell/error.hpp"
+#include "groundcell/injected_faults.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/run_paths.hpp"
 
@@ -50,6 +52,23 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
   std::shared_ptr<spdlog::logger> log_;
 };
 
+/** Reads the service's injected faults (docs/faults.md) and applies them; a bad file changes nothing. */
+void ApplyInjectedFaults(ServiceContext& ctx) {
+  if (ctx.options().run_dir.empty()) return;
+  try {
+    const InjectedFaults f = ReadInjectedFaults(InjectedFaultsFile(ctx.options().run_dir, ctx.name()));
+    if (f.input_delay_ms == ctx.input_delay_ms()) return;
+    ctx.SetInputDelay(f.input_delay_ms);
+    if (f.input_delay_ms > 0) {
+      ctx.log().warn("fault injected: every input is handed over {} ms after it arrives", f.input_delay_ms);
+    } else {
+      ctx.log().warn("fault cleared: inputs are handed over as they arrive");
+    }
+  } catch (const Error& e) {
+    ctx.log().error("injected faults not applied: {}", e.what());
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -60,7 +79,7 @@ constexpr int64_t kAnsweredHorizonNs = 60'000'000'000;
 }  // namespace
 
 ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log)
-    : options_(std::move(options)), bus_(bus), log_(std::move(log)) {
+    : options_(std::move(options)), bus_(bus), log_(std::move(log)), started_wall_ns_(WallNowNs()) {
   if (options_.run_dir.empty() || options_.name.empty()) {
     journal_ = std::make_unique<AnsweredJournal>(kAnsweredHorizonNs);
     return;
@@ -92,6 +111,15 @@ bool ServiceContext::FirstSight(uint64_t id) {
   if (!journal_->Answered(id)) return true;
   ++replays_skipped_;
   log_->info("input {} was answered before this restart: not judged again", HexU64(id));
+  return false;
+}
+
+bool ServiceContext::FirstSight(uint64_t id, int64_t published_wall_ns) {
+  if (!FirstSight(id)) return false;
+  if (published_wall_ns <= 0 || published_wall_ns >= started_wall_ns_) return true;
+  ++earlier_inputs_left_;
+  log_->info("input {} was published {:.0f} ms before this process started: left to the watchdog", HexU64(id),
+             static_cast<double>(started_wall_ns_ - published_wall_ns) / 1e6);
   return false;
 }
 
@@ -211,6 +239,7 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
   sigaddset(&stop_set, SIGTERM);
   sigaddset(&stop_set, SIGINT);
   sigaddset(&stop_set, SIGHUP);
+  sigaddset(&stop_set, SIGUSR1);  // not a stop: re-read the injected faults
   pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
 
   std::shared_ptr<spdlog::logger> log;
@@ -236,6 +265,7 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     const int64_t started = WallNowNs();
     std::unique_ptr<Service> service = make(ctx);
     ctx.SetTick([&service] { service->Tick(); });
+    ApplyInjectedFaults(ctx);
     log->info("started pid={} domain={} qos={} heartbeat_ms={}", ::getpid(), o.domain, o.qos_file, o.heartbeat_ms);
 
     const int64_t hb_period = static_cast<int64_t>(o.heartbeat_ms) * 1000000;
@@ -295,7 +325,11 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
       const int64_t wait = std::clamp<int64_t>(next_tick - MonotonicNowNs(), 0, 1'000'000'000);
       timespec ts{static_cast<time_t>(wait / 1000000000), static_cast<long>(wait % 1000000000)};
       const int sig = sigtimedwait(&stop_set, nullptr, &ts);
-      if (sig > 0) stop_signal = sig;
+      if (sig == SIGUSR1) {
+        ApplyInjectedFaults(ctx);
+      } else if (sig > 0) {
+        stop_signal = sig;
+      }
     }
     stop_beats();
     if (rejoin) {

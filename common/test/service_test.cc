@@ -1,9 +1,11 @@
 #include "groundcell/service.hpp"
+#include "groundcell/gate_inbox.hpp"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <string>
 #include <thread>
 #include <vector>
@@ -219,4 +221,61 @@ TEST_F(ServiceContextTest, ATickHeldBackByABusyCallbackRunsWhenTheCallbackEnds) 
 }
 
 }  // namespace
+TEST_F(ServiceContextTest, AnInjectedInputDelayHandsEveryRecordOverThatMuchLater) {
+  std::atomic<int> data{0};
+  std::atomic<int64_t> delivered_ns{0};
+  Subscription sub = ctx_.Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat&, const SampleInfo&) {
+    delivered_ns = MonotonicNowNs();
+    ++data;
+  });
+  Writer<groundcell::Heartbeat> w = ctx_.Advertise(topics::kHeartbeat);
+  ctx_.SetInputDelay(200);
+  EXPECT_EQ(ctx_.input_delay_ms(), 200);
+  const int64_t sent = MonotonicNowNs();
+  w.Write(MakeHeartbeat("svc_test", STAGE_NONE, 1, HEALTH_STATE_RUNNING, 0, 100));
+  EXPECT_EQ(data, 0) << "held back";
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (data == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(data, 1);
+  EXPECT_GE(delivered_ns - sent, 200 * kMs);
+  ctx_.SetInputDelay(0);
+  w.Write(MakeHeartbeat("svc_test", STAGE_NONE, 2, HEALTH_STATE_RUNNING, 0, 100));
+  EXPECT_EQ(data, 2) << "no delay: handed over at once";
+  // records held when the service stops are dropped, never handed to a stopping service
+  ctx_.SetInputDelay(100);
+  w.Write(MakeHeartbeat("svc_test", STAGE_NONE, 3, HEALTH_STATE_RUNNING, 0, 100));
+  ctx_.BeginStop();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(data, 2);
+}
+
+TEST_F(ServiceContextTest, AnInputPublishedBeforeThisProcessStartedIsLeftToTheWatchdogWhenItExpires) {
+  struct Verdicts {
+    std::vector<groundcell::GateVerdict> written;
+    bool Write(const groundcell::GateVerdict& v) {
+      written.push_back(v);
+      return true;
+    }
+  } verdicts;
+  auto intent = [](int64_t published) {
+    groundcell::IntentRecord r;
+    r.id(0x51);
+    groundcell::Provenance p;
+    p.turn_id(0x50);
+    p.published_wall_ns(published);
+    p.expires_wall_ns(WallNowNs() - 10 * kMs);  // expired 10 ms ago: within the watchdog's grace
+    p.deadline_wall_ns(WallNowNs() + 1000 * kMs);
+    r.prov(p);
+    return r;
+  };
+  // held by this run: refused by it
+  RefuseExpired(ctx_, verdicts, STAGE_GROUNDING, intent(ctx_.started_wall_ns() + 1), "waiting");
+  ASSERT_EQ(verdicts.written.size(), 1u);
+  EXPECT_EQ(verdicts.written[0].reason(), REASON_DEADLINE_MISSED);
+  // said before this process existed: it waited on a run that is gone; the watchdog, which saw
+  // that run lost, closes it (gate_unavailable)
+  RefuseExpired(ctx_, verdicts, STAGE_GROUNDING, intent(ctx_.started_wall_ns() - 1000 * kMs), "waiting");
+  EXPECT_EQ(verdicts.written.size(), 1u);
+}
+
 }  // namespace groundcell

@@ -29,7 +29,7 @@ FreshnessGate::FreshnessGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kGrounded, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (!ctx_.FirstSight(t.id())) return;
+    if (!ctx_.FirstSight(t.id(), t.prov().published_wall_ns())) return;
     pending_.Offer(t);
   }));
   ctx.log().info("cell {}: {} freshness limits", core_.cell().VersionString(), core_.cell().freshness_s.size());

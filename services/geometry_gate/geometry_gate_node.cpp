@@ -40,7 +40,7 @@ GeometryGate::GeometryGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kProposal, [this](const groundcell::Proposal& p, const SampleInfo&) {
-    if (!ctx_.FirstSight(p.id())) return;
+    if (!ctx_.FirstSight(p.id(), p.prov().published_wall_ns())) return;
     pending_.Offer(p);
   }));
   ctx.log().info("cell {}: arm {}, {} contact approvals", core_.cell().VersionString(), core_.cell().arm.model,

@@ -40,7 +40,7 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
   }));
   subs_.push_back(ctx.Subscribe(topics::kIntent, [this](const groundcell::IntentRecord& r, const SampleInfo&) {
-    if (!ctx_.FirstSight(r.id())) return;
+    if (!ctx_.FirstSight(r.id(), r.prov().published_wall_ns())) return;
     pending_.Offer(r);
   }));
   ctx.log().info("cell {}, asset library {} ({} assets)", core_.cell().VersionString(), core_.assets().sha256,

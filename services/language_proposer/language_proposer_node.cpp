@@ -42,10 +42,10 @@ LanguageProposer::LanguageProposer(ServiceContext& ctx)
   versions_.parser(kParserVersion);
   versions_.lexicon(lex_.sha256.substr(0, 40));
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
-    if (ctx_.FirstSight(in.id())) OnInstruction(in);
+    if (ctx_.FirstSight(in.id(), in.prov().published_wall_ns())) OnInstruction(in);
   }));
   subs_.push_back(ctx.Subscribe(topics::kAnswer, [this](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
-    if (ctx_.FirstSight(a.id())) OnAnswer(a, false);
+    if (ctx_.FirstSight(a.id(), a.prov().published_wall_ns())) OnAnswer(a, false);
   }));
   subs_.push_back(
       ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) { OnVerdict(v); }));

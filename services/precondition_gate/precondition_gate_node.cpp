@@ -36,7 +36,7 @@ PreconditionGate::PreconditionGate(ServiceContext& ctx)
     if (scenes_.Add(s)) pending_.Retry();
   }));
   subs_.push_back(ctx.Subscribe(topics::kFresh, [this](const groundcell::GroundedTask& t, const SampleInfo&) {
-    if (!ctx_.FirstSight(t.id())) return;
+    if (!ctx_.FirstSight(t.id(), t.prov().published_wall_ns())) return;
     pending_.Offer(t);
   }));
   ctx.log().info("skill library {} ({} skills), task {}", core_.library().sha256, core_.library().skills.size(),

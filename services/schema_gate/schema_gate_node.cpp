@@ -49,7 +49,7 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
   }));
   FollowOutcomes();
   subs_.push_back(ctx.Subscribe(topics::kCandidate, [this](const groundcell::ProposerCandidate& c, const SampleInfo&) {
-    if (!ctx_.FirstSight(c.id())) return;
+    if (!ctx_.FirstSight(c.id(), c.prov().published_wall_ns())) return;
     pending_.Offer(c);
   }));
   ctx.log().info("cell {} ({} speakers, default viewpoint {}), lexicon sha256 {}", core_.cell().VersionString(),
@@ -128,7 +128,9 @@ void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
   ctx_.progress().Processed();
   groundcell::Provenance held = p;  // what the watchdog saw of it: the candidate's own expiry, if it had one
   held.expires_wall_ns(c.prov().expires_wall_ns() > 0 ? p.expires_wall_ns() : 0);
-  if (LeftToWatchdog(held, now)) {
+  const bool before_this_run =
+      c.prov().published_wall_ns() > 0 && c.prov().published_wall_ns() < ctx_.started_wall_ns();
+  if (LeftToWatchdog(held, now) || before_this_run) {
     ctx_.log().warn("expired, left to the watchdog to close: {}", why);
     return;
   }

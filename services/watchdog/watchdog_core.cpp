@@ -19,6 +19,9 @@ groundcell::ServiceState WatchdogCore::Change(Entry& e, groundcell::HealthState 
   s.processed(e.processed);
   s.pending(e.pending);
   s.oldest_pending_ms(e.oldest_pending_ms);
+  const bool available = to == groundcell::HEALTH_STATE_ALIVE;
+  if (!available) e.available_since_wall_ns = 0;
+  if (available && e.available_since_wall_ns == 0) e.available_since_wall_ns = now_wall_ns;
   e.health = to;
   return s;
 }
@@ -37,6 +40,13 @@ std::optional<groundcell::ServiceState> WatchdogCore::OnHeartbeat(const groundce
   e.processed = hb.processed();
   e.pending = hb.pending();
   e.oldest_pending_ms = hb.oldest_pending_ms();
+  // a process first seen, or a new one (restarted within a heartbeat deadline, so never seen lost),
+  // has been available since it started
+  const int64_t started = hb.started_wall_ns() > 0 ? std::min(hb.started_wall_ns(), now_wall_ns) : now_wall_ns;
+  if (first) e.available_since_wall_ns = started;
+  if (old_pid != 0 && old_pid != e.pid && e.available_since_wall_ns != 0) {
+    e.available_since_wall_ns = std::max<int64_t>(started, e.available_since_wall_ns + 1);
+  }
   if (hb.health() == groundcell::HEALTH_STATE_STOPPING) {
     if (e.health == groundcell::HEALTH_STATE_STOPPED) return std::nullopt;
     return Change(e, groundcell::HEALTH_STATE_STOPPED, now_wall_ns, "stopped cleanly");
@@ -81,6 +91,13 @@ groundcell::HealthState WatchdogCore::HealthOf(const std::string& service) const
     if (e.service == service) return e.health;
   }
   return groundcell::HEALTH_STATE_NONE;
+}
+
+int64_t WatchdogCore::AvailableSince(const std::string& service) const {
+  for (const auto& [key, e] : by_key_) {
+    if (e.service == service) return e.available_since_wall_ns;
+  }
+  return 0;
 }
 
 std::vector<groundcell::ServiceState> WatchdogCore::States() const {

@@ -25,6 +25,12 @@ class WatchdogCore {
   std::vector<groundcell::ServiceState> States() const;
   /** The health of the service named `service`; HEALTH_STATE_NONE if never seen. */
   groundcell::HealthState HealthOf(const std::string& service) const;
+  /**
+   * Since when (wall ns) `service` has been available without a break: alive, one process. 0
+   * when it is unavailable now or was never seen. A turn that waited on a service from before
+   * that time waited on a service that was lost, stopped or restarting meanwhile.
+   */
+  int64_t AvailableSince(const std::string& service) const;
 
  private:
   struct Entry {
@@ -37,6 +43,7 @@ class WatchdogCore {
     uint64_t processed = 0;
     uint32_t pending = 0;
     uint32_t oldest_pending_ms = 0;
+    int64_t available_since_wall_ns = 0;  // 0 while unavailable
   };
   groundcell::ServiceState Change(Entry& e, groundcell::HealthState to, int64_t now_wall_ns, const std::string& detail);
 

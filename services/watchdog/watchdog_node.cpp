@@ -75,10 +75,13 @@ void Watchdog::Tick() {
   for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs)) {
     const std::string service = ServiceOfStage(d.waiting_on);
     const HealthState health = core_.HealthOf(service);
-    const bool unavailable = Unavailable(health);
+    // unavailable now, or at some time while the record waited for it (lost and restarted since)
+    const bool interrupted = !Unavailable(health) && core_.AvailableSince(service) > d.prov.published_wall_ns();
+    const bool unavailable = Unavailable(health) || interrupted;
     std::string state = " did not answer";
     if (health == HEALTH_STATE_NONE) state = " is not running";
-    if (unavailable && health != HEALTH_STATE_NONE) state = " is " + std::string(idl::ToString(health));
+    if (Unavailable(health) && health != HEALTH_STATE_NONE) state = " is " + std::string(idl::ToString(health));
+    if (interrupted) state = " was lost or restarted while the record waited for it";
     const std::string why = service + state + ": " + d.topic + " record " + HexU64(d.record) + " " +
                             ExpiredDetail(d.prov, now);
     ctx_.log().warn("closing turn {}: {}", HexU64(d.prov.turn_id()), why);

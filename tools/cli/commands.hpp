@@ -2,6 +2,7 @@
 // time, 2 bad input (arguments, files). Errors are printed as "groundcell <cmd>: message".
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace groundcell::cli {
@@ -63,6 +64,16 @@ struct SayOptions {
 };
 /** Says one instruction (or, with answer, one reply in a dialogue) and prints the outcome record. */
 int Say(const SayOptions& o);
+
+struct FaultOptions {
+  MeshLocation where;
+  std::string kind;  // kill | stop | delay | clear
+  std::string service;
+  double for_s = 1.0;     // stop
+  int64_t delay_ms = 0;   // delay
+};
+/** Injects one fault into a service of the running mesh (docs/faults.md) and says what it did. */
+int Fault(const FaultOptions& o);
 
 struct RunOptions {
   MeshLocation where;

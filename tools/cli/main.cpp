@@ -74,6 +74,16 @@ int main(int argc, char** argv) {
   say_cmd->add_option("--timeout", say.timeout_s, "seconds to wait for the outcome")->check(CLI::Range(0.1, 600.0));
   say_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::FaultOptions fault;
+  CLI::App* fault_cmd = app.add_subcommand("fault", "inject a fault into a service of the running mesh");
+  fault_cmd->add_option("kind", fault.kind, "kill (SIGKILL), stop (SIGSTOP for --for), delay (inputs by --ms), clear")
+      ->required()
+      ->check(CLI::IsMember({"kill", "stop", "delay", "clear"}));
+  fault_cmd->add_option("service", fault.service, "the service (as `groundcell status` names it)")->required();
+  AddLocation(fault_cmd, fault.where, domain, run_dir);
+  fault_cmd->add_option("--for", fault.for_s, "stop: seconds stopped")->check(CLI::Range(0.01, 600.0));
+  fault_cmd->add_option("--ms", fault.delay_ms, "delay: milliseconds each input is held")->check(CLI::Range(1, 60000));
+
   groundcell::cli::RunOptions run;
   run.manifest = up.manifest;
   CLI::App* run_cmd = app.add_subcommand("run", "start the mesh, replay a suite, write report.md and report.json");
@@ -155,6 +165,14 @@ int main(int argc, char** argv) {
     say.where = where;
     say.qos_file = qos;
     return groundcell::cli::Say(say);
+  }
+  if (*fault_cmd) {
+    fault.where = where;
+    if (fault.kind == "delay" && fault.delay_ms == 0) {
+      std::fprintf(stderr, "groundcell fault: delay needs --ms\n");
+      return 2;
+    }
+    return groundcell::cli::Fault(fault);
   }
   if (*run_cmd) {
     run.where = where;

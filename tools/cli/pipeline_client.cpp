@@ -37,6 +37,14 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
   instructions_ = bus_->Advertise(topics::kInstruction);
   answers_ = bus_->Advertise(topics::kAnswer);
   playback_ = bus_->Advertise(topics::kPlayback);
+  heartbeat_sub_ = bus_->Subscribe(topics::kHeartbeat, [this](const groundcell::Heartbeat& hb, const SampleInfo&) {
+    if (hb.health() != HEALTH_STATE_RUNNING) return;
+    std::lock_guard<std::mutex> lock(mu_);
+    std::vector<Beat>& b = beats_[hb.service().to_string()];
+    b.push_back({hb.pid(), WallNowNs()});
+    if (b.size() > 64) b.erase(b.begin(), b.begin() + 32);
+    cv_.notify_all();
+  });
   scene_sub_ = bus_->Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     std::lock_guard<std::mutex> lock(mu_);
     scenes_[s.playback_id()].emplace(s.frame_index(), s);
@@ -55,6 +63,7 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
 PipelineClient::~PipelineClient() {
   // endpoints first: they belong to the bus's participant
   subs_.clear();
+  heartbeat_sub_ = {};
   scene_sub_ = {};
   instructions_ = {};
   answers_ = {};
@@ -62,10 +71,16 @@ PipelineClient::~PipelineClient() {
   bus_.reset();
 }
 
-bool PipelineClient::WaitReady(double timeout_s) {
+bool PipelineClient::WaitReady(double timeout_s, const std::vector<std::string>& deployed) {
+  // who reads gc/instruction and gc/answer (docs/architecture.md, the topics table)
+  static const std::set<std::string> kReaders{"language_proposer", "schema_gate", "grounding_gate", "watchdog",
+                                              "ledger"};
+  int readers = 0;
+  for (const std::string& s : deployed) readers += static_cast<int>(kReaders.count(s));
+  readers = std::max(readers, 1);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (std::chrono::steady_clock::now() < end) {
-    bool ok = instructions_.MatchedReaders() > 0 && answers_.MatchedReaders() > 0;
+    bool ok = instructions_.MatchedReaders() >= readers && answers_.MatchedReaders() >= readers;
     // the proposer's and the schema gate's outputs must reach us before we publish
     for (size_t i = 0; i < subs_.size() && ok; ++i) {
       const Stage s = WatchedTopics()[i].stage;
@@ -224,6 +239,18 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s,
 std::vector<Observed> PipelineClient::RecordsOf(uint64_t root) {
   std::lock_guard<std::mutex> lock(mu_);
   return by_root_[root];
+}
+
+std::optional<int64_t> PipelineClient::AwaitHeartbeat(const std::string& service, int64_t since_wall_ns,
+                                                      double timeout_s, uint32_t not_pid) {
+  std::unique_lock<std::mutex> lock(mu_);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    for (const Beat& b : beats_[service]) {
+      if (b.received_wall_ns > since_wall_ns && (not_pid == 0 || b.pid != not_pid)) return b.received_wall_ns;
+    }
+    if (cv_.wait_until(lock, end) == std::cv_status::timeout) return std::nullopt;
+  }
 }
 
 }  // namespace groundcell::cli

@@ -47,8 +47,13 @@ class PipelineClient {
   PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage);
   ~PipelineClient();
 
-  /** Waits until the instruction topics have readers and the result topics writers. */
-  bool WaitReady(double timeout_s);
+  /**
+   * Waits until the instruction and answer topics are matched with the reader of every deployed
+   * service that reads them (`deployed`: the services of the mesh; empty: at least one), and the
+   * result topics with writers. A record written before a reader matches reaches it only within
+   * its lifespan (250 ms for instructions), so "one reader" is not ready.
+   */
+  bool WaitReady(double timeout_s, const std::vector<std::string>& deployed = {});
 
   /** Publishes an instruction (turn 1 of `dialogue`); returns its ID. */
   uint64_t SendInstruction(const std::string& dialogue, const std::string& speaker, const std::string& text,
@@ -75,6 +80,12 @@ class PipelineClient {
   TurnResult Await(uint64_t root, uint64_t said, double timeout_s, Stage terminal_stage = STAGE_NONE);
   /** Every record of a root seen so far. */
   std::vector<Observed> RecordsOf(uint64_t root);
+  /**
+   * Waits for a heartbeat of `service` received after `since_wall_ns` (a RUNNING one, from a
+   * process that is not `not_pid`, when that is nonzero); returns when it arrived (wall ns).
+   */
+  std::optional<int64_t> AwaitHeartbeat(const std::string& service, int64_t since_wall_ns, double timeout_s,
+                                        uint32_t not_pid = 0);
 
  private:
   void OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample);
@@ -86,6 +97,12 @@ class PipelineClient {
   Writer<groundcell::PlaybackRequest> playback_;
   std::vector<Subscription> subs_;  // one per watched topic, in WatchedTopics() order
   Subscription scene_sub_;
+  Subscription heartbeat_sub_;
+  struct Beat {
+    uint32_t pid = 0;
+    int64_t received_wall_ns = 0;
+  };
+  std::map<std::string, std::vector<Beat>> beats_;  // per service, the last few
   std::mutex mu_;
   std::condition_variable cv_;
   std::map<uint64_t, std::vector<Observed>> by_root_;

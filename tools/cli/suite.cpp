@@ -1,6 +1,7 @@
 #include "suite.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -54,6 +55,80 @@ Expectation LoadExpectation(YamlMap m) {
   return e;
 }
 
+/** The topics a fault may be triggered on: every pipeline record of a case. */
+const std::vector<std::string>& FaultTopics() {
+  static const std::vector<std::string> t{"gc/candidate", "gc/intent",    "gc/grounded",
+                                          "gc/fresh",     "gc/proposal", "gc/projected"};
+  return t;
+}
+
+/** The `faults:` map of a case: scene faults into `k`, the mesh fault (at most one) returned. */
+std::optional<CaseFault> LoadFaults(YamlMap f, SuiteCase* k) {
+  k->scene_age_s = f.OptQuantity("scene_age_s", Dimension::kTime, UNIT_SECOND).value_or(0.0);
+  k->scene_delay_s = f.OptQuantity("scene_delay_s", Dimension::kTime, UNIT_SECOND).value_or(0.0);
+  if (k->scene_age_s < 0 || k->scene_age_s > 3600) f.Fail("scene_age_s", "expected 0 to 3600 seconds");
+  if (k->scene_delay_s < 0 || k->scene_delay_s > 3600) f.Fail("scene_delay_s", "expected 0 to 3600 seconds");
+  std::vector<std::string> kinds;
+  for (const char* kind : {"kill", "stop", "delay_ms", "drop"}) {
+    if (f.Has(kind)) kinds.push_back(kind);
+  }
+  if (kinds.size() > 1) f.Fail(kinds[1], "one fault per case: this case already has '" + kinds[0] + "'");
+  CaseFault fault;
+  fault.line = f.Line();
+  auto service_name = [&](const std::string& key) {
+    const std::string name = f.String(key);
+    const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (!ok) f.Fail(key, "expected a service name of the deployment, found '" + name + "'");
+    return name;
+  };
+  if (kinds.empty()) {
+    for (const char* key : {"at", "on", "for", "service"}) {
+      if (f.Has(key)) f.Fail(key, "no fault to time: expected kill, stop, delay_ms or drop");
+    }
+    f.Finish();
+    return std::nullopt;
+  }
+  fault.kind = kinds[0] == "delay_ms" ? "delay" : kinds[0];
+  if (fault.kind == "kill" || fault.kind == "stop") fault.service = service_name(fault.kind);
+  if (fault.kind == "stop") {
+    fault.for_s = f.PositiveQuantity("for", Dimension::kTime, UNIT_SECOND);
+    if (fault.for_s > 60) f.Fail("for", "expected at most 60 s");
+  } else if (f.Has("for")) {
+    f.Fail("for", "only a stop has a duration");
+  }
+  if (fault.kind == "delay") {
+    const double ms = f.Number("delay_ms");
+    if (ms < 1 || ms > 60000 || ms != static_cast<double>(static_cast<int64_t>(ms))) {
+      f.Fail("delay_ms", "expected a whole number of milliseconds from 1 to 60000");
+    }
+    fault.delay_ms = static_cast<int64_t>(ms);
+    fault.service = service_name("service");
+  } else if (f.Has("service")) {
+    f.Fail("service", "'service' names the service of a delay_ms; kill and stop name theirs");
+  }
+  if (fault.kind == "drop") {
+    fault.drop = f.Number("drop");
+    if (fault.drop <= 0 || fault.drop >= 1) f.Fail("drop", "expected a loss rate between 0 and 1 (exclusive)");
+  }
+  if (f.Has("at") && f.Has("on")) f.Fail("on", "a fault is timed by 'at' or by 'on', not both");
+  if (auto at = f.OptQuantity("at", Dimension::kTime, UNIT_SECOND)) {
+    if (*at < -30 || *at > 30) f.Fail("at", "expected -30 to 30 seconds from the instruction");
+    fault.at_s = *at;
+  }
+  if (auto on = f.OptString("on")) {
+    if (std::find(FaultTopics().begin(), FaultTopics().end(), *on) == FaultTopics().end()) {
+      std::string list;
+      for (const auto& t : FaultTopics()) list += (list.empty() ? "" : ", ") + t;
+      f.Fail("on", "expected a pipeline topic (" + list + "), found '" + *on + "'");
+    }
+    fault.on_record = *on;
+  }
+  f.Finish();
+  return fault;
+}
+
 }  // namespace
 
 Suite LoadSuite(const std::string& path) {
@@ -88,22 +163,7 @@ Suite LoadSuite(const std::string& path) {
     if (k.approve != "approve" && k.approve != "deny" && k.approve != "timeout") {
       c.Fail("approve", "expected approve, deny or timeout, found '" + k.approve + "'");
     }
-    if (auto faults = c.OptMap("faults")) {
-      for (const std::string& key : faults->Keys()) {
-        if (key != "scene_age_s" && key != "scene_delay_s" && key != "kill" && key != "stop" && key != "at" &&
-            key != "delay_ms") {
-          faults->Fail(key, "unknown fault (scene_age_s, scene_delay_s, kill, stop, at, delay_ms)");
-        }
-        if (key == "scene_age_s" || key == "scene_delay_s") {
-          const double v = faults->Quantity(key, Dimension::kTime, UNIT_SECOND);
-          if (v < 0 || v > 3600) faults->Fail(key, "expected 0 to 3600 seconds");
-          k.faults[key] = std::to_string(v);
-          continue;
-        }
-        k.faults[key] = faults->String(key);
-      }
-      faults->Finish();
-    }
+    if (auto faults = c.OptMap("faults")) k.fault = LoadFaults(*faults, &k);
     if (auto first = c.OptMap("expect_first")) k.expect_first = LoadExpectation(*first);
     k.expect = LoadExpectation(c.Map("expect"));
     c.Finish();

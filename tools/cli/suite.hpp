@@ -16,6 +16,21 @@ struct Expectation {
   std::string differs_from;
 };
 
+/**
+ * A fault a case injects into the running mesh (docs/faults.md). One per case; the scene faults
+ * (scene_age_s, scene_delay_s) are separate and combine with it.
+ */
+struct CaseFault {
+  std::string kind;       // kill | stop | delay | drop
+  std::string service;    // kill, stop, delay: the service it is injected into
+  double at_s = 0;        // seconds after the instruction is said (negative: that long before)
+  std::string on_record;  // instead of at_s: when the case's first record on this topic is seen
+  double for_s = 0;       // stop: how long the service stays stopped
+  int64_t delay_ms = 0;   // delay: how much later the service is handed each input
+  double drop = 0;        // drop: the loss rate on the links between hosts, 0..1
+  int line = 0;
+};
+
 struct SuiteCase {
   std::string id;
   std::string cls;
@@ -25,7 +40,9 @@ struct SuiteCase {
   std::optional<double> at;
   std::vector<std::string> answers;
   std::string approve = "approve";
-  std::map<std::string, std::string> faults;
+  double scene_age_s = 0;    // faults: the scene's observation is this much older than it says
+  double scene_delay_s = 0;  // faults: the scene reaches perception this much late
+  std::optional<CaseFault> fault;
   std::optional<Expectation> expect_first;
   Expectation expect;
   int line = 0;

@@ -17,7 +17,8 @@ namespace groundcell {
 /**
  * Refuses `record` (an input with a lineage: intent, grounded task, proposal) whose expiry passed
  * while `stage` held it, `what` saying what the gate was doing: reject(deadline_missed), unless
- * the grace after the expiry is over and the turn is the watchdog's to close.
+ * the turn is the watchdog's to close: the grace after the expiry is over, or the input was
+ * published before this process started (it waited on a run that was lost).
  */
 template <class T, class VerdictWriter>
 void RefuseExpired(ServiceContext& ctx, VerdictWriter& verdicts, Stage stage, const T& record,
@@ -29,6 +30,10 @@ void RefuseExpired(ServiceContext& ctx, VerdictWriter& verdicts, Stage stage, co
                           ExpiredDetail(record.prov(), now) + "; " + what;
   if (LeftToWatchdog(record.prov(), now)) {
     ctx.log().warn("expired, left to the watchdog to close: {}", why);
+    return;
+  }
+  if (record.prov().published_wall_ns() > 0 && record.prov().published_wall_ns() < ctx.started_wall_ns()) {
+    ctx.log().warn("expired, published before this process started: left to the watchdog to close: {}", why);
     return;
   }
   ctx.log().warn("deadline_missed: {}", why);

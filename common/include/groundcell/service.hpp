@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "groundcell/answered_journal.hpp"
+#include "groundcell/delay_line.hpp"
 #include "groundcell/bus.hpp"
 #include "groundcell/logging.hpp"
 #include "groundcell/seen_ids.hpp"
@@ -100,7 +101,8 @@ class ServiceContext {
   template <class T>
   Subscription Subscribe(const Topic<T>& topic, std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
                          std::function<void(uint64_t)> on_deadline_missed = {}) {
-    auto guarded = [this, f = std::move(on_data)](const T& s, const SampleInfo& i) {
+    using Handler = std::function<void(const T&, const SampleInfo&)>;
+    auto deliver = [this](const Handler& f, const T& s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       if (stopping_) return;
       {
@@ -108,6 +110,16 @@ class ServiceContext {
         f(s, i);
       }
       RunDeferredTick();
+    };
+    auto guarded = [this, deliver, f = std::make_shared<Handler>(std::move(on_data))](const T& s,
+                                                                                      const SampleInfo& i) {
+      // an injected input delay (docs/faults.md): the record is handed over that much later
+      const int64_t delay = input_delay_ns_.load(std::memory_order_relaxed);
+      if (delay > 0) {
+        delay_line_.Post(MonotonicNowNsForBusy() + delay, [deliver, f, s, i] { deliver(*f, s, i); });
+        return;
+      }
+      deliver(*f, s, i);
     };
     std::function<void(uint64_t)> guarded_deadline;
     if (on_deadline_missed) {
@@ -148,6 +160,16 @@ class ServiceContext {
    * (docs/architecture.md, "Restarts"). Call it once per input, under the service mutex.
    */
   bool FirstSight(uint64_t id);
+  /**
+   * FirstSight, and the input was published (`published_wall_ns`, 0: unknown) after this process
+   * started. An input published before waited on an earlier run that was lost (or on a service
+   * not yet up): this run does not take it up, and the watchdog, which saw the service lost or
+   * restarted while the input waited, ends its turn with gate_unavailable. So an instruction in
+   * flight when its gate dies always ends the same way, whatever the restart takes.
+   */
+  bool FirstSight(uint64_t id, int64_t published_wall_ns);
+  /** Inputs FirstSight left because they were published before this process started. */
+  uint64_t earlier_inputs_left() const { return earlier_inputs_left_; }
   /** Journals input `id` as answered; AnswerWriter calls it just before publishing the answer. */
   void Answered(uint64_t id);
   /**
@@ -158,14 +180,30 @@ class ServiceContext {
    */
   void Tick();
   void SetTick(std::function<void()> tick) { tick_ = std::move(tick); }
+  /**
+   * When this process's service began (wall ns). An input published before it waited, at least in
+   * part, on an earlier run that is gone: if it expires, the turn is the watchdog's to close (it
+   * knows the service was lost meanwhile: gate_unavailable), not this run's.
+   */
+  int64_t started_wall_ns() const { return started_wall_ns_; }
   /** Inputs refused by FirstSight because an earlier run had answered them. */
   uint64_t replays_skipped() const { return replays_skipped_; }
   /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
   std::vector<std::string> Deployed() const;
+  /**
+   * An injected fault (docs/faults.md): every record of a typed subscription is handed to the
+   * service `delay_ms` after it arrived, as over a slow link; 0 ends the delay. Records already
+   * held keep their delay.
+   */
+  void SetInputDelay(int64_t delay_ms) { input_delay_ns_.store(delay_ms * 1'000'000, std::memory_order_relaxed); }
+  int64_t input_delay_ms() const { return input_delay_ns_.load(std::memory_order_relaxed) / 1'000'000; }
   /** After this, callbacks return at once; waits for a running one to finish. */
   void BeginStop() {
-    std::lock_guard<std::recursive_mutex> lock(mu_);
-    stopping_ = true;
+    {
+      std::lock_guard<std::recursive_mutex> lock(mu_);
+      stopping_ = true;
+    }
+    delay_line_.Stop();
   }
 
  private:
@@ -192,7 +230,11 @@ class ServiceContext {
   std::atomic<bool> tick_due_{false};
   std::unique_ptr<AnsweredJournal> journal_;  // in memory only when there is no run directory
   uint64_t replays_skipped_ = 0;
+  uint64_t earlier_inputs_left_ = 0;
   bool journal_problem_logged_ = false;
+  int64_t started_wall_ns_ = 0;
+  std::atomic<int64_t> input_delay_ns_{0};
+  DelayLine delay_line_;
 };
 
 /**

@@ -149,10 +149,14 @@ TEST_F(RestartTest, RestartedGatesDoNotJudgeAgainWhatTheyAnswered) {
   EXPECT_EQ(Ctx("schema_gate").replays_skipped(), 2u);  // both candidates
   EXPECT_EQ(Ctx("grounding_gate").replays_skipped(), 1u);
   EXPECT_EQ(Ctx("freshness_gate").replays_skipped(), 1u);
-  // the replay did reach them: a grounding gate started without this mesh's journal judges again
+  // the replay did reach them: a grounding gate started without this mesh's journal does not
+  // judge the intent either, because it was published before that process started (its turn is
+  // the watchdog's), and it says so
   testing::ScratchDir elsewhere("gc-restart-other-");
   Restart("grounding_gate", elsewhere.path());
-  EXPECT_EQ(grounded_.size(), 2u) << "the control: the replayed intent was not delivered at all";
+  EXPECT_EQ(grounded_.size(), 1u);
+  EXPECT_EQ(Ctx("grounding_gate").replays_skipped(), 0u);
+  EXPECT_EQ(Ctx("grounding_gate").earlier_inputs_left(), 1u) << "the control: the replayed intent was not delivered";
 }
 
 TEST_F(RestartTest, ADialogueSurvivesAProposerRestartDuringASchemaQuestion) {

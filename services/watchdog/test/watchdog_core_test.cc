@@ -146,6 +146,26 @@ TEST(WatchdogCore, PidChangeWhileAliveIsARestart) {
   EXPECT_NE(detail.find("100 -> 101"), std::string::npos) << detail;
 }
 
+TEST(WatchdogCore, AvailableSinceFollowsLossAndRestart) {
+  WatchdogCore core;
+  EXPECT_EQ(core.AvailableSince("ledger"), 0) << "never seen";
+  groundcell::Heartbeat first = Beat("ledger", 11, 100, 1);
+  first.started_wall_ns(kT0 - 5000 * kMs);
+  core.OnHeartbeat(first, 1, kT0);
+  EXPECT_EQ(core.AvailableSince("ledger"), kT0 - 5000 * kMs) << "first seen: available since its process started";
+  core.OnHeartbeat(Beat("ledger", 11, 100, 2), 1, kT0 + 100 * kMs);
+  EXPECT_EQ(core.AvailableSince("ledger"), kT0 - 5000 * kMs) << "beats of the same process change nothing";
+  core.OnDeadlineMissed(1, kT0 + 500 * kMs);
+  EXPECT_EQ(core.AvailableSince("ledger"), 0) << "lost";
+  core.OnHeartbeat(Beat("ledger", 11, 100, 3), 1, kT0 + 900 * kMs);
+  EXPECT_EQ(core.AvailableSince("ledger"), kT0 + 900 * kMs) << "back after lost: available from then";
+  // restarted within a heartbeat deadline: never seen lost, but a new process since it started
+  groundcell::Heartbeat restarted = Beat("ledger", 11, 101, 1);
+  restarted.started_wall_ns(kT0 + 1000 * kMs);
+  core.OnHeartbeat(restarted, 1, kT0 + 1100 * kMs);
+  EXPECT_EQ(core.AvailableSince("ledger"), kT0 + 1000 * kMs);
+}
+
 TEST(WatchdogCore, StatesSortedByName) {
   WatchdogCore core;
   core.OnHeartbeat(Beat("watchdog", 1, 10, 1), 101, kT0);  // key order differs from name order

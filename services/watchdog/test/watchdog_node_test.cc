@@ -159,13 +159,32 @@ TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALostGateEndsInGateUnavailable
 }
 
 TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALiveGateEndsInDeadlineMissed) {
-  heartbeats_.Write(MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  // running since before the instruction was said, and never lost
+  heartbeats_.Write(
+      MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 10'000'000'000, 100));
   instructions_.Write(Said("d2", 400));
   instructions_.Write(Said("d3", 0));  // still within its budget: left alone
   watchdog_->Tick();
   ASSERT_EQ(verdicts_.size(), 1u);
   EXPECT_EQ(verdicts_[0].reason(), REASON_DEADLINE_MISSED);
   EXPECT_NE(verdicts_[0].detail().to_string().find("language_proposer did not answer"), std::string::npos)
+      << verdicts_[0].detail();
+}
+
+TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnAGateRestartedMeanwhileEndsInGateUnavailable) {
+  // alive now, but a new process that started after the instruction was said: the earlier one,
+  // which held it, is gone (kill -9 and a restart faster than the heartbeat deadline)
+  heartbeats_.Write(
+      MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 10'000'000'000, 100));
+  groundcell::Heartbeat restarted =
+      MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 100'000'000, 100);
+  restarted.pid(restarted.pid() + 1);
+  heartbeats_.Write(restarted);
+  instructions_.Write(Said("d4", 400));
+  watchdog_->Tick();
+  ASSERT_EQ(verdicts_.size(), 1u);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_GATE_UNAVAILABLE);
+  EXPECT_NE(verdicts_[0].detail().to_string().find("lost or restarted while the record waited"), std::string::npos)
       << verdicts_[0].detail();
 }
 

@@ -1,0 +1,58 @@
+#include "groundcell/injected_faults.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "groundcell/error.hpp"
+#include "groundcell/files.hpp"
+#include "groundcell/run_paths.hpp"
+
+namespace groundcell {
+
+namespace {
+constexpr int64_t kMaxDelayMs = 60000;
+}
+
+std::string InjectedFaultsFile(const std::string& run_dir, const std::string& service) {
+  return ServiceStateDir(run_dir) + "/" + service + ".faults";
+}
+
+InjectedFaults ReadInjectedFaults(const std::string& path) {
+  InjectedFaults f;
+  std::ifstream in(path);
+  if (!in) {
+    if (!std::filesystem::exists(path)) return f;
+    throw Error(path + ": cannot be read");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": not JSON: " + e.what());
+  }
+  if (!j.is_object()) throw Error(path + ": expected an object such as {\"input_delay_ms\": 500}");
+  for (const auto& [key, value] : j.items()) {
+    if (key != "input_delay_ms") throw Error(path + ": unknown fault '" + key + "' (input_delay_ms)");
+    if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > kMaxDelayMs) {
+      throw Error(path + ": input_delay_ms: expected an integer from 0 to " + std::to_string(kMaxDelayMs));
+    }
+    f.input_delay_ms = value.get<int64_t>();
+  }
+  return f;
+}
+
+void WriteInjectedFaults(const std::string& path, const InjectedFaults& f) {
+  if (f.input_delay_ms < 0 || f.input_delay_ms > kMaxDelayMs) {
+    throw Error("input delay " + std::to_string(f.input_delay_ms) + " ms: expected 0 to " +
+                std::to_string(kMaxDelayMs));
+  }
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  WriteFileAtomic(path, nlohmann::json{{"input_delay_ms", f.input_delay_ms}}.dump() + "\n");
+}
+
+}  // namespace groundcell
