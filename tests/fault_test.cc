@@ -61,7 +61,9 @@ TEST_F(FaultTest, EveryFaultCaseOfTheShippedSuiteGetsWhatAClosedPathGives) {
     ASSERT_TRUE(f.at("injected").get<bool>()) << f.dump();
     ASSERT_TRUE(f.at("recovery_ms").is_number()) << f.dump();
     const double recovery = f.at("recovery_ms").get<double>();
-    if (f.at("kind") == "kill") EXPECT_GE(f.at("restarts").get<int>(), 1) << f.dump();
+    if (f.at("kind") == "kill") {
+      EXPECT_GE(f.at("restarts").get<int>(), 1) << f.dump();
+    }
     if (f.at("kind") == "stop" && f.at("for_s").get<double>() < 2.0 && f.at("service") != "perception") {
       // a stop shorter than the supervisor's stall limit: the same process back in full service within 1 s
       EXPECT_EQ(f.at("restarts").get<int>(), 0) << f.dump();
