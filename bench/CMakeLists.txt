@@ -42,6 +42,16 @@ target_link_libraries(gc-bench-geometry PRIVATE groundcell::geometry)
 
 # the whole mesh as groundcell up runs it, offered instructions at fixed rates: every outcome the
 # one the evidence deserves or an honest overload reject; none lost, wrong or doubled
+# the operator and live camera of the whole-mesh benches (overload, chaos)
+add_library(gc_bench_operator STATIC mesh_operator.cpp)
+target_include_directories(gc_bench_operator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_bench_operator PUBLIC gc_bench_scene groundcell::bus groundcell::config)
+
 add_executable(gc-bench-overload overload.cpp)
-target_link_libraries(gc-bench-overload PRIVATE gc_bench_mesh gc_bench_scene groundcell::bus)
+target_link_libraries(gc-bench-overload PRIVATE gc_bench_mesh gc_bench_scene gc_bench_operator groundcell::bus)
 add_dependencies(gc-bench-overload groundcell)
+
+# chaos: sustained load while random path services are killed or stopped; every instruction ends honestly
+add_executable(gc-bench-chaos chaos.cpp)
+target_link_libraries(gc-bench-chaos PRIVATE gc_bench_mesh gc_bench_scene gc_bench_operator gc_fault groundcell::bus)
+add_dependencies(gc-bench-chaos groundcell)

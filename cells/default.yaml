@@ -51,6 +51,10 @@ fixtures:
   - {label: B, asset: socket_round, pose: {xyz: [0.65, 0.00, 0.0]}, bore_diameter_m: 0.022, bore_depth_m: 0.030}
   - {label: C, asset: socket_round, pose: {xyz: [0.65, 0.20, 0.0]}, bore_diameter_m: 0.022, bore_depth_m: 0.030}
 
+# where perception may read recordings from (besides the mesh's run directory and the roots
+# `groundcell up --frame-root` or `run` add); relative to this file
+frame_roots: [../scenes]
+
 # how old each kind of evidence may be when it is used
 freshness:
   scene_snapshot: 1.0 s

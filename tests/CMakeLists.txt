@@ -37,7 +37,7 @@ add_dependencies(language_mesh_test groundcell gc-watchdog gc-ledger gc-language
 gtest_discover_tests(language_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)
 
 add_executable(scene_mesh_test scene_mesh_test.cc)
-target_link_libraries(scene_mesh_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(scene_mesh_test PRIVATE groundcell::bus groundcell::config gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(scene_mesh_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(scene_mesh_test groundcell)
 gtest_discover_tests(scene_mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)
@@ -65,3 +65,8 @@ target_link_libraries(fault_test PRIVATE gc_test_support GTest::gtest_main nlohm
 target_compile_definitions(fault_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fault_test groundcell)
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 600 RUN_SERIAL TRUE)
+
+add_executable(chaos_test chaos_test.cc)
+target_link_libraries(chaos_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(chaos_test gc-bench-chaos)
+gtest_discover_tests(chaos_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)

@@ -4,11 +4,21 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "gc_records_fast.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/frames_manifest.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/topics.hpp"
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -104,6 +114,70 @@ TEST_F(SceneMeshTest, SayWithASceneGroundsTheInstruction) {
   const auto bad = Cli({"say", "Pick up the cap.", "--scene", dir_ + "/no-such-scene"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("no such scene directory"), std::string::npos) << bad.err;
+}
+
+TEST_F(SceneMeshTest, PerceptionOpensNoFileOutsideItsFrameRootsAndSaysWhoAsked) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  // a manifest under the run directory (allowed) whose frame is a file outside every root
+  const auto rendered = Cli({"render", std::string(GC_SOURCE_DIR) + "/scenes/one-blue-bracket", "--out", dir_ + "/run/r"});
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  FramesManifest evil = LoadFramesManifest(dir_ + "/run/r/frames.yaml");
+  ASSERT_FALSE(evil.frames.empty());
+  evil.frames[0].rgb = "/etc/passwd";
+  std::filesystem::create_directories(dir_ + "/run/evil");
+  WriteFramesManifest(evil, dir_ + "/run/evil/frames.yaml");
+
+  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue"});
+  std::mutex mu;
+  std::vector<groundcell::SecurityEvent> events;
+  std::map<uint64_t, std::string> errors;  // playback -> snapshot error
+  auto security = bus.Subscribe(topics::kSecurity, [&](const groundcell::SecurityEvent& e, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    events.push_back(e);
+  });
+  auto scenes = bus.Subscribe(topics::kScene, [&](const groundcell::SceneSnapshot& s, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    errors[s.playback_id()] = s.error().to_string();
+  });
+  auto playback = bus.Advertise(topics::kPlayback);
+  const auto ready = std::chrono::steady_clock::now() + 10s;
+  while ((playback.MatchedReaders() < 2 || security->MatchedWriters() == 0 || scenes->MatchedWriters() == 0) &&
+         std::chrono::steady_clock::now() < ready) {
+    std::this_thread::sleep_for(10ms);
+  }
+  auto play = [&](uint64_t id, const std::string& file) {
+    groundcell::PlaybackRequest r;
+    r.id(id);
+    r.session("rogue-" + std::to_string(id));
+    r.frames_file(file);
+    playback.Write(r);
+  };
+  play(0x5001, "/etc/shadow");
+  play(0x5002, dir_ + "/run/evil/frames.yaml");
+  play(0x5003, dir_ + "/run/r/../../../../../../../../etc/shadow");
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (errors.size() >= 3 && events.size() >= 3) break;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), end) << "perception did not refuse every playback";
+    std::this_thread::sleep_for(10ms);
+  }
+  std::lock_guard<std::mutex> lock(mu);
+  for (uint64_t id : {0x5001u, 0x5002u, 0x5003u}) {
+    EXPECT_NE(errors[id].find("refused"), std::string::npos) << errors[id];
+    EXPECT_NE(errors[id].find("outside the frame roots"), std::string::npos) << errors[id];
+  }
+  EXPECT_NE(errors[0x5002].find("/etc/passwd"), std::string::npos) << errors[0x5002];
+  for (const auto& e : events) {
+    EXPECT_EQ(e.kind(), SECURITY_KIND_PATH_OUTSIDE_ROOTS);
+    EXPECT_EQ(e.stage(), STAGE_PERCEPTION);
+  }
+  // and the mesh still plays what it may: a recording under the cell's frame roots
+  const auto r = Cli({"say", "Insert the blue bracket into socket A.", "--scene",
+                      std::string(GC_SOURCE_DIR) + "/scenes/real-mug", "--timeout", "8"});
+  EXPECT_EQ(r.out.find("outside the frame roots"), std::string::npos) << r.out << r.err;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "groundcell/cell_config.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <set>
 
@@ -211,6 +212,14 @@ CellConfig LoadCell(const std::string& path) {
       c.budgets.in_flight = static_cast<size_t>(*n);
     }
     b.Finish();
+  }
+  if (root.Has("frame_roots")) {
+    const std::filesystem::path here = std::filesystem::absolute(path).parent_path();
+    for (const std::string& r : root.StringList("frame_roots")) {
+      if (r.empty()) root.Fail("frame_roots", "an empty directory name");
+      const std::filesystem::path p = std::filesystem::path(r).is_absolute() ? std::filesystem::path(r) : here / r;
+      c.frame_roots.push_back(std::filesystem::weakly_canonical(p).string());
+    }
   }
   root.Finish();
   return c;

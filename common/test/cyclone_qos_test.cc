@@ -50,7 +50,7 @@ TEST(CycloneQosTest, PipelineWriterHasLifespanAndNoDeadline) {
   dds_duration_t lease = 0;
   ASSERT_TRUE(dds_qget_liveliness(q, &lk, &lease));
   EXPECT_EQ(lk, DDS_LIVELINESS_AUTOMATIC);
-  EXPECT_EQ(lease, DDS_SECS(2));
+  EXPECT_EQ(lease, DDS_INFINITY);  // no finite lease (qos/fastdds/groundcell.xml says why)
   dds_delete_qos(q);
 }
 

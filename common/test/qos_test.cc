@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -35,15 +38,14 @@ TEST(QosLibrary, HeartbeatProfile) {
     ASSERT_TRUE(p->deadline.has_value());
     EXPECT_EQ(*p->deadline, std::chrono::nanoseconds(250ms));
     EXPECT_FALSE(p->lifespan.has_value());
-    EXPECT_EQ(p->liveliness, QosProfile::Liveliness::kAutomatic);
-    ASSERT_TRUE(p->lease_duration.has_value());
-    EXPECT_EQ(*p->lease_duration, std::chrono::nanoseconds(2s));
+    // no finite liveliness lease: Fast DDS 2.9's writer-liveliness protocol deadlocked a process
+    // under kills and stops (qos/fastdds/groundcell.xml); health is the heartbeat deadline
+    EXPECT_FALSE(p->lease_duration.has_value());
     EXPECT_EQ(p->max_samples, 128);
     EXPECT_EQ(p->max_instances, 128);
     EXPECT_EQ(p->max_samples_per_instance, 1);
   }
-  ASSERT_TRUE(lib.Writer("heartbeat")->announcement_period.has_value());
-  EXPECT_EQ(*lib.Writer("heartbeat")->announcement_period, std::chrono::nanoseconds(1s));
+  EXPECT_FALSE(lib.Writer("heartbeat")->announcement_period.has_value());
   EXPECT_FALSE(lib.Reader("heartbeat")->announcement_period.has_value());
 }
 
@@ -321,4 +323,25 @@ TEST(FormatDuration, Values) {
 }
 
 }  // namespace
+TEST(QosLibrary, FastDdsLoadsTheProfilesWithIntraprocessDeliveryOff) {
+  // a write() that delivered to its own participant's readers inside the call deadlocked a service
+  // (qos/fastdds/groundcell.xml); both profile files turn it off, and Fast DDS reads that setting
+  // (one file per process: the other holds the same profile names, which Fast DDS refuses twice;
+  // OtherProfileFilesHaveIdenticalTopicProfiles and the check below hold the other to the same)
+  for (const char* file : {"groundcell.xml"}) {
+    const std::string path = std::string(GC_SOURCE_DIR) + "/qos/fastdds/" + file;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(
+        eprosima::fastrtps::LibrarySettingsAttributes{});  // the default: full
+    ASSERT_EQ(eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path),
+              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        << path;
+    EXPECT_EQ(eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings().intraprocess_delivery,
+              eprosima::fastrtps::INTRAPROCESS_OFF)
+        << path;
+  }
+  std::ifstream udp(std::string(GC_SOURCE_DIR) + "/qos/fastdds/groundcell_udpv4.xml");
+  const std::string text((std::istreambuf_iterator<char>(udp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<intraprocess_delivery>OFF</intraprocess_delivery>"), std::string::npos);
+}
+
 }  // namespace groundcell

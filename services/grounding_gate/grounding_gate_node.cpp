@@ -49,6 +49,22 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
 
 void GroundingGate::Tick() { pending_.Retry(); }
 
+bool GroundingGate::WaitForNewerObservation(const groundcell::IntentRecord& r, const groundcell::SceneSnapshot& s) {
+  // A live camera keeps observing: the latest snapshot older on the wall clock than the cell
+  // allows means a newer one is late (this gate was stopped and has not read it yet, or the
+  // camera stalled). Wait for it while the intent has time left; then judge with what there is,
+  // and the freshness gate refuses it as stale if the camera really is down.
+  const auto limit = core_.cell().freshness_s.find(EVIDENCE_KIND_SCENE_SNAPSHOT);
+  if (limit == core_.cell().freshness_s.end() || s.observed_wall_ns() <= 0) return false;
+  const int64_t now = WallNowNs();
+  if (static_cast<double>(now - s.observed_wall_ns()) / 1e9 <= limit->second) return false;
+  const int64_t expires = r.prov().expires_wall_ns();
+  if (expires <= 0) return false;
+  // judge with a quarter of the stage's budget left: enough to publish before the expiry
+  const int64_t margin = static_cast<int64_t>(core_.cell().budgets.Of(STAGE_GROUNDING) * 0.25e9);
+  return now < expires - margin;
+}
+
 void GroundingGate::RememberSession(uint64_t root, const std::string& session) {
   if (session_of_.emplace(root, session).second) session_order_.push_back(root);
   while (session_order_.size() > kMaxRemembered) {
@@ -84,6 +100,7 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
   } else {
     const SceneStore::Lookup found = scenes_.LatestArrived(session, use_time);
     if (!found.settled) return false;
+    if (found.snapshot != nullptr && WaitForNewerObservation(r, *found.snapshot)) return false;
     d = core_.Ground({&r, found.snapshot, use_time, asked});
     ctx_.progress().Processed();
     if (Expired(r.prov(), WallNowNs())) {

@@ -30,6 +30,8 @@ class GroundingGate : public Service {
   void RememberSession(uint64_t root, const std::string& session);
   /** Grounds the intent now if its evidence is settled; false if it must wait. */
   bool TryGround(const groundcell::IntentRecord& r);
+  /** Whether to wait for a newer observation than `s`, which is past its wall-clock limit (see .cpp). */
+  bool WaitForNewerObservation(const groundcell::IntentRecord& r, const groundcell::SceneSnapshot& s);
   void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
 
   ServiceContext& ctx_;

@@ -13,6 +13,12 @@ namespace groundcell::proposer {
 namespace {
 
 constexpr size_t kMaxDialogues = 10000;
+/**
+ * Dialogues and questions are forgotten this long after they began (an answer later than that is
+ * NO_OPEN_QUESTION, said as such), and at most kMaxDialogues are kept: memory stays flat under
+ * any rate of new dialogues.
+ */
+constexpr int64_t kDialogueHorizonNs = 600'000'000'000;
 constexpr int64_t kAnswerWaitNs = 500'000'000;
 
 /** The text as said, or a problem that makes it unreadable (cut at a NUL, longer than the bound). */
@@ -55,12 +61,18 @@ LanguageProposer::LanguageProposer(ServiceContext& ctx)
 LanguageProposer::Dialogue& LanguageProposer::DialogueOf(const std::string& id) {
   auto it = dialogues_.find(id);
   if (it != dialogues_.end()) return it->second;
-  dialogue_order_.push_back(id);
-  if (dialogue_order_.size() > kMaxDialogues) {
-    dialogues_.erase(dialogue_order_.front());
+  const int64_t now = MonotonicNowNs();
+  while (!dialogue_order_.empty()) {
+    auto front = dialogues_.find(dialogue_order_.front());
+    const bool old = front == dialogues_.end() || now - front->second.began_ns > kDialogueHorizonNs;
+    if (!old && dialogue_order_.size() < kMaxDialogues) break;
+    if (front != dialogues_.end()) dialogues_.erase(front);
     dialogue_order_.pop_front();
   }
-  return dialogues_[id];
+  dialogue_order_.push_back(id);
+  Dialogue& d = dialogues_[id];
+  d.began_ns = now;
+  return d;
 }
 
 void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
@@ -73,6 +85,7 @@ void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
   }
   Dialogue& d = DialogueOf(in.prov().dialogue().to_string());
   d = Dialogue{};
+  d.began_ns = MonotonicNowNs();
   d.root = in.id();
   d.last = out.intent;
   Publish(in.id(), in.id(), in.prov(), in.said_at_s(), out, 0);
@@ -137,6 +150,7 @@ LanguageProposer::Dialogue* LanguageProposer::Resume(const groundcell::Clarifica
   }
   Dialogue& d = DialogueOf(dialogue);
   d = Dialogue{};
+  d.began_ns = MonotonicNowNs();
   d.root = root;
   d.last = q->state.reading();
   d.open = q->state.open_question();
@@ -155,8 +169,12 @@ void LanguageProposer::OnVerdict(const groundcell::GateVerdict& v) {
           .second) {
     question_order_.push_back(v.id());
   }
-  while (question_order_.size() > kMaxDialogues) {
-    questions_.erase(question_order_.front());
+  const int64_t now_wall = WallNowNs();
+  while (!question_order_.empty()) {
+    auto front = questions_.find(question_order_.front());
+    const bool old = front == questions_.end() || now_wall - front->second.published_wall_ns > kDialogueHorizonNs;
+    if (!old && question_order_.size() <= kMaxDialogues) break;
+    if (front != questions_.end()) questions_.erase(front);
     question_order_.pop_front();
   }
   auto it = dialogues_.find(v.prov().dialogue().to_string());

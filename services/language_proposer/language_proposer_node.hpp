@@ -34,6 +34,7 @@ class LanguageProposer : public Service {
     std::string ref;
     uint64_t question_id = 0;
     uint32_t asked = 0;  // clarification questions asked in the dialogue so far
+    int64_t began_ns = 0;  // monotonic: a dialogue is forgotten kDialogueHorizon after it began
   };
   /** A clarify verdict as the proposer keeps it, to resume a dialogue after a restart. */
   struct Question {

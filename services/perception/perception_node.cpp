@@ -28,13 +28,23 @@ std::string MaskDir(const ServiceContext& ctx, const std::string& session) {
   return root + "/masks/" + safe;
 }
 
+/** The cell's frame_roots, the mesh's (--param frame_roots=a:b) and the run directory. */
+std::vector<std::string> AllowedRoots(const ServiceContext& ctx, const CellConfig& cell) {
+  std::vector<std::string> roots = cell.frame_roots;
+  for (const std::string& r : FrameRoots::Split(ctx.Param("frame_roots", ""))) roots.push_back(r);
+  if (!ctx.options().run_dir.empty()) roots.push_back(ctx.options().run_dir);
+  return roots;
+}
+
 }  // namespace
 
 PerceptionService::PerceptionService(ServiceContext& ctx)
     : ctx_(ctx),
       cell_(ServiceCell(ctx)),
       assets_(LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
-      scenes_(ctx.Advertise(topics::kScene)) {
+      scenes_(ctx.Advertise(topics::kScene)),
+      security_(ctx.Advertise(topics::kSecurity)),
+      roots_(AllowedRoots(ctx, cell_)) {
   worker_ = std::thread([this] { Work(); });
   subs_.push_back(ctx.Subscribe(topics::kPlayback, [this](const groundcell::PlaybackRequest& r, const SampleInfo&) {
     if (!seen_.Insert(r.id())) return;
@@ -43,6 +53,9 @@ PerceptionService::PerceptionService(ServiceContext& ctx)
     cv_.notify_one();
   }));
   ctx.log().info("cell {}, {} cameras, asset library {}", cell_.VersionString(), cell_.cameras.size(), assets_.sha256);
+  std::string roots;
+  for (const std::string& r : roots_.roots()) roots += (roots.empty() ? "" : ", ") + r;
+  ctx.log().info("recordings are read only under: {}", roots.empty() ? "nothing" : roots);
 }
 
 PerceptionService::~PerceptionService() {
@@ -96,8 +109,28 @@ void PerceptionService::Play(const groundcell::PlaybackRequest& r) {
     s.id(DeriveRecordId("snapshot", r.id(), std::to_string(index)));
   };
   FramesManifest m;
+  if (const auto why = roots_.Refusal(r.frames_file().to_string())) {
+    RefusePath(r, *why, stamp);
+    return;
+  }
   try {
     m = LoadFramesManifest(r.frames_file().to_string());
+    // everything the manifest names is judged before anything of it is opened
+    // (the cell file this process itself runs is readable wherever it is)
+    std::vector<std::string> named;
+    std::error_code ec;
+    if (!std::filesystem::equivalent(m.cell_file, cell_.file, ec)) named.push_back(m.cell_file);
+    for (const ManifestFrame& f : m.frames) {
+      for (const std::string* file : {&f.rgb, &f.depth, &f.cloud}) {
+        if (!file->empty()) named.push_back(*file);
+      }
+    }
+    for (const std::string& file : named) {
+      if (const auto why = roots_.Refusal(file)) {
+        RefusePath(r, "the frames manifest " + m.file + " names " + *why, stamp);
+        return;
+      }
+    }
     const CellConfig rec_cell = LoadCell(m.cell_file);
     if (rec_cell.id != cell_.id) {
       throw Error("the recording " + m.file + " is of cell '" + rec_cell.id + "', this mesh runs cell '" + cell_.id +
@@ -152,6 +185,25 @@ void PerceptionService::Play(const groundcell::PlaybackRequest& r) {
     stamp(s, f.index);
     scenes_.Write(s);
   }
+}
+
+void PerceptionService::RefusePath(const groundcell::PlaybackRequest& r, const std::string& why,
+                                   const std::function<void(groundcell::SceneSnapshot&, uint32_t)>& stamp) {
+  ctx_.log().error("playback {} of session {} refused: {}", HexU64(r.id()), r.session().to_string(), why);
+  groundcell::SecurityEvent e;
+  e.parent_id(r.id());
+  e.prov(MakeProvenance(ctx_.name(), r.id(), r.session().to_string(), {}, 0));
+  e.kind(SECURITY_KIND_PATH_OUTSIDE_ROOTS);
+  e.stage(STAGE_PERCEPTION);
+  e.matched(Bounded(r.frames_file().to_string(), 128));
+  e.excerpt(Bounded(why, 512));
+  e.id(DeriveRecordId("security", r.id(), "path/" + why));
+  security_.Write(e);
+  groundcell::SceneSnapshot s;
+  s.frame_count(1);
+  s.error(Bounded("refused: " + why, 256));
+  stamp(s, 0);
+  scenes_.Write(s);
 }
 
 }  // namespace groundcell::perception

@@ -51,7 +51,8 @@ Watchdog::Watchdog(ServiceContext& ctx)
   Follow(topics::kFresh);
   Follow(topics::kProposal);
   Follow(topics::kProjected);
-  turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+  turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo& info) {
+    NoteLag(info.source_wall_ns, WallNowNs());
     inflight_->OnVerdict(v.prov());
   }));
   ctx.log().info("following turns up to {} (stalled after {} ms of waiting work)", idl::ToString(terminal),
@@ -60,11 +61,13 @@ Watchdog::Watchdog(ServiceContext& ctx)
 
 template <class T>
 void Watchdog::Follow(const Topic<T>& topic) {
-  turns_.push_back(ctx_.Subscribe(topic, [this, name = topic.spec->name](const T& r, const SampleInfo&) {
+  turns_.push_back(ctx_.Subscribe(topic, [this, name = topic.spec->name](const T& r, const SampleInfo& info) {
+    const int64_t now = WallNowNs();
+    NoteLag(info.source_wall_ns, now);
     if constexpr (requires { r.lineage(); }) {
-      inflight_->OnRecord(name, r.id(), r.prov(), r.lineage(), WallNowNs());
+      inflight_->OnRecord(name, r.id(), r.prov(), r.lineage(), now);
     } else {
-      inflight_->OnRecord(name, r.id(), r.prov(), {}, WallNowNs());
+      inflight_->OnRecord(name, r.id(), r.prov(), {}, now);
     }
   }));
 }
@@ -72,7 +75,8 @@ void Watchdog::Follow(const Topic<T>& topic) {
 void Watchdog::Tick() {
   if (!inflight_) return;
   const int64_t now = WallNowNs();
-  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs)) {
+  if (now - lag_since_ns_ > 1'000'000'000) lag_ns_ = 0;  // the lag of the last second only
+  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs + lag_ns_)) {
     const std::string service = ServiceOfStage(d.waiting_on);
     const HealthState health = core_.HealthOf(service);
     // unavailable now, or at some time while the record waited for it (lost and restarted since)
@@ -89,6 +93,16 @@ void Watchdog::Tick() {
                                         unavailable ? REASON_GATE_UNAVAILABLE : REASON_DEADLINE_MISSED, why, now));
   }
   ctx_.progress().SetPending(inflight_->in_flight(), 0);
+}
+
+void Watchdog::NoteLag(int64_t source_wall_ns, int64_t now_wall_ns) {
+  if (source_wall_ns <= 0) return;
+  // at most 1 s: a watchdog that far behind still closes turns, late
+  const int64_t lag = std::clamp<int64_t>(now_wall_ns - source_wall_ns, 0, 1'000'000'000);
+  if (lag >= lag_ns_ || now_wall_ns - lag_since_ns_ > 1'000'000'000) {
+    lag_ns_ = lag;
+    lag_since_ns_ = now_wall_ns;
+  }
 }
 
 void Watchdog::Publish(const std::optional<groundcell::ServiceState>& change) {

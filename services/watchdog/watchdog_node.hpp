@@ -37,6 +37,15 @@ class Watchdog : public Service {
   Writer<groundcell::GateVerdict> verdicts_;
   Subscription heartbeats_;
   std::vector<Subscription> turns_;
+  /**
+   * How late this watchdog has been reading the records it follows (their publication to its
+   * callback, the largest in the last second): a turn is closed only after its expiry plus the
+   * grace plus this lag, so a record published in time but read late still ends the turn, and a
+   * turn never gets the watchdog's close as a second outcome.
+   */
+  void NoteLag(int64_t source_wall_ns, int64_t now_wall_ns);
+  int64_t lag_ns_ = 0;
+  int64_t lag_since_ns_ = 0;
 };
 
 }  // namespace groundcell::watchdog

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace groundcell::cli {
 
@@ -18,6 +19,7 @@ struct UpOptions {
   std::string manifest;
   std::string cell;
   std::string qos_file;
+  std::vector<std::string> frame_roots;  // more directories perception may read recordings from
   double timeout_s = 20.0;
 };
 int Up(const UpOptions& o);

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   up_cmd->add_option("--manifest", up.manifest, "deployment manifest")->capture_default_str();
   up_cmd->add_option("--cell", up.cell, "cell file passed to every service");
   up_cmd->add_option("--qos", qos, "Fast DDS QoS profile file")->capture_default_str();
+  up_cmd->add_option("--frame-root", up.frame_roots,
+                     "a directory perception may read recordings from (besides the cell's frame_roots and the run dir)");
   up_cmd->add_option("--timeout", up.timeout_s, "seconds to wait for every heartbeat")->check(CLI::Range(1.0, 600.0));
 
   groundcell::cli::DownOptions down;

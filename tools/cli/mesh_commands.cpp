@@ -133,7 +133,18 @@ int Up(const UpOptions& o) {
   }
   std::filesystem::create_directories(o.where.run_dir + "/logs");
   launcher::SupervisorOptions so{o.where.domain, std::filesystem::absolute(o.where.run_dir).string(),
-                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir()};
+                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir(), {}};
+  for (const std::string& r : o.frame_roots) {
+    if (!std::filesystem::is_directory(r)) {
+      std::fprintf(stderr, "groundcell up: --frame-root %s: no such directory\n", r.c_str());
+      return 2;
+    }
+    if (r.find(':') != std::string::npos) {
+      std::fprintf(stderr, "groundcell up: --frame-root %s: a directory name with ':' is not supported\n", r.c_str());
+      return 2;
+    }
+    so.frame_roots.push_back(std::filesystem::weakly_canonical(std::filesystem::absolute(r)).string());
+  }
   std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) {

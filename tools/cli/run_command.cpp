@@ -86,6 +86,10 @@ int Run(const RunOptions& o) {
   up.manifest = o.manifest;
   up.cell = o.cell;
   up.qos_file = o.qos_file;
+  // perception may read what this run gives it: its frames and the suite's scenes
+  std::filesystem::create_directories(out_dir + "/frames");
+  up.frame_roots.push_back(std::filesystem::absolute(out_dir + "/frames").string());
+  for (const auto& [dir, scene] : scenes) up.frame_roots.push_back(std::filesystem::absolute(dir).string());
   if (const int rc = Up(up); rc != 0) return rc;
   struct Downer {
     MeshLocation where;

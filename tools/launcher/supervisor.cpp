@@ -146,6 +146,12 @@ int Supervisor::Run() {
     }
     l.args.push_back("--param");
     l.args.push_back("deployed=" + deployed);
+    if (!options_.frame_roots.empty()) {
+      std::string roots;
+      for (const std::string& r : options_.frame_roots) roots += (roots.empty() ? "" : ":") + r;
+      l.args.push_back("--param");
+      l.args.push_back("frame_roots=" + roots);
+    }
     for (const std::string& a : spec.args) l.args.push_back(a);
     for (std::string& a : l.args) l.argv.push_back(a.data());
     l.argv.push_back(nullptr);

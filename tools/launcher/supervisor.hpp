@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "manifest.hpp"
 #include "mesh_state.hpp"
@@ -16,6 +17,7 @@ struct SupervisorOptions {
   std::string qos_file;
   std::string cell;
   std::string bin_dir;  // where service binaries live
+  std::vector<std::string> frame_roots;  // more directories perception may read recordings from
 };
 
 /** Absolute path of a manifest `exec` entry, or Error when it is not an executable file. */

@@ -100,6 +100,8 @@ struct CellConfig {
   std::vector<ContactApproval> contact_skills;
   double approval_timeout_s = 0;
   Budgets budgets;
+  /** Directories perception may read recordings from (absolute; frame_roots, relative to the cell file). */
+  std::vector<std::string> frame_roots;
 
   bool SpeakerAuthorized(const std::string& speaker) const;
   bool GoalAllowed(GoalKind g) const;

@@ -3,12 +3,15 @@
 // out at the end of the chain.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "freshness_gate_node.hpp"
 #include "gc_records_fast.hpp"
+#include "groundcell/clock.hpp"
 #include "groundcell/memory_bus.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
@@ -107,6 +110,42 @@ TEST_F(GroundingChainTest, GroundingWaitsForTheSnapshotAndBindsTheNewestArrived)
   scenes_.Write(Frame(1, 2, 0.5, 0.41));
   ASSERT_EQ(fresh_.size(), 1u);
   EXPECT_EQ(grounded_.front().snapshot_id(), 0x5001u);
+}
+
+TEST_F(GroundingChainTest, ALiveObservationPastItsWallClockLimitWaitsForANewerOneInsteadOfBindingIt) {
+  // issue 10 (chaos): a gate that was stopped reads the backlog of a live camera after it resumes;
+  // the latest snapshot it has read is then older on the wall clock than the cell allows (1 s)
+  groundcell::SceneSnapshot old = Frame(0, 1, 0.0, 0.40);
+  old.playback_id(1);
+  old.observed_wall_ns(WallNowNs() - 2'000'000'000);
+  scenes_.Write(old);
+  Say("Pick up the blue bracket.", 0.2);
+  EXPECT_TRUE(grounded_.empty()) << "bound to a 2 s old observation while a newer one may be on the way";
+  EXPECT_TRUE(verdicts_.empty());
+  groundcell::SceneSnapshot now = Frame(0, 1, 0.0, 0.40);
+  now.id(0x5100);
+  now.playback_id(2);
+  now.observed_wall_ns(WallNowNs());
+  scenes_.Write(now);
+  ASSERT_EQ(fresh_.size(), 1u) << (verdicts_.empty() ? "" : verdicts_.back().detail().to_string());
+  EXPECT_EQ(grounded_.front().snapshot_id(), 0x5100u);
+}
+
+TEST_F(GroundingChainTest, WhenTheCameraIsDownTheOldObservationIsJudgedInTimeAndRefusedAsStale) {
+  groundcell::SceneSnapshot old = Frame(0, 1, 0.0, 0.40);
+  old.playback_id(1);
+  old.observed_wall_ns(WallNowNs() - 2'000'000'000);
+  scenes_.Write(old);
+  Say("Pick up the blue bracket.", 0.2);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (verdicts_.empty() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    grounding_->Tick();
+  }
+  ASSERT_EQ(grounded_.size(), 1u) << "judged with what there is, before its expiry";
+  ASSERT_EQ(verdicts_.size(), 1u);
+  EXPECT_EQ(verdicts_[0].stage(), STAGE_FRESHNESS);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_STALE_OBSERVATION) << verdicts_[0].detail().to_string();
 }
 
 TEST_F(GroundingChainTest, AMoveObservedBeforeUseButArrivedAfterMakesTheBindingStale) {

@@ -1,0 +1,29 @@
+#include "groundcell/seen_ids.hpp"
+
+#include <gtest/gtest.h>
+
+namespace groundcell {
+namespace {
+
+constexpr int64_t kS = 1'000'000'000;
+
+TEST(SeenIdsTest, ARepeatWithinTheHorizonIsSeenAndAnOlderOneIsForgotten) {
+  SeenIds seen(60 * kS, 1000);
+  EXPECT_TRUE(seen.Insert(1, 0));
+  EXPECT_FALSE(seen.Insert(1, 30 * kS)) << "a transient-local repeat 30 s later";
+  EXPECT_TRUE(seen.Insert(2, 59 * kS));
+  EXPECT_TRUE(seen.Insert(3, 61 * kS));  // prunes 1: older than the horizon
+  EXPECT_EQ(seen.size(), 2u);
+  EXPECT_TRUE(seen.Insert(1, 62 * kS)) << "forgotten after the horizon";
+}
+
+TEST(SeenIdsTest, AtMostMaxIdsAreKeptWhateverTheRate) {
+  SeenIds seen(60 * kS, 100);
+  for (uint64_t id = 0; id < 10000; ++id) EXPECT_TRUE(seen.Insert(id, static_cast<int64_t>(id)));
+  EXPECT_LE(seen.size(), 100u);
+  EXPECT_FALSE(seen.Insert(9999, 10000)) << "the newest are kept";
+  EXPECT_TRUE(seen.Insert(0, 10001)) << "the oldest went first";
+}
+
+}  // namespace
+}  // namespace groundcell
