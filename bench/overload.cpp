@@ -114,11 +114,12 @@ int main(int argc, char** argv) {
     for (size_t ri = 0; ri < rates.size() && rc == 0; ++ri) {
       const int rate = rates[ri];
       const std::string phase = Session() + "-r" + std::to_string(rate) + "-";
-      // resident memory of every service after a warm-up (a tenth of the run, at most 60 s) and at the end
+      // resident memory of every service after a warm-up (40% of the run: every bounded table of the mesh
+      // has filled by then at 100/s) and at the end
       std::map<std::string, uint64_t> rss_warm;
       std::thread sampler([&] {
         const auto due =
-            std::chrono::steady_clock::now() + std::chrono::duration<double>(std::min(60.0, seconds / 10.0));
+            std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds * 0.4);
         while (std::chrono::steady_clock::now() < due) std::this_thread::sleep_for(std::chrono::milliseconds(50));
         rss_warm = op.Rss();
       });

@@ -1,5 +1,7 @@
 #include "groundcell/seen_ids.hpp"
 
+#include "groundcell/dialogue_questions.hpp"
+
 #include <gtest/gtest.h>
 
 namespace groundcell {
@@ -23,6 +25,23 @@ TEST(SeenIdsTest, AtMostMaxIdsAreKeptWhateverTheRate) {
   EXPECT_LE(seen.size(), 100u);
   EXPECT_FALSE(seen.Insert(9999, 10000)) << "the newest are kept";
   EXPECT_TRUE(seen.Insert(0, 10001)) << "the oldest went first";
+}
+
+TEST(DialogueQuestionsTest, QuestionsAreCountedOnceAndForgottenByAgeAndCount) {
+  DialogueQuestions q(3);
+  q.Count("d1", 10, 0);
+  q.Count("d1", 10, 1 * kS);  // the same verdict again (transient-local)
+  q.Count("d1", 11, 2 * kS);
+  EXPECT_EQ(q.Asked("d1"), 2u);
+  q.Count("d2", 20, 3 * kS);
+  q.Count("d3", 30, 4 * kS);
+  q.Count("d4", 40, 5 * kS);  // a fourth dialogue: the oldest goes
+  EXPECT_EQ(q.Asked("d1"), 0u);
+  EXPECT_EQ(q.Asked("d4"), 1u);
+  q.Count("d5", 50, 5 * kS + DialogueQuestions::kHorizonNs + 1);  // d2..d4 are past the horizon
+  EXPECT_EQ(q.Asked("d2"), 0u);
+  EXPECT_EQ(q.Asked("d4"), 0u);
+  EXPECT_EQ(q.Asked("d5"), 1u);
 }
 
 }  // namespace

@@ -14,6 +14,8 @@ namespace groundcell::grounding {
 namespace {
 
 constexpr size_t kMaxRemembered = 20000;
+/** A dialogue's scene session is remembered as long as the proposer remembers the dialogue. */
+constexpr int64_t kRememberedNs = 120'000'000'000;
 
 }  // namespace
 
@@ -66,9 +68,11 @@ bool GroundingGate::WaitForNewerObservation(const groundcell::IntentRecord& r, c
 }
 
 void GroundingGate::RememberSession(uint64_t root, const std::string& session) {
-  if (session_of_.emplace(root, session).second) session_order_.push_back(root);
-  while (session_order_.size() > kMaxRemembered) {
-    session_of_.erase(session_order_.front());
+  const int64_t now = MonotonicNowNs();
+  if (session_of_.emplace(root, session).second) session_order_.emplace_back(root, now);
+  while (!session_order_.empty() &&
+         (session_order_.size() > kMaxRemembered || now - session_order_.front().second > kRememberedNs)) {
+    session_of_.erase(session_order_.front().first);
     session_order_.pop_front();
   }
   pending_.Retry();

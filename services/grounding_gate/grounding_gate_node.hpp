@@ -5,6 +5,7 @@
 #pragma once
 
 #include <deque>
+#include <utility>
 #include <map>
 #include <string>
 
@@ -40,7 +41,7 @@ class GroundingGate : public Service {
   AnswerWriter<groundcell::GateVerdict> verdicts_;
   AnswerWriter<groundcell::SecurityEvent> security_;
   std::map<uint64_t, std::string> session_of_;  // instruction ID -> scene session
-  std::deque<uint64_t> session_order_;
+  std::deque<std::pair<uint64_t, int64_t>> session_order_;  // (root, monotonic ns when seen): kept 120 s
   SceneStore scenes_;
   DialogueQuestions questions_;
   GateInbox<groundcell::IntentRecord> pending_;

@@ -18,7 +18,7 @@ constexpr size_t kMaxDialogues = 10000;
  * NO_OPEN_QUESTION, said as such), and at most kMaxDialogues are kept: memory stays flat under
  * any rate of new dialogues.
  */
-constexpr int64_t kDialogueHorizonNs = 600'000'000'000;
+constexpr int64_t kDialogueHorizonNs = 120'000'000'000;
 constexpr int64_t kAnswerWaitNs = 500'000'000;
 
 /** The text as said, or a problem that makes it unreadable (cut at a NUL, longer than the bound). */

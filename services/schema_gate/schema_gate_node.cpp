@@ -13,6 +13,8 @@ namespace groundcell::schema {
 namespace {
 
 constexpr size_t kMaxRemembered = 20000;
+/** Instructions and answers are remembered this long (their candidates come within 250 ms), so memory is flat at any rate. */
+constexpr int64_t kRememberedNs = 60'000'000'000;
 
 }  // namespace
 
@@ -57,9 +59,11 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
 }
 
 void SchemaGate::Remember(uint64_t id, Said s) {
-  if (said_.emplace(id, std::move(s)).second) said_order_.push_back(id);
-  while (said_order_.size() > kMaxRemembered) {
-    said_.erase(said_order_.front());
+  const int64_t now = MonotonicNowNs();
+  if (said_.emplace(id, std::move(s)).second) said_order_.emplace_back(id, now);
+  while (!said_order_.empty() &&
+         (said_order_.size() > kMaxRemembered || now - said_order_.front().second > kRememberedNs)) {
+    said_.erase(said_order_.front().first);
     said_order_.pop_front();
   }
   // a candidate that arrived before this record is judged now, not at the next tick

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <deque>
+#include <utility>
 #include <map>
 #include <set>
 #include <string>
@@ -51,7 +52,7 @@ class SchemaGate : public Service {
   AnswerWriter<groundcell::GateVerdict> verdicts_;
   AnswerWriter<groundcell::SecurityEvent> security_;
   std::map<uint64_t, Said> said_;             // instruction and answer records by ID
-  std::deque<uint64_t> said_order_;
+  std::deque<std::pair<uint64_t, int64_t>> said_order_;  // (record, monotonic ns when seen): kept 60 s
   DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
   GateInbox<groundcell::ProposerCandidate> pending_;  // candidates that came before their record
   Admission admission_;

@@ -4,11 +4,17 @@
 
 namespace groundcell::watchdog {
 
-void InflightCore::Forget(uint64_t turn) {
+namespace {
+/** How long an ended turn is remembered: longer than any record of it can still arrive (verdicts: 30 s). */
+constexpr int64_t kEndedHorizonNs = 60'000'000'000;
+}  // namespace
+
+void InflightCore::Forget(uint64_t turn, int64_t now_wall_ns) {
   turns_.erase(turn);
-  if (closed_.insert(turn).second) closed_order_.push_back(turn);
-  while (closed_order_.size() > max_turns_) {
-    closed_.erase(closed_order_.front());
+  if (closed_.insert(turn).second) closed_order_.emplace_back(turn, now_wall_ns);
+  while (!closed_order_.empty() && (closed_order_.size() > max_turns_ ||
+                                    now_wall_ns - closed_order_.front().second > kEndedHorizonNs)) {
+    closed_.erase(closed_order_.front().first);
     closed_order_.pop_front();
   }
 }
@@ -19,7 +25,7 @@ void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcel
   if (turn == 0 || closed_.count(turn) != 0) return;  // a record from before deadlines, or of an ended turn
   const Stage next = ConsumerOf(topic);
   if (next == STAGE_NONE || next > terminal_) {  // the path's terminal record: the turn is over
-    Forget(turn);
+    Forget(turn, now_wall_ns);
     return;
   }
   auto it = turns_.find(turn);
@@ -40,8 +46,8 @@ void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcel
   if (t.expires_wall_ns == 0) t.expires_wall_ns = now_wall_ns + 2'000'000'000;
 }
 
-void InflightCore::OnVerdict(const groundcell::Provenance& prov) {
-  if (prov.turn_id() != 0) Forget(prov.turn_id());
+void InflightCore::OnVerdict(const groundcell::Provenance& prov, int64_t now_wall_ns) {
+  if (prov.turn_id() != 0) Forget(prov.turn_id(), now_wall_ns);
 }
 
 std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns) {
@@ -52,7 +58,7 @@ std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_
     // a record without its own expiry was held to the turn's deadline: say that one
     if (due.back().prov.expires_wall_ns() == 0) due.back().prov.expires_wall_ns(t.expires_wall_ns);
   }
-  for (const Due& d : due) Forget(d.prov.turn_id());
+  for (const Due& d : due) Forget(d.prov.turn_id(), now_wall_ns);
   return due;
 }
 

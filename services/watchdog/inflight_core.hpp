@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <utility>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -25,7 +26,7 @@ class InflightCore {
   void OnRecord(std::string_view topic, uint64_t id, const groundcell::Provenance& prov,
                 const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns);
   /** A verdict: its turn is over. */
-  void OnVerdict(const groundcell::Provenance& prov);
+  void OnVerdict(const groundcell::Provenance& prov, int64_t now_wall_ns);
 
   /** A turn whose holder did not answer in time. */
   struct Due {
@@ -45,13 +46,13 @@ class InflightCore {
     Due held;
     int64_t expires_wall_ns = 0;
   };
-  void Forget(uint64_t turn);
+  void Forget(uint64_t turn, int64_t now_wall_ns);
 
   Stage terminal_;
   size_t max_turns_;
   std::unordered_map<uint64_t, Turn> turns_;
   std::unordered_set<uint64_t> closed_;  // ended turns: later records of them change nothing
-  std::deque<uint64_t> closed_order_;
+  std::deque<std::pair<uint64_t, int64_t>> closed_order_;  // (turn, when it ended): kept 60 s, at most max_turns_
 };
 
 }  // namespace groundcell::watchdog

@@ -52,8 +52,9 @@ Watchdog::Watchdog(ServiceContext& ctx)
   Follow(topics::kProposal);
   Follow(topics::kProjected);
   turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo& info) {
-    NoteLag(info.source_wall_ns, WallNowNs());
-    inflight_->OnVerdict(v.prov());
+    const int64_t now = WallNowNs();
+    NoteLag(info.source_wall_ns, now);
+    inflight_->OnVerdict(v.prov(), now);
   }));
   ctx.log().info("following turns up to {} (stalled after {} ms of waiting work)", idl::ToString(terminal),
                  stall_ms_);

@@ -1,6 +1,7 @@
 // How many clarification questions each dialogue has had, counted over every gate's clarify
-// verdicts (by verdict ID, so a replayed verdict is not counted twice). Bounded: the oldest
-// dialogues are forgotten first.
+// verdicts (by verdict ID, so a replayed verdict is not counted twice). Bounded by age and by
+// count: a dialogue is forgotten 2 minutes after its first question (as the proposer forgets it),
+// and at most `max_dialogues` are kept, the oldest forgotten first.
 #pragma once
 
 #include <cstdint>
@@ -8,22 +9,26 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
+
+#include "groundcell/clock.hpp"
 
 namespace groundcell {
 
 class DialogueQuestions {
  public:
+  static constexpr int64_t kHorizonNs = 120'000'000'000;
   explicit DialogueQuestions(size_t max_dialogues = 20000) : max_(max_dialogues) {}
 
-  void Count(const std::string& dialogue, uint64_t verdict_id) {
+  void Count(const std::string& dialogue, uint64_t verdict_id, int64_t now_ns = MonotonicNowNs()) {
+    while (!order_.empty() && (order_.size() >= max_ || now_ns - order_.front().second > kHorizonNs)) {
+      asked_.erase(order_.front().first);
+      order_.pop_front();
+    }
     auto it = asked_.find(dialogue);
     if (it == asked_.end()) {
       it = asked_.emplace(dialogue, std::set<uint64_t>{}).first;
-      order_.push_back(dialogue);
-      if (order_.size() > max_) {
-        asked_.erase(order_.front());
-        order_.pop_front();
-      }
+      order_.emplace_back(dialogue, now_ns);
     }
     it->second.insert(verdict_id);
   }
@@ -36,7 +41,7 @@ class DialogueQuestions {
  private:
   size_t max_;
   std::map<std::string, std::set<uint64_t>> asked_;
-  std::deque<std::string> order_;
+  std::deque<std::pair<std::string, int64_t>> order_;  // (dialogue, monotonic ns of its first question)
 };
 
 }  // namespace groundcell

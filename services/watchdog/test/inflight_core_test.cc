@@ -48,7 +48,7 @@ TEST(InflightCore, AVerdictOrTheTerminalRecordEndsTheTurn) {
   InflightCore c(STAGE_GEOMETRY);
   c.OnRecord("gc/instruction", 1, Prov(1, 100 * kMs), {}, 0);
   c.OnRecord("gc/instruction", 5, Prov(5, 100 * kMs), {}, 0);
-  c.OnVerdict(Prov(1, 0));
+  c.OnVerdict(Prov(1, 0), 0);
   c.OnRecord("gc/projected", 9, Prov(5, 100 * kMs), {}, 0);  // geometry is the furthest deployed stage
   EXPECT_EQ(c.in_flight(), 0U);
   EXPECT_TRUE(c.TakeDue(10000 * kMs, 0).empty());
