@@ -21,11 +21,6 @@ void DelayLine::Post(int64_t due_ns, std::function<void()> work) {
   cv_.notify_all();
 }
 
-size_t DelayLine::Waiting() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return due_.size();
-}
-
 void DelayLine::Stop() {
   {
     std::lock_guard<std::mutex> lock(mu_);

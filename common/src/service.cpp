@@ -116,7 +116,7 @@ bool ServiceContext::FirstSight(uint64_t id) {
 
 bool ServiceContext::FirstSight(uint64_t id, int64_t published_wall_ns) {
   if (!FirstSight(id)) return false;
-  if (published_wall_ns <= 0 || published_wall_ns >= started_wall_ns_) return true;
+  if (!PublishedBeforeThisRun(published_wall_ns)) return true;
   ++earlier_inputs_left_;
   log_->info("input {} was published {:.0f} ms before this process started: left to the watchdog", HexU64(id),
              static_cast<double>(started_wall_ns_ - published_wall_ns) / 1e6);
@@ -131,8 +131,6 @@ void ServiceContext::Answered(uint64_t id) {
                 journal_->write_problem());
   }
 }
-
-int64_t ServiceContext::MonotonicNowNsForBusy() { return MonotonicNowNs(); }
 
 std::vector<std::string> ServiceContext::Deployed() const {
   std::vector<std::string> out;

@@ -132,9 +132,7 @@ void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
   ctx_.progress().Processed();
   groundcell::Provenance held = p;  // what the watchdog saw of it: the candidate's own expiry, if it had one
   held.expires_wall_ns(c.prov().expires_wall_ns() > 0 ? p.expires_wall_ns() : 0);
-  const bool before_this_run =
-      c.prov().published_wall_ns() > 0 && c.prov().published_wall_ns() < ctx_.started_wall_ns();
-  if (LeftToWatchdog(held, now) || before_this_run) {
+  if (LeftToWatchdog(held, now)) {
     ctx_.log().warn("expired, left to the watchdog to close: {}", why);
     return;
   }

@@ -212,10 +212,4 @@ std::map<std::string, std::string> TruthNames(const CaseResult& cr) {
   return names;
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
-}
-
 }  // namespace groundcell::cli

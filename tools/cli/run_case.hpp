@@ -58,7 +58,4 @@ struct CaseResult {
 /** Perceived instance label -> truth object id, from the scorer's matching of every frame. */
 std::map<std::string, std::string> TruthNames(const CaseResult& cr);
 
-/** The q-quantile of `v` (nearest rank); 0 when empty. */
-double Percentile(std::vector<double> v, double q);
-
 }  // namespace groundcell::cli

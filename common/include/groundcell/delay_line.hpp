@@ -21,15 +21,13 @@ class DelayLine {
 
   /** Runs `work` at monotonic time `due_ns` (at once when that has passed); equal times keep their order. */
   void Post(int64_t due_ns, std::function<void()> work);
-  /** Work posted and not yet run. */
-  size_t Waiting() const;
   /** Drops what waits and ends the thread; a running item finishes first. Idempotent. */
   void Stop();
 
  private:
   void Loop();
 
-  mutable std::mutex mu_;
+  std::mutex mu_;
   std::condition_variable cv_;
   std::multimap<int64_t, std::function<void()>> due_;
   bool stopping_ = false;

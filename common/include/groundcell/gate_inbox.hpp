@@ -32,7 +32,7 @@ void RefuseExpired(ServiceContext& ctx, VerdictWriter& verdicts, Stage stage, co
     ctx.log().warn("expired, left to the watchdog to close: {}", why);
     return;
   }
-  if (record.prov().published_wall_ns() > 0 && record.prov().published_wall_ns() < ctx.started_wall_ns()) {
+  if (ctx.PublishedBeforeThisRun(record.prov().published_wall_ns())) {
     ctx.log().warn("expired, published before this process started: left to the watchdog to close: {}", why);
     return;
   }

@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -21,8 +21,9 @@
 #include <vector>
 
 #include "groundcell/answered_journal.hpp"
-#include "groundcell/delay_line.hpp"
 #include "groundcell/bus.hpp"
+#include "groundcell/clock.hpp"
+#include "groundcell/delay_line.hpp"
 #include "groundcell/logging.hpp"
 #include "groundcell/seen_ids.hpp"
 
@@ -67,8 +68,8 @@ class Progress {
   /** Age at monotonic `now_ns` of the oldest input waiting or being worked on; 0 when there is none. */
   uint32_t OldestPendingMs(int64_t now_ns) const {
     int64_t oldest = 0;
-    for (const int64_t since : {oldest_since_ns_.load(std::memory_order_relaxed),
-                                busy_since_ns_.load(std::memory_order_relaxed)}) {
+    for (const int64_t since :
+         {oldest_since_ns_.load(std::memory_order_relaxed), busy_since_ns_.load(std::memory_order_relaxed)}) {
       if (since != 0) oldest = std::max<int64_t>(oldest, now_ns - since);
     }
     return static_cast<uint32_t>(std::min<int64_t>(oldest / 1000000, UINT32_MAX));
@@ -99,7 +100,8 @@ class ServiceContext {
 
   /** Subscribes with the handler run under the service mutex (one callback at a time). */
   template <class T>
-  Subscription Subscribe(const Topic<T>& topic, std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
+  Subscription Subscribe(const Topic<T>& topic,
+                         std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
                          std::function<void(uint64_t)> on_deadline_missed = {}) {
     using Handler = std::function<void(const T&, const SampleInfo&)>;
     auto deliver = [this](const Handler& f, const T& s, const SampleInfo& i) {
@@ -111,12 +113,11 @@ class ServiceContext {
       }
       RunDeferredTick();
     };
-    auto guarded = [this, deliver, f = std::make_shared<Handler>(std::move(on_data))](const T& s,
-                                                                                      const SampleInfo& i) {
+    auto guarded = [this, deliver, f = std::make_shared<Handler>(std::move(on_data))](const T& s, const SampleInfo& i) {
       // an injected input delay (docs/faults.md): the record is handed over that much later
       const int64_t delay = input_delay_ns_.load(std::memory_order_relaxed);
       if (delay > 0) {
-        delay_line_.Post(MonotonicNowNsForBusy() + delay, [deliver, f, s, i] { deliver(*f, s, i); });
+        delay_line_.Post(MonotonicNowNs() + delay, [deliver, f, s, i] { deliver(*f, s, i); });
         return;
       }
       deliver(*f, s, i);
@@ -186,6 +187,11 @@ class ServiceContext {
    * knows the service was lost meanwhile: gate_unavailable), not this run's.
    */
   int64_t started_wall_ns() const { return started_wall_ns_; }
+  /** Whether a record published at `published_wall_ns` (0: unknown, never) was published before this process started.
+   */
+  bool PublishedBeforeThisRun(int64_t published_wall_ns) const {
+    return published_wall_ns > 0 && published_wall_ns < started_wall_ns_;
+  }
   /** Inputs refused by FirstSight because an earlier run had answered them. */
   uint64_t replays_skipped() const { return replays_skipped_; }
   /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
@@ -211,11 +217,10 @@ class ServiceContext {
   Bus& bus_;
   /** Marks a callback as running for the heartbeat's oldest-pending age. */
   struct Busy {
-    explicit Busy(Progress& p) : p_(p) { p_.SetBusySince(MonotonicNowNsForBusy()); }
+    explicit Busy(Progress& p) : p_(p) { p_.SetBusySince(MonotonicNowNs()); }
     ~Busy() { p_.SetBusySince(0); }
     Progress& p_;
   };
-  static int64_t MonotonicNowNsForBusy();
 
   std::shared_ptr<spdlog::logger> log_;
   std::recursive_mutex mu_;
@@ -277,13 +282,11 @@ using ServiceFactory = std::function<std::unique_ptr<Service>(ServiceContext&)>;
 ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view default_name);
 
 /** The runner itself. Returns the process exit code: 0 clean stop, 2 bad arguments, 1 failure. */
-int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage,
-                   const ServiceFactory& make);
+int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make);
 
 template <class S>
 int RunService(int argc, char** argv) {
-  return RunServiceMain(argc, argv, S::kName, S::kStage,
-                        [](ServiceContext& ctx) { return std::make_unique<S>(ctx); });
+  return RunServiceMain(argc, argv, S::kName, S::kStage, [](ServiceContext& ctx) { return std::make_unique<S>(ctx); });
 }
 
 /** Heartbeat record of a running service (shared by the runner and tests); `progress` may be null. */
