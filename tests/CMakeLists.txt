@@ -1,5 +1,5 @@
 # Cross-process tests: real processes, real DDS. Each test file uses its own DDS domain.
-add_library(gc_test_support STATIC support/process.cpp)
+add_library(gc_test_support STATIC support/process.cpp support/netns_hosts.cpp)
 target_include_directories(gc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gc_test_support PRIVATE GC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
@@ -70,3 +70,10 @@ add_executable(chaos_test chaos_test.cc)
 target_link_libraries(chaos_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(chaos_test gc-bench-chaos)
 gtest_discover_tests(chaos_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)
+
+add_executable(hosts_test hosts_test.cc)
+target_link_libraries(hosts_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(hosts_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hosts_test groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate gc-perception
+                 gc-grounding_gate gc-freshness_gate gc-precondition_gate gc-geometry_gate)
+gtest_discover_tests(hosts_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 900)

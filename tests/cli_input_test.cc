@@ -228,6 +228,7 @@ TEST_F(CliInputTest, BadSuiteFaultsNameTheLineAndTheKeyAndNothingRuns) {
       {"{kill: grounding_gate, on: gc/heartbeat}", "expected a pipeline topic"},
       {"{kill: \"rm -rf\"}", "expected a service name"},
       {"{drop: 1.5}", "loss rate"},
+      {"{drop: 0.2, at: 1}", "a drop lasts the whole case"},
       {"{at: 0.5}", "no fault to time"},
       {"{kil: grounding_gate}", "kil"},
   };
@@ -237,6 +238,23 @@ TEST_F(CliInputTest, BadSuiteFaultsNameTheLineAndTheKeyAndNothingRuns) {
     EXPECT_NE(r.err.find("faults.yaml:7"), std::string::npos) << faults << ": " << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << faults << ": " << r.err;
   }
+  ExpectNothingStarted();
+}
+
+TEST_F(CliInputTest, UnknownServiceInServicesIsAnInputErrorAndNothingRuns) {
+  for (const char* cmd : {"up", "run"}) {
+    std::vector<std::string> argv{cmd};
+    if (std::string(cmd) == "run") argv.push_back(std::string(GC_SOURCE_DIR) + "/suites/a01-a12.yaml");
+    argv.insert(argv.end(), {"--services", "schema_gate,grounding_gat", "--out", dir_ + "/o"});
+    if (std::string(cmd) == "up") argv.resize(argv.size() - 2);
+    const auto r = Cli(argv);
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("no service 'grounding_gat'"), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("grounding_gate"), std::string::npos) << cmd << ": the manifest's services are listed: " << r.err;
+  }
+  const auto none = Cli({"up", "--services", "none"});
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("nothing to start"), std::string::npos) << none.err;
   ExpectNothingStarted();
 }
 

@@ -1,5 +1,5 @@
 # faults injected into a running mesh (kill, stop, delay): the CLI and the chaos bench
-add_library(gc_fault STATIC fault_injection.cpp)
+add_library(gc_fault STATIC fault_injection.cpp link_loss.cpp)
 target_include_directories(gc_fault PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_fault PUBLIC gc_launcher groundcell::core)
 

@@ -19,8 +19,9 @@ double MsBetween(int64_t from_ns, int64_t to_ns) {
 
 }  // namespace
 
-CaseFaultRun::CaseFaultRun(const CaseFault& fault, FaultInjector& inject, PipelineClient& client, double timeout_s)
-    : inject_(inject), client_(client), timeout_s_(timeout_s) {
+CaseFaultRun::CaseFaultRun(const CaseFault& fault, FaultInjector& inject, PipelineClient& client, double timeout_s,
+                           bool spans_hosts)
+    : inject_(inject), client_(client), timeout_s_(timeout_s), spans_hosts_(spans_hosts) {
   record_.spec = fault;
   restarts_before_ = Restarts();
 }
@@ -50,6 +51,14 @@ void CaseFaultRun::Inject() {
     if (f.kind == "kill") done = inject_.Kill(f.service);
     if (f.kind == "stop") done = inject_.Stop(f.service, f.for_s, false);
     if (f.kind == "delay") done = inject_.Delay(f.service, f.delay_ms);
+    if (f.kind == "drop") {
+      if (!spans_hosts_) {
+        throw Error("drop is loss on the links between hosts, and every service of this run is on this host "
+                    "(run the others elsewhere and start this host's share with --services)");
+      }
+      loss_.Apply(f.drop);
+      done = {"drop", "", 0, WallNowNs()};
+    }
     std::lock_guard<std::mutex> lock(mu_);
     injected_ = done;
     record_.injected = true;
@@ -62,7 +71,11 @@ void CaseFaultRun::Inject() {
 
 void CaseFaultRun::BeforeInstruction() {
   const CaseFault& f = record_.spec;
-  if (f.kind == "drop" || !f.on_record.empty() || f.at_s >= 0) return;
+  if (f.kind == "drop") {
+    Inject();  // for the whole case: the observation crosses the links too
+    return;
+  }
+  if (!f.on_record.empty() || f.at_s >= 0) return;
   Inject();
   std::this_thread::sleep_for(std::chrono::duration<double>(-f.at_s));
 }
@@ -99,16 +112,18 @@ FaultRecord CaseFaultRun::Finish() {
   turns_done_ = true;
   if (armed_.joinable()) armed_.join();
   const CaseFault& f = record_.spec;
-  if (f.kind == "drop") {
-    record_.note =
-        "not injected: drop needs the mesh split over network-namespace hosts, which `groundcell run` "
-        "does not do yet";
-    return record_;
-  }
   if (!record_.injected) return record_;
   record_.injected_ms = MsBetween(said_wall_ns_, injected_.begin_wall_ns);
   int64_t ended = injected_.begin_wall_ns;
   if (f.kind == "stop") ended = inject_.AwaitContinued(injected_);
+  if (f.kind == "drop") {
+    try {
+      loss_.Clear();
+    } catch (const Error& e) {
+      record_.note = std::string("loss not cleared: ") + e.what();
+    }
+    ended = WallNowNs();
+  }
   if (f.kind == "delay") {
     // inputs still held keep their delay: let them drain before the next case
     try {
@@ -119,7 +134,7 @@ FaultRecord CaseFaultRun::Finish() {
     std::this_thread::sleep_for(std::chrono::milliseconds(f.delay_ms));
   }
   record_.ended_ms = MsBetween(said_wall_ns_, ended);
-  if (f.kind == "delay") {
+  if (f.kind == "delay" || f.kind == "drop") {
     record_.recovery_ms = 0;
   } else if (const auto back = client_.AwaitHeartbeat(f.service, ended, 30.0,
                                                       f.kind == "kill" ? static_cast<uint32_t>(injected_.pid) : 0)) {

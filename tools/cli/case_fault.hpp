@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "fault_injection.hpp"
+#include "link_loss.hpp"
 #include "pipeline_client.hpp"
 #include "run_case.hpp"
 
@@ -17,7 +18,9 @@ namespace groundcell::cli {
 
 class CaseFaultRun {
  public:
-  CaseFaultRun(const CaseFault& fault, FaultInjector& inject, PipelineClient& client, double timeout_s);
+  /** `spans_hosts`: some services of the mesh run on other hosts (a drop has links to act on). */
+  CaseFaultRun(const CaseFault& fault, FaultInjector& inject, PipelineClient& client, double timeout_s,
+               bool spans_hosts);
   ~CaseFaultRun();
   CaseFaultRun(const CaseFaultRun&) = delete;
   CaseFaultRun& operator=(const CaseFaultRun&) = delete;
@@ -37,6 +40,8 @@ class CaseFaultRun {
   FaultInjector& inject_;
   PipelineClient& client_;
   double timeout_s_;
+  bool spans_hosts_;
+  LinkLoss loss_;
   int restarts_before_ = 0;
   int64_t said_wall_ns_ = 0;
   std::mutex mu_;

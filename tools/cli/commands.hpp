@@ -20,9 +20,18 @@ struct UpOptions {
   std::string cell;
   std::string qos_file;
   std::vector<std::string> frame_roots;  // more directories perception may read recordings from
+  /** This host's share of the manifest (docs/hosts.md); empty = every service. */
+  std::vector<std::string> services;
   double timeout_s = 20.0;
 };
 int Up(const UpOptions& o);
+
+/**
+ * The services of `manifest` this host runs: `only` in manifest order, all when `only` is empty,
+ * none when it is {"none"}. Error naming the manifest's services when `only` names one it does
+ * not have.
+ */
+std::vector<std::string> HostShare(const std::string& manifest, const std::vector<std::string>& only);
 
 struct DownOptions {
   MeshLocation where;
@@ -84,6 +93,8 @@ struct RunOptions {
   std::string out_dir;
   std::string manifest;
   std::string cell;
+  /** This host's share of the manifest; the others run on other hosts of the domain. */
+  std::vector<std::string> services;
   double case_timeout_s = 10.0;
 };
 /** The main job: brings a mesh up, replays a suite, writes report.md and report.json. */

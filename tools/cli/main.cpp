@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   up_cmd->add_option("--qos", qos, "Fast DDS QoS profile file")->capture_default_str();
   up_cmd->add_option("--frame-root", up.frame_roots,
                      "a directory perception may read recordings from (besides the cell's frame_roots and the run dir)");
+  up_cmd->add_option("--services", up.services, "run only these services of the manifest: this host's share (docs/hosts.md)")
+      ->delimiter(',');
   up_cmd->add_option("--timeout", up.timeout_s, "seconds to wait for every heartbeat")->check(CLI::Range(1.0, 600.0));
 
   groundcell::cli::DownOptions down;
@@ -94,6 +96,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "report directory (default: out/<suite name>)");
   run_cmd->add_option("--manifest", run.manifest, "deployment manifest")->capture_default_str();
   run_cmd->add_option("--cell", run.cell, "cell file");
+  run_cmd->add_option("--services", run.services,
+                      "start only these services of the manifest (or none); the others run on other hosts (docs/hosts.md)")
+      ->delimiter(',');
   run_cmd->add_option("--case-timeout", run.case_timeout_s, "seconds to wait for each outcome")
       ->check(CLI::Range(0.1, 600.0));
   run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");

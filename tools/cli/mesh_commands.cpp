@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -88,11 +89,38 @@ bool WaitGone(int pid, double timeout_s) {
 
 std::string BinDir() { return std::filesystem::read_symlink("/proc/self/exe").parent_path().string(); }
 
+std::vector<std::string> HostShare(const std::string& manifest_file, const std::vector<std::string>& only) {
+  const launcher::Manifest manifest = launcher::LoadManifest(manifest_file);
+  std::vector<std::string> names;
+  for (const auto& s : manifest.services) names.push_back(s.name);
+  if (only.empty()) return names;
+  if (only == std::vector<std::string>{"none"}) return {};
+  for (const std::string& o : only) {
+    if (std::find(names.begin(), names.end(), o) == names.end()) {
+      std::string all;
+      for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+      throw Error("--services: no service '" + o + "' in " + manifest_file + " (" + all + ")");
+    }
+  }
+  std::vector<std::string> share;
+  for (const auto& n : names) {
+    if (std::find(only.begin(), only.end(), n) != only.end()) share.push_back(n);
+  }
+  return share;
+}
+
 int Up(const UpOptions& o) {
   launcher::Manifest manifest;
+  std::vector<std::string> deployed;  // the whole deployment, of which this host runs a share
   std::string cell;
   try {
     manifest = launcher::LoadManifest(o.manifest);
+    const std::vector<std::string> share = HostShare(o.manifest, o.services);
+    for (const auto& s : manifest.services) deployed.push_back(s.name);
+    if (share.empty()) throw Error("--services none: nothing to start");
+    std::erase_if(manifest.services, [&](const launcher::ServiceSpec& s) {
+      return std::find(share.begin(), share.end(), s.name) == share.end();
+    });
     for (const auto& s : manifest.services) launcher::ResolveExec(s.exec, BinDir());
     // the cell every service will load: checked here, so a bad cell stops `up` with its error
     const std::string cell_file = o.cell.empty() ? DefaultCellFile() : o.cell;
@@ -133,7 +161,7 @@ int Up(const UpOptions& o) {
   }
   std::filesystem::create_directories(o.where.run_dir + "/logs");
   launcher::SupervisorOptions so{o.where.domain, std::filesystem::absolute(o.where.run_dir).string(),
-                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir(), {}};
+                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir(), {}, deployed};
   for (const std::string& r : o.frame_roots) {
     if (!std::filesystem::is_directory(r)) {
       std::fprintf(stderr, "groundcell up: --frame-root %s: no such directory\n", r.c_str());

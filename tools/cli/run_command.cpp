@@ -36,8 +36,12 @@ constexpr const char* kCameraService = "perception";
 
 int Run(const RunOptions& o) {
   Suite suite;
+  std::vector<std::string> services;  // the whole deployment, on this host and others
+  bool starts_some = false;           // `--services none`: every service runs on other hosts
   try {
     suite = LoadSuite(o.suite);
+    services = HostShare(o.manifest, {});
+    starts_some = !HostShare(o.manifest, o.services).empty();
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell run: %s\n", e.what());
     return 2;
@@ -86,21 +90,38 @@ int Run(const RunOptions& o) {
   up.manifest = o.manifest;
   up.cell = o.cell;
   up.qos_file = o.qos_file;
+  up.services = o.services;
   // perception may read what this run gives it: its frames and the suite's scenes
   std::filesystem::create_directories(out_dir + "/frames");
   up.frame_roots.push_back(std::filesystem::absolute(out_dir + "/frames").string());
   for (const auto& [dir, scene] : scenes) up.frame_roots.push_back(std::filesystem::absolute(dir).string());
-  if (const int rc = Up(up); rc != 0) return rc;
+  if (starts_some) {
+    if (const int rc = Up(up); rc != 0) return rc;
+  }
   struct Downer {
     MeshLocation where;
-    ~Downer() { Down({where, 20.0}); }
-  } downer{{o.where.domain, run_dir}};
+    bool up;
+    ~Downer() {
+      if (up) Down({where, 20.0});
+    }
+  } downer{{o.where.domain, run_dir}, starts_some};
 
-  const auto st = launcher::ReadMeshState(run_dir);
-  std::vector<std::string> services;
-  for (const auto& s : st->services) services.push_back(s.name);
+  std::vector<std::string> local;  // this host's share, which `up` saw beating
+  if (starts_some) {
+    const auto st = launcher::ReadMeshState(run_dir);
+    for (const auto& s : st->services) local.push_back(s.name);
+  }
   const Stage deployed = FurthestStage(services);
   PipelineClient client(o.where.domain, o.qos_file, deployed);
+  // the other hosts' services must be up too: each is heard beating before the first case
+  for (const std::string& s : services) {
+    if (std::find(local.begin(), local.end(), s) != local.end()) continue;
+    if (!client.AwaitHeartbeat(s, 0, 30.0)) {
+      std::fprintf(stderr, "groundcell run: %s, which runs on another host (not in --services), sent no heartbeat in 30 s\n",
+                   s.c_str());
+      return 1;
+    }
+  }
   if (!client.WaitReady(15.0, services)) {
     std::fprintf(stderr, "groundcell run: the gates did not answer discovery in 15 s\n");
     return 1;
@@ -114,7 +135,15 @@ int Run(const RunOptions& o) {
   // every fault names a service of this deployment
   for (const SuiteCase& c : suite.cases) {
     if (!c.fault || c.fault->service.empty()) continue;
-    if (std::find(services.begin(), services.end(), c.fault->service) == services.end()) {
+    const bool here = std::find(local.begin(), local.end(), c.fault->service) != local.end();
+    if (!here && std::find(services.begin(), services.end(), c.fault->service) != services.end()) {
+      std::fprintf(stderr,
+                   "groundcell run: %s:%d: case %s: faults: '%s' runs on another host; a run injects faults only "
+                   "into the services it started (--services)\n",
+                   suite.file.c_str(), c.fault->line, c.id.c_str(), c.fault->service.c_str());
+      return 2;
+    }
+    if (!here) {
       std::string names;
       for (const auto& n : services) names += (names.empty() ? "" : ", ") + n;
       std::fprintf(stderr, "groundcell run: %s:%d: case %s: faults: no service '%s' in the deployment (%s)\n",
@@ -138,7 +167,7 @@ int Run(const RunOptions& o) {
     // before the instruction comes first; a fault on the camera itself (perception) comes after
     // the observation, which then ages while the camera is down.
     std::optional<CaseFaultRun> fault;
-    if (c.fault) fault.emplace(*c.fault, inject, client, o.case_timeout_s);
+    if (c.fault) fault.emplace(*c.fault, inject, client, o.case_timeout_s, local.size() < services.size());
     const bool camera_fault = c.fault && c.fault->service == kCameraService;
     if (fault && !camera_fault) fault->BeforeInstruction();
     if (scene != nullptr) {

@@ -111,6 +111,9 @@ std::optional<CaseFault> LoadFaults(YamlMap f, SuiteCase* k) {
   if (fault.kind == "drop") {
     fault.drop = f.Number("drop");
     if (fault.drop <= 0 || fault.drop >= 1) f.Fail("drop", "expected a loss rate between 0 and 1 (exclusive)");
+    for (const char* key : {"at", "on"}) {
+      if (f.Has(key)) f.Fail(key, "a drop lasts the whole case; it is not timed");
+    }
   }
   if (f.Has("at") && f.Has("on")) f.Fail("on", "a fault is timed by 'at' or by 'on', not both");
   if (auto at = f.OptQuantity("at", Dimension::kTime, UNIT_SECOND)) {

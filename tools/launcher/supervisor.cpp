@@ -128,6 +128,10 @@ int Supervisor::Run() {
 
   std::string deployed;  // every service knows the deployment (the watchdog: where a turn ends)
   for (const ServiceSpec& spec : manifest_.services) deployed += (deployed.empty() ? "" : ",") + spec.name;
+  if (!options_.deployed.empty()) {
+    deployed.clear();
+    for (const std::string& name : options_.deployed) deployed += (deployed.empty() ? "" : ",") + name;
+  }
   std::vector<Launch> launches(manifest_.services.size());
   std::vector<int64_t> restart_at(manifest_.services.size(), 0);
   for (size_t i = 0; i < manifest_.services.size(); ++i) {

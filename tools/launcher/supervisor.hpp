@@ -18,6 +18,8 @@ struct SupervisorOptions {
   std::string cell;
   std::string bin_dir;  // where service binaries live
   std::vector<std::string> frame_roots;  // more directories perception may read recordings from
+  /** The whole deployment when this supervisor runs one host's share of it; empty: its manifest's services. */
+  std::vector<std::string> deployed;
 };
 
 /** Absolute path of a manifest `exec` entry, or Error when it is not an executable file. */
