@@ -54,6 +54,13 @@ using bench::kBenchCases;
 
 namespace {
 
+/** Bytes the ledger of the mesh in `run_dir` has written (docs/architecture.md, the ledger). */
+uint64_t LedgerBytes(const std::string& run_dir) {
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(run_dir + "/ledger.jsonl", ec);
+  return ec ? 0 : static_cast<uint64_t>(n);
+}
+
 std::string Session() {
   return "bench-overload-" + std::to_string(::getpid());
 }
@@ -117,6 +124,7 @@ int main(int argc, char** argv) {
       // resident memory of every service after a warm-up (40% of the run: every bounded table of the mesh
       // has filled by then at 100/s) and at the end
       std::map<std::string, uint64_t> rss_warm;
+      const uint64_t ledger_before = LedgerBytes(mesh.run_dir());
       std::thread sampler([&] {
         const auto due =
             std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds * 0.4);
@@ -135,6 +143,10 @@ int main(int argc, char** argv) {
       const std::map<std::string, uint64_t> rss_end = op.Rss();
       op.Drain(drain_s);
       const auto seen = op.Take();
+      // what the ledger wrote for this rate's instructions (and their records), per instruction
+      const double ledger_per_instruction =
+          seen.empty() ? 0.0
+                       : static_cast<double>(LedgerBytes(mesh.run_dir()) - ledger_before) / static_cast<double>(seen.size());
       size_t matched = 0, honest = 0, wrong = 0, lost = 0, duplicate = 0, false_security = 0, stale = 0;
       std::map<std::string, size_t> outcomes;
       std::vector<double> latency_ms;
@@ -173,15 +185,16 @@ int main(int argc, char** argv) {
                     static_cast<unsigned long long>(end->second),
                     100.0 * (static_cast<double>(end->second) - static_cast<double>(warm)) / static_cast<double>(warm));
       }
-      std::printf("\n\n");
+      std::printf("\n  ledger: %.0f bytes per instruction\n\n", ledger_per_instruction);
       std::fflush(stdout);
       char buf[512];
       std::snprintf(
           buf, sizeof buf,
           "%s{\"offered_per_s\":%d,\"sent\":%zu,\"matched\":%zu,\"honest_overload\":%zu,\"wrong\":%zu,"
-          "\"lost\":%zu,\"duplicate\":%zu,\"false_security\":%zu,\"stale\":%zu,\"p50_ms\":%.2f,\"p99_ms\":%.2f}",
+          "\"lost\":%zu,\"duplicate\":%zu,\"false_security\":%zu,\"stale\":%zu,\"p50_ms\":%.2f,\"p99_ms\":%.2f,"
+          "\"ledger_bytes_per_instruction\":%.0f}",
           ri == 0 ? "" : ",", rate, seen.size(), matched, honest, wrong, lost, duplicate, false_security, stale,
-          bench::Percentile(latency_ms, 0.5), bench::Percentile(latency_ms, 0.99));
+          bench::Percentile(latency_ms, 0.5), bench::Percentile(latency_ms, 0.99), ledger_per_instruction);
       json += buf;
       if (wrong + lost + duplicate + false_security + stale > 0) rc = 1;
       std::this_thread::sleep_for(std::chrono::seconds(3));  // the mesh drains before the next rate

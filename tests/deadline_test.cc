@@ -126,6 +126,67 @@ TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWith
   EXPECT_EQ(outcomes.size(), 1U);
 }
 
+// Two faults at once: the gate an instruction waits on is stopped and the watchdog, which closes
+// such turns, is killed just before the instruction. The supervisor restarts the watchdog, which
+// rebuilds the turns in flight from the topics' transient-local history and still ends this one
+// once, in reject(gate_unavailable), within the turn's deadline plus 100 ms.
+TEST_F(DeadlineTest, AStoppedGateWithTheWatchdogKilledStillEndsTheTurnOnce) {
+  Up();
+  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"});
+  Writer<groundcell::Instruction> instructions = bus.Advertise(topics::kInstruction);
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts;
+  Subscription sub = bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    verdicts.emplace_back(v, Clock::now());
+    cv.notify_all();
+  });
+  const auto ready_by = Clock::now() + 10s;
+  while ((instructions.MatchedReaders() == 0 || sub->MatchedWriters() < 2) && Clock::now() < ready_by)
+    std::this_thread::sleep_for(10ms);
+  ASSERT_GT(instructions.MatchedReaders(), 0);
+
+  const int gate = Pid("grounding_gate");
+  const int watchdog = Pid("watchdog");
+  ASSERT_GT(gate, 0);
+  ASSERT_GT(watchdog, 0);
+  ASSERT_EQ(::kill(gate, SIGSTOP), 0);
+  ASSERT_EQ(::kill(watchdog, SIGKILL), 0);
+  const groundcell::Instruction in =
+      MakeInstruction("deadline-test", "double-fault", "operator", "Insert that blue bracket into socket A.", 0.2);
+  const auto said = Clock::now();
+  ASSERT_TRUE(instructions.Write(in));
+  std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> got;
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait_for(lock, 6s, [&] {
+      for (const auto& v : verdicts) {
+        if (v.first.prov().root_id() == in.id()) got = v;
+      }
+      return got.has_value();
+    });
+  }
+  ::kill(gate, SIGCONT);
+  ASSERT_TRUE(got) << "no verdict for the instruction with its gate stopped and the watchdog killed";
+  const groundcell::GateVerdict& v = got->first;
+  EXPECT_EQ(v.outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(v.reason(), REASON_GATE_UNAVAILABLE) << v.detail();
+  EXPECT_EQ(v.stage(), STAGE_WATCHDOG);
+  const auto after_ms = std::chrono::duration_cast<std::chrono::milliseconds>(got->second - said).count();
+  EXPECT_LT(after_ms, 2100) << "closed " << after_ms << " ms after it was said";
+  EXPECT_NE(Pid("watchdog"), watchdog) << "the watchdog was not restarted";
+  std::printf("grounding_gate stopped and watchdog killed: gate_unavailable %lld ms after the instruction\n",
+              static_cast<long long>(after_ms));
+  std::this_thread::sleep_for(2500ms);  // past the supervisor's stall kill of the gate and its restart
+  std::lock_guard<std::mutex> lock(mu);
+  std::set<uint64_t> outcomes;
+  for (const auto& [verdict, at] : verdicts) {
+    if (verdict.prov().root_id() == in.id()) outcomes.insert(verdict.id());
+  }
+  EXPECT_EQ(outcomes.size(), 1U) << "the turn ended more than once";
+}
+
 TEST_F(DeadlineTest, StatusMarksASilentServiceStaleBeforeItIsRestarted) {
   Up();
   const int pid = Pid("grounding_gate");

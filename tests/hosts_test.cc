@@ -74,18 +74,29 @@ class HostsTest : public ::testing::Test {
     return ReadJson(out + "/report.json");
   }
   /**
-   * The mesh over the three hosts, then `loss` on every link, then the suite run from host 2
-   * (which starts no service of its own); the mesh is stopped after it. The loss comes once the
-   * mesh is up: endpoint discovery under loss takes seconds (docs/hosts.md), data does not.
+   * The mesh over the three hosts, the suite run from host 2 (which starts no service of its
+   * own), and `loss` on every link from when the run says its mesh is ready; the mesh is stopped
+   * after it. Endpoint discovery under loss takes seconds (docs/hosts.md); data does not.
    */
   nlohmann::json RunSplit(const std::string& name, double loss, const std::map<std::string, std::string>& env = {}) {
     const std::string out = dir_ + "/" + name;
     const size_t first = up_.size();
     if (!UpSplit(name, out, env)) return nullptr;
+    up_.push_back(out + "/run");
+    testing::Background run(hosts_->In(2, {testing::Bin("groundcell"), "run", Suite(), "--domain", kDomain, "--qos",
+                                           Qos(), "--out", out, "--services", "none"}),
+                            env);
+    std::string line;
+    while (run.ReadLine(line, 60s) && line.rfind("mesh ready", 0) != 0) {
+    }
+    EXPECT_EQ(line.rfind("mesh ready", 0), 0u) << "the run never said its mesh was ready: " << line;
     hosts_->SetLoss(loss);
     EXPECT_TRUE(hosts_->ok()) << hosts_->error();
-    auto report = RunSuite(out, "none", Suite(), env);
+    while (run.ReadLine(line, 280s)) {
+    }
+    EXPECT_EQ(run.Wait(10s), 0);
     hosts_->SetLoss(0);
+    auto report = ReadJson(out + "/report.json");
     // every case's instruction has a fixed ID: the next run needs services that have not seen it
     for (size_t i = first; i < up_.size(); ++i) {
       testing::Run({testing::Bin("groundcell"), "down", "--run-dir", up_[i]}, {}, 30s);
@@ -156,7 +167,9 @@ TEST_F(HostsTest, DiscoveryServerJoinsHostsWithoutMulticast) {
   }
   // the server on host 0; every participant of every host is its client
   const std::string server = hosts_->Address(0) + ":11811";
-  testing::Background ds(hosts_->In(0, {"fastdds", "discovery", "-i", "0", "-l", hosts_->Address(0), "-p", "11811"}));
+  // the server binary itself (`fastdds discovery` is a wrapper that would leave it running)
+  testing::Background ds(
+      hosts_->In(0, {"/usr/bin/fast-discovery-server", "-i", "0", "-l", hosts_->Address(0), "-p", "11811"}));
   std::string line;
   ASSERT_TRUE(ds.ReadLine(line, 10s)) << "fastdds discovery did not start";
   const std::map<std::string, std::string> env{{"ROS_DISCOVERY_SERVER", server}};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "gc_records_enums.hpp"
 #include "gc_records_fast.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/ids.hpp"
@@ -61,6 +62,23 @@ std::string ExpiredDetail(const groundcell::Provenance& p, int64_t now_wall_ns) 
   std::snprintf(b, sizeof b, "expired %.1f ms ago (%.0f ms after %s published it)", late_ms, held_ms,
                 p.publisher().c_str());
   return b;
+}
+
+std::string EvidencePastWallLimit(const std::vector<groundcell::EvidenceLink>& evidence, const CellConfig& cell,
+                                  int64_t now_wall_ns) {
+  for (const groundcell::EvidenceLink& e : evidence) {
+    if (e.observed_wall_ns() <= 0 || e.kind() == EVIDENCE_KIND_CALIBRATION) continue;
+    const auto limit = cell.freshness_s.find(e.kind());
+    if (limit == cell.freshness_s.end()) continue;
+    const double age_s = static_cast<double>(now_wall_ns - e.observed_wall_ns()) / 1e9;
+    if (age_s <= limit->second) continue;
+    char b[200];
+    std::snprintf(b, sizeof b, " was observed %.3f s ago on the wall clock, past the %s limit of %.3f s", age_s,
+                  std::string(idl::ToString(e.kind())).c_str(), limit->second);
+    return std::string(idl::ToString(e.kind())) + (e.entity() != 0 ? " " + std::to_string(e.entity()) : "") + " (" +
+           e.field().to_string() + ")" + b;
+  }
+  return "";
 }
 
 groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage stage, uint64_t parent_id,

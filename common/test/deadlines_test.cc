@@ -104,6 +104,27 @@ TEST(Deadlines, ConsumerOfEachTopic) {
   EXPECT_EQ(ConsumerOf("gc/heartbeat"), STAGE_NONE);
 }
 
+TEST(Deadlines, EvidencePastItsWallClockLimitIsNamed) {
+  const CellConfig cell = LoadCell(DefaultCellFile());
+  const double limit = cell.freshness_s.at(EVIDENCE_KIND_INSTANCE);
+  const int64_t observed = 1'000'000'000'000;
+  groundcell::EvidenceLink e;
+  e.kind(EVIDENCE_KIND_INSTANCE);
+  e.entity(3);
+  e.field("pose");
+  e.observed_wall_ns(observed);
+  groundcell::EvidenceLink calibration;  // no observation time: never aged
+  calibration.kind(EVIDENCE_KIND_CALIBRATION);
+  const std::vector<groundcell::EvidenceLink> evidence{calibration, e};
+  const auto at = [&](double s) { return observed + static_cast<int64_t>(s * 1e9); };
+  EXPECT_EQ(EvidencePastWallLimit(evidence, cell, at(limit * 0.9)), "");
+  const std::string aged = EvidencePastWallLimit(evidence, cell, at(limit + 0.25));
+  EXPECT_EQ(aged.rfind("instance 3 (pose) was observed ", 0), 0u) << aged;
+  EXPECT_NE(aged.find("past the instance limit"), std::string::npos) << aged;
+  e.observed_wall_ns(0);  // a replay judged on the recording clock: no wall-clock age
+  EXPECT_EQ(EvidencePastWallLimit({e}, cell, at(100)), "");
+}
+
 TEST(Deadlines, PipelineTopicsCarryTheDefaultCellsBudgetsAsDeadlineAndLifespan) {
   const CellConfig cell = LoadCell(DefaultCellFile());
   for (const std::string file : {"groundcell.xml", "groundcell_udpv4.xml"}) {

@@ -76,8 +76,16 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
       const double wall_age_s = static_cast<double>(wall_age) / 1e9;
       d.max_wall_age_s = std::max(d.max_wall_age_s, wall_age_s);
       if (limit != cell_.freshness_s.end() && wall_age_s > limit->second) {
-        d.stale.push_back(what + F(" was observed %.3f s ago on the wall clock", wall_age_s) + ", past the " +
-                          std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second));
+        const double bound_age_s =
+            in.bound_wall_ns > 0 ? static_cast<double>(in.bound_wall_ns - e.observed_wall_ns()) / 1e9 : wall_age_s;
+        const std::string line = what + F(" was observed %.3f s ago on the wall clock", wall_age_s) + ", past the " +
+                                 std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second);
+        if (bound_age_s <= limit->second) {
+          d.aged_in_mesh.push_back(line + F("; it was %.3f s old when grounding bound it %.3f s earlier", bound_age_s,
+                                            wall_age_s - bound_age_s));
+        } else {
+          d.stale.push_back(line);
+        }
       }
     }
     if (e.arrival_time_s() > in.use_time_s + 1e-9) {
@@ -124,6 +132,12 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
     d.reason = REASON_STALE_OBSERVATION;
     d.detail = d.stale.front();
     if (d.stale.size() > 1) d.detail += " (+" + std::to_string(d.stale.size() - 1) + " more)";
+    return d;
+  }
+  if (!d.aged_in_mesh.empty()) {
+    d.reason = REASON_DEADLINE_MISSED;
+    d.detail = d.aged_in_mesh.front();
+    if (d.aged_in_mesh.size() > 1) d.detail += " (+" + std::to_string(d.aged_in_mesh.size() - 1) + " more)";
     return d;
   }
   d.pass = true;

@@ -7,6 +7,8 @@
 // - the calibration generation is older than the cell's, or
 // - a newer observation (observed by the use time, even if it arrived too late for grounding)
 //   moved, lost or changed a bound entity.
+// Evidence within its wall-clock limit when grounding bound it and past it only at use aged while
+// the record waited in the mesh: that is reject(deadline_missed), the mesh's delay.
 #pragma once
 
 #include <string>
@@ -23,6 +25,12 @@ struct FreshnessInput {
   std::vector<const groundcell::SceneSnapshot*> observed;  // every snapshot observed by the use time
   double use_time_s = 0;
   int64_t use_wall_ns = 0;  // when the gate uses the evidence on the wall clock (0: judge the recording clock only)
+  /**
+   * When grounding bound the evidence (its record's publication, wall clock; 0: unknown). Evidence
+   * within its limit then and past it at use aged while the record waited in the mesh: that is
+   * the mesh's delay, reject(deadline_missed), not evidence the instruction was given on.
+   */
+  int64_t bound_wall_ns = 0;
 };
 
 struct FreshnessDecision {
@@ -30,6 +38,7 @@ struct FreshnessDecision {
   Reason reason = REASON_NONE;
   std::string detail;
   std::vector<std::string> stale;                  // one line per stale piece of evidence
+  std::vector<std::string> aged_in_mesh;           // fresh when bound, past its wall-clock limit at use
   std::vector<groundcell::EvidenceLink> evidence;  // the task's links with their use time
   double max_age_s = 0;                            // oldest evidence at use time (recording clock)
   double max_wall_age_s = 0;                       // oldest evidence when used (wall clock)

@@ -55,6 +55,7 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
   in.bound = bound;
   in.use_time_s = use_time;
   in.use_wall_ns = WallNowNs();
+  in.bound_wall_ns = t.prov().published_wall_ns();
   bool settled = false;
   in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
   if (!settled) return false;

@@ -91,6 +91,15 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
     PublishVerdict(p, d.reason, d.detail, d.failing_pose, d.collision_pair);
     return true;
   }
+  // never a projection on evidence past its wall-clock limit: fresh at the freshness gate, it
+  // aged while the proposal waited in the mesh
+  const std::vector<groundcell::EvidenceLink> evidence(p.evidence().begin(), p.evidence().end());
+  if (const std::string aged = EvidencePastWallLimit(evidence, core_.cell(), WallNowNs()); !aged.empty()) {
+    ctx_.log().warn("deadline_missed: proposal {}: {}", HexU64(p.id()), aged);
+    PublishVerdict(p, REASON_DEADLINE_MISSED, aged + "; it aged while the proposal waited in the mesh, nothing is projected",
+                   std::nullopt, "");
+    return true;
+  }
   groundcell::Projected r;
   r.parent_id(p.id());
   r.skills(p.skills());

@@ -131,6 +131,8 @@ int Run(const RunOptions& o) {
     std::fprintf(stderr, "groundcell run: perception did not answer discovery in 15 s\n");
     return 1;
   }
+  std::printf("mesh ready: %zu services, %zu of them on other hosts\n", services.size(), services.size() - local.size());
+  std::fflush(stdout);
 
   // every fault names a service of this deployment
   for (const SuiteCase& c : suite.cases) {

@@ -60,6 +60,16 @@ inline bool Expired(const groundcell::Provenance& p, int64_t now_wall_ns) {
 std::string ExpiredDetail(const groundcell::Provenance& p, int64_t now_wall_ns);
 
 /**
+ * The first piece of `evidence` whose wall-clock age at `now_wall_ns` is past the cell's limit
+ * for its kind ("instance 3 (pose) was observed 1.204 s ago on the wall clock, past the
+ * instance limit of 1.000 s"), or "" when none is. Evidence the freshness gate passed that is
+ * past its limit later aged while its record waited in the mesh: a gate about to publish on it
+ * refuses with deadline_missed (docs/architecture.md, "Evidence that aged in the mesh").
+ */
+std::string EvidencePastWallLimit(const std::vector<groundcell::EvidenceLink>& evidence, const CellConfig& cell,
+                                  int64_t now_wall_ns);
+
+/**
  * The terminal verdict of a turn that ran out of time while `stage` held its record `parent_id`:
  * reason deadline_missed (the stage did not answer in time) or gate_unavailable (it is lost or
  * stalled). Its ID depends on the turn only, so a gate and the watchdog closing the same turn
