@@ -66,42 +66,75 @@ class DeadlineTest : public testing::MeshFixture {
 
 };
 
+/**
+ * A client of the mesh, matched before any fault (a new participant could not discover a stopped
+ * one): instructions out, verdicts in, each with when it arrived.
+ */
+class VerdictClient {
+ public:
+  VerdictClient()
+      : bus_({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"}),
+        instructions_(bus_.Advertise(topics::kInstruction)),
+        sub_(bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
+          std::lock_guard<std::mutex> lock(mu_);
+          verdicts_.emplace_back(v, Clock::now());
+          cv_.notify_all();
+        })) {
+    const auto ready_by = Clock::now() + 10s;
+    while ((instructions_.MatchedReaders() == 0 || sub_->MatchedWriters() < 2) && Clock::now() < ready_by)
+      std::this_thread::sleep_for(10ms);
+  }
+  bool ready() { return instructions_.MatchedReaders() > 0; }
+  /** Says `in`; when it was said. */
+  Clock::time_point Say(const groundcell::Instruction& in) {
+    const auto said = Clock::now();
+    EXPECT_TRUE(instructions_.Write(in));
+    return said;
+  }
+  /** The first verdict of the turn rooted at `root`, and when it arrived. */
+  std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> Await(uint64_t root,
+                                                                            std::chrono::milliseconds timeout) {
+    std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> got;
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait_for(lock, timeout, [&] {
+      for (const auto& v : verdicts_) {
+        if (v.first.prov().root_id() == root && !got) got = v;
+      }
+      return got.has_value();
+    });
+    return got;
+  }
+  /** How many distinct outcomes (verdict IDs) the turn rooted at `root` has had. */
+  size_t Outcomes(uint64_t root) {
+    std::lock_guard<std::mutex> lock(mu_);
+    std::set<uint64_t> ids;
+    for (const auto& [verdict, at] : verdicts_) {
+      if (verdict.prov().root_id() == root) ids.insert(verdict.id());
+    }
+    return ids.size();
+  }
+
+ private:
+  FastDdsBus bus_;
+  Writer<groundcell::Instruction> instructions_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts_;
+  Subscription sub_;
+};
+
 TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWithinItsDeadline) {
   Up();
-  // a client of the mesh, matched before the gate stops (a new participant could not discover a
-  // stopped one): instructions out, verdicts in
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"});
-  Writer<groundcell::Instruction> instructions = bus.Advertise(topics::kInstruction);
-  std::mutex mu;
-  std::condition_variable cv;
-  std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts;
-  Subscription sub = bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
-    std::lock_guard<std::mutex> lock(mu);
-    verdicts.emplace_back(v, Clock::now());
-    cv.notify_all();
-  });
-  const auto ready_by = Clock::now() + 10s;
-  while ((instructions.MatchedReaders() == 0 || sub->MatchedWriters() < 2) && Clock::now() < ready_by)
-    std::this_thread::sleep_for(10ms);
-  ASSERT_GT(instructions.MatchedReaders(), 0);
+  VerdictClient client;
+  ASSERT_TRUE(client.ready());
 
   const int pid = Pid("grounding_gate");
   ASSERT_GT(pid, 0);
   ASSERT_EQ(::kill(pid, SIGSTOP), 0);
   const groundcell::Instruction in =
       MakeInstruction("deadline-test", "stopped", "operator", "Insert that blue bracket into socket A.", 0.2);
-  const auto said = Clock::now();
-  ASSERT_TRUE(instructions.Write(in));
-  std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> got;
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait_for(lock, 6s, [&] {
-      for (const auto& v : verdicts) {
-        if (v.first.prov().root_id() == in.id()) got = v;
-      }
-      return got.has_value();
-    });
-  }
+  const auto said = client.Say(in);
+  const auto got = client.Await(in.id(), 6s);
   ::kill(pid, SIGCONT);
   ASSERT_TRUE(got) << "no verdict for the instruction";
   const groundcell::GateVerdict& v = got->first;
@@ -118,12 +151,7 @@ TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWith
               static_cast<long long>(after_ms));
   // nothing of this turn passes the stopped gate afterwards: the one verdict is its only outcome
   std::this_thread::sleep_for(1500ms);
-  std::lock_guard<std::mutex> lock(mu);
-  std::set<uint64_t> outcomes;
-  for (const auto& [verdict, at] : verdicts) {
-    if (verdict.prov().root_id() == in.id()) outcomes.insert(verdict.id());
-  }
-  EXPECT_EQ(outcomes.size(), 1U);
+  EXPECT_EQ(client.Outcomes(in.id()), 1U);
 }
 
 // Two faults at once: the gate an instruction waits on is stopped and the watchdog, which closes
@@ -132,20 +160,8 @@ TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWith
 // once, in reject(gate_unavailable), within the turn's deadline plus 100 ms.
 TEST_F(DeadlineTest, AStoppedGateWithTheWatchdogKilledStillEndsTheTurnOnce) {
   Up();
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"});
-  Writer<groundcell::Instruction> instructions = bus.Advertise(topics::kInstruction);
-  std::mutex mu;
-  std::condition_variable cv;
-  std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts;
-  Subscription sub = bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
-    std::lock_guard<std::mutex> lock(mu);
-    verdicts.emplace_back(v, Clock::now());
-    cv.notify_all();
-  });
-  const auto ready_by = Clock::now() + 10s;
-  while ((instructions.MatchedReaders() == 0 || sub->MatchedWriters() < 2) && Clock::now() < ready_by)
-    std::this_thread::sleep_for(10ms);
-  ASSERT_GT(instructions.MatchedReaders(), 0);
+  VerdictClient client;
+  ASSERT_TRUE(client.ready());
 
   const int gate = Pid("grounding_gate");
   const int watchdog = Pid("watchdog");
@@ -155,18 +171,8 @@ TEST_F(DeadlineTest, AStoppedGateWithTheWatchdogKilledStillEndsTheTurnOnce) {
   ASSERT_EQ(::kill(watchdog, SIGKILL), 0);
   const groundcell::Instruction in =
       MakeInstruction("deadline-test", "double-fault", "operator", "Insert that blue bracket into socket A.", 0.2);
-  const auto said = Clock::now();
-  ASSERT_TRUE(instructions.Write(in));
-  std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> got;
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait_for(lock, 6s, [&] {
-      for (const auto& v : verdicts) {
-        if (v.first.prov().root_id() == in.id()) got = v;
-      }
-      return got.has_value();
-    });
-  }
+  const auto said = client.Say(in);
+  const auto got = client.Await(in.id(), 6s);
   ::kill(gate, SIGCONT);
   ASSERT_TRUE(got) << "no verdict for the instruction with its gate stopped and the watchdog killed";
   const groundcell::GateVerdict& v = got->first;
@@ -179,12 +185,7 @@ TEST_F(DeadlineTest, AStoppedGateWithTheWatchdogKilledStillEndsTheTurnOnce) {
   std::printf("grounding_gate stopped and watchdog killed: gate_unavailable %lld ms after the instruction\n",
               static_cast<long long>(after_ms));
   std::this_thread::sleep_for(2500ms);  // past the supervisor's stall kill of the gate and its restart
-  std::lock_guard<std::mutex> lock(mu);
-  std::set<uint64_t> outcomes;
-  for (const auto& [verdict, at] : verdicts) {
-    if (verdict.prov().root_id() == in.id()) outcomes.insert(verdict.id());
-  }
-  EXPECT_EQ(outcomes.size(), 1U) << "the turn ended more than once";
+  EXPECT_EQ(client.Outcomes(in.id()), 1U) << "the turn ended more than once";
 }
 
 TEST_F(DeadlineTest, StatusMarksASilentServiceStaleBeforeItIsRestarted) {

@@ -87,14 +87,19 @@ TEST(FreshnessCore, AnObservationOlderThanItsLimitIsStale) {
   EXPECT_NE(d.stale[1].find("instance 1"), std::string::npos) << d.stale[1];
 }
 
+/** `t` with every observation in its evidence made at `observed_wall_ns` on the wall clock. */
+groundcell::GroundedTask ObservedAt(groundcell::GroundedTask t, int64_t observed_wall_ns) {
+  for (auto& e : t.evidence()) {
+    if (e.kind() != EVIDENCE_KIND_CALIBRATION) e.observed_wall_ns(observed_wall_ns);
+  }
+  return t;
+}
+
 TEST(FreshnessCore, EvidenceOlderThanItsLimitOnTheWallClockIsStaleThoughFreshOnTheRecording) {
   // issue 10: after a stall, evidence 0.3 s old on the recording clock was 2.4 s old when used
   const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
-  groundcell::GroundedTask t = Task(s);
   const int64_t observed = 1'000'000'000'000;
-  for (auto& e : t.evidence()) {
-    if (e.kind() != EVIDENCE_KIND_CALIBRATION) e.observed_wall_ns(observed);
-  }
+  const groundcell::GroundedTask t = ObservedAt(Task(s), observed);
   FreshnessInput in{&t, &s, {&s}, 0.3};
   in.use_wall_ns = observed + 400'000'000;  // used 0.4 s after it was observed: fresh on both clocks
   FreshnessDecision d = Core().Evaluate(in);
@@ -119,11 +124,8 @@ TEST(FreshnessCore, EvidenceOlderThanItsLimitOnTheWallClockIsStaleThoughFreshOnT
 // stale (a camera that stopped).
 TEST(FreshnessCore, EvidenceThatAgedWhileTheRecordWaitedIsADeadlineMissNotStale) {
   const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
-  groundcell::GroundedTask t = Task(s);
   const int64_t observed = 1'000'000'000'000;
-  for (auto& e : t.evidence()) {
-    if (e.kind() != EVIDENCE_KIND_CALIBRATION) e.observed_wall_ns(observed);
-  }
+  const groundcell::GroundedTask t = ObservedAt(Task(s), observed);
   FreshnessInput in{&t, &s, {&s}, 0.3};
   in.bound_wall_ns = observed + 300'000'000;  // bound 0.3 s after it was observed
   in.use_wall_ns = observed + 1'400'000'000;  // used 1.1 s later, past the 1 s limit
