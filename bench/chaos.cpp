@@ -183,10 +183,12 @@ int main(int argc, char** argv) {
     std::map<std::string, size_t> outcomes;
     std::vector<std::string> wrong_examples, examples;
     std::vector<double> lost_at;  // when each lost instruction was sent, s from the start of the load
+    std::string lost_ids;         // the first few, to look up in the ledger (GC_BENCH_KEEP=1 keeps it)
     for (const auto& [id, s] : seen) {
       if (s.first_ns == 0) {
         ++lost;
         lost_at.push_back(static_cast<double>(s.sent_ns - start_ns) / 1e9);
+        if (lost <= 5) lost_ids += (lost_ids.empty() ? "" : ", ") + groundcell::HexU64(id);
         continue;
       }
       ++outcomes[s.outcome];
@@ -226,7 +228,8 @@ int main(int argc, char** argv) {
     for (const std::string& e : examples) std::printf("  %s\n", e.c_str());
     if (!lost_at.empty()) {
       std::sort(lost_at.begin(), lost_at.end());
-      std::printf("  lost: sent from %.2f s to %.2f s (n %zu)\n", lost_at.front(), lost_at.back(), lost_at.size());
+      std::printf("  lost: sent from %.2f s to %.2f s (n %zu; first: %s)\n", lost_at.front(), lost_at.back(),
+                  lost_at.size(), lost_ids.c_str());
     }
     std::printf("\n| at (s) | fault | service | pid | recovery (ms) | note |\n|---|---|---|---|---|---|\n");
     std::vector<double> kill_ms, stop_ms;

@@ -7,6 +7,7 @@ stall_restart: 2 s          # a stopped service silent this long is killed and r
 services:
   - name: watchdog
     exec: gc-watchdog
+    nice: -5                    # the safety net gets the CPU first when the cell is overloaded
     restart: always
     max_restarts: 20
     restart_backoff: 200 ms

@@ -8,8 +8,10 @@
 // mesh finds itself through a Fast DDS Discovery Server (`fastdds discovery`) named in
 // ROS_DISCOVERY_SERVER, and not without it. docs/hosts.md.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -47,6 +49,17 @@ class HostsTest : public ::testing::Test {
   }
   void TearDown() override {
     for (const std::string& d : up_) testing::Run({testing::Bin("groundcell"), "down", "--run-dir", d}, {}, 30s);
+    // nothing of this test's meshes may outlive it (a leak would stay in CI): say so, and stop it
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+      const std::string pid = e.path().filename().string();
+      if (pid.find_first_not_of("0123456789") != std::string::npos || std::stoi(pid) == ::getpid()) continue;
+      std::ifstream in(e.path() / "cmdline");
+      std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (cmd.find(dir_) == std::string::npos) continue;
+      std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+      ADD_FAILURE() << "left running after groundcell down: pid " << pid << ": " << cmd;
+      ::kill(std::stoi(pid), SIGKILL);
+    }
   }
   /** `groundcell up` of `services` on `host`, perception allowed to read `frames`. */
   void Up(const std::string& name, int host, const std::string& services, const std::string& frames) {

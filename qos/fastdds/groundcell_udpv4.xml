@@ -2,7 +2,11 @@
 <!--
   groundcell QoS profiles for a mesh that spans hosts (or network namespaces): UDPv4 on every
   interface with multicast discovery. The topic profiles are the same as in groundcell.xml, the
-  single-host default (a test checks that they match).
+  single-host default (a test checks that they match), but for the writers' heartbeat period:
+  10 ms here (<times>), so a datagram lost on a link is resent within a stage's budget; Fast
+  DDS's default 3 s would let the record's lifespan run out first. The single-host profile keeps
+  the default: on loopback nothing is lost but under overload, and there the extra heartbeats
+  cost more than they save (docs/hosts.md).
 
   No intraprocess delivery (library_settings): with it, a service deadlocked under faults. Fast
   DDS 2.9 calls a reader's listener with that reader's mutex held, and delivers a sample written

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "gc_records_enums.hpp"
 
@@ -32,6 +33,17 @@ const groundcell::FixtureObservation* FindFixture(const groundcell::SceneSnapsho
 double Distance(const groundcell::Pose3& a, const groundcell::Pose3& b) {
   return std::sqrt(std::pow(a.position()[0] - b.position()[0], 2) + std::pow(a.position()[1] - b.position()[1], 2) +
                    std::pow(a.position()[2] - b.position()[2], 2));
+}
+
+/** Wall-clock age at use of the newest observation of the bound scene at hand (infinity: none). */
+double NewestObservationAge(const FreshnessInput& in) {
+  double best = std::numeric_limits<double>::infinity();
+  if (in.bound == nullptr || in.use_wall_ns <= 0) return best;
+  for (const groundcell::SceneSnapshot* s : in.observed) {
+    if (s->observed_wall_ns() <= 0 || s->scene() != in.bound->scene()) continue;
+    best = std::min(best, static_cast<double>(in.use_wall_ns - s->observed_wall_ns()) / 1e9);
+  }
+  return best;
 }
 
 }  // namespace
@@ -76,13 +88,17 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
       const double wall_age_s = static_cast<double>(wall_age) / 1e9;
       d.max_wall_age_s = std::max(d.max_wall_age_s, wall_age_s);
       if (limit != cell_.freshness_s.end() && wall_age_s > limit->second) {
-        const double bound_age_s =
-            in.bound_wall_ns > 0 ? static_cast<double>(in.bound_wall_ns - e.observed_wall_ns()) / 1e9 : wall_age_s;
         const std::string line = what + F(" was observed %.3f s ago on the wall clock", wall_age_s) + ", past the " +
                                  std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second);
-        if (bound_age_s <= limit->second) {
-          d.aged_in_mesh.push_back(line + F("; it was %.3f s old when grounding bound it %.3f s earlier", bound_age_s,
-                                            wall_age_s - bound_age_s));
+        const double said_age_s =
+            in.said_wall_ns > 0 ? static_cast<double>(in.said_wall_ns - e.observed_wall_ns()) / 1e9 : wall_age_s;
+        const double newest_age_s = NewestObservationAge(in);
+        if (said_age_s <= limit->second) {
+          d.aged_in_mesh.push_back(line + F("; it was %.3f s old when the turn began %.3f s before", said_age_s,
+                                            static_cast<double>(in.use_wall_ns - in.said_wall_ns) / 1e9));
+        } else if (newest_age_s <= limit->second) {
+          d.aged_in_mesh.push_back(line + F("; a newer observation of the scene, %.3f s old, came too late to be bound",
+                                            newest_age_s));
         } else {
           d.stale.push_back(line);
         }

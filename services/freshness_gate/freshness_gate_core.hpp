@@ -7,8 +7,9 @@
 // - the calibration generation is older than the cell's, or
 // - a newer observation (observed by the use time, even if it arrived too late for grounding)
 //   moved, lost or changed a bound entity.
-// Evidence within its wall-clock limit when grounding bound it and past it only at use aged while
-// the record waited in the mesh: that is reject(deadline_missed), the mesh's delay.
+// Evidence that was within its wall-clock limit when the turn began, or is past it while a newer
+// observation within the limit is at hand, aged while the record waited in the mesh: that is
+// reject(deadline_missed), the mesh's delay, never stale_observation.
 #pragma once
 
 #include <string>
@@ -26,11 +27,12 @@ struct FreshnessInput {
   double use_time_s = 0;
   int64_t use_wall_ns = 0;  // when the gate uses the evidence on the wall clock (0: judge the recording clock only)
   /**
-   * When grounding bound the evidence (its record's publication, wall clock; 0: unknown). Evidence
-   * within its limit then and past it at use aged while the record waited in the mesh: that is
-   * the mesh's delay, reject(deadline_missed), not evidence the instruction was given on.
+   * When the turn began: its instruction or answer was said (wall clock; 0: unknown). Evidence
+   * within its limit then, or older evidence while a newer observation of the scene within its
+   * limit is at hand (the camera is alive, the binding came late), aged while the record waited
+   * in the mesh: that is the mesh's delay, reject(deadline_missed), not stale evidence.
    */
-  int64_t bound_wall_ns = 0;
+  int64_t said_wall_ns = 0;
 };
 
 struct FreshnessDecision {
@@ -38,7 +40,7 @@ struct FreshnessDecision {
   Reason reason = REASON_NONE;
   std::string detail;
   std::vector<std::string> stale;                  // one line per stale piece of evidence
-  std::vector<std::string> aged_in_mesh;           // fresh when bound, past its wall-clock limit at use
+  std::vector<std::string> aged_in_mesh;           // fresh when the turn began, past its wall-clock limit at use
   std::vector<groundcell::EvidenceLink> evidence;  // the task's links with their use time
   double max_age_s = 0;                            // oldest evidence at use time (recording clock)
   double max_wall_age_s = 0;                       // oldest evidence when used (wall clock)

@@ -55,7 +55,10 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
   in.bound = bound;
   in.use_time_s = use_time;
   in.use_wall_ns = WallNowNs();
-  in.bound_wall_ns = t.prov().published_wall_ns();
+  // the turn's deadline is when it was said plus the end-to-end budget
+  if (t.prov().deadline_wall_ns() > 0) {
+    in.said_wall_ns = t.prov().deadline_wall_ns() - static_cast<int64_t>(core_.cell().budgets.end_to_end_s * 1e9);
+  }
   bool settled = false;
   in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
   if (!settled) return false;

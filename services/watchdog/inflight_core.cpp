@@ -50,9 +50,10 @@ void InflightCore::OnVerdict(const groundcell::Provenance& prov, int64_t now_wal
   if (prov.turn_id() != 0) Forget(prov.turn_id(), now_wall_ns);
 }
 
-std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns) {
+std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max) {
   std::vector<Due> due;
   for (const auto& [turn, t] : turns_) {
+    if (due.size() >= max) break;
     if (now_wall_ns < t.expires_wall_ns + grace_ns) continue;
     due.push_back(t.held);
     // a record without its own expiry was held to the turn's deadline: say that one

@@ -36,8 +36,8 @@ class InflightCore {
     groundcell::Provenance prov;    // that record's provenance (turn, deadline, expiry)
     std::vector<groundcell::GatePass> lineage;
   };
-  /** Turns whose expiry passed more than `grace_ns` ago; they are forgotten once returned. */
-  std::vector<Due> TakeDue(int64_t now_wall_ns, int64_t grace_ns);
+  /** Turns whose expiry passed more than `grace_ns` ago, at most `max`; they are forgotten once returned. */
+  std::vector<Due> TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max = SIZE_MAX);
 
   size_t in_flight() const { return turns_.size(); }
 

@@ -23,6 +23,9 @@ bool Unavailable(HealthState h) {
   return h == HEALTH_STATE_NONE || h == HEALTH_STATE_LOST || h == HEALTH_STATE_STALLED || h == HEALTH_STATE_STOPPED;
 }
 
+/** Turns closed per tick while a record waits for the service mutex. */
+constexpr size_t kCloseBatch = 8;
+
 }  // namespace
 
 Watchdog::Watchdog(ServiceContext& ctx)
@@ -77,7 +80,11 @@ void Watchdog::Tick() {
   if (!inflight_) return;
   const int64_t now = WallNowNs();
   if (now - lag_since_ns_ > 1'000'000'000) lag_ns_ = 0;  // the lag of the last second only
-  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs + lag_ns_)) {
+  // A record waiting for the mutex may be the answer to a turn about to be closed: with one
+  // waiting, close a few turns and let it in (the next tick, 10 ms on, closes more), so a gate's
+  // verdict read late is never followed by a second outcome from the watchdog.
+  const size_t batch = ctx_.InputWaiting() ? kCloseBatch : SIZE_MAX;
+  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs + lag_ns_, batch)) {
     const std::string service = ServiceOfStage(d.waiting_on);
     const HealthState health = core_.HealthOf(service);
     // unavailable now, or at some time while the record waited for it (lost and restarted since)

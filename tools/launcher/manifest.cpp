@@ -58,6 +58,8 @@ Manifest LoadManifest(const std::string& path) {
     if (spec.restart_backoff_s < 0 || spec.restart_backoff_s > 60) s.Fail("restart_backoff", "must be 0..60 s");
     spec.stop_timeout_s = s.OptQuantity("stop_timeout", Dimension::kTime).value_or(5.0);
     if (spec.stop_timeout_s <= 0 || spec.stop_timeout_s > 60) s.Fail("stop_timeout", "must be above 0 and at most 60 s");
+    spec.nice = static_cast<int>(s.OptInt("nice").value_or(0));
+    if (spec.nice < -20 || spec.nice > 19) s.Fail("nice", "must be -20..19");
     s.Finish();
     m.services.push_back(std::move(spec));
   }

@@ -17,6 +17,8 @@ struct ServiceSpec {
   int max_restarts = 5;
   double restart_backoff_s = 0.2;
   double stop_timeout_s = 5.0;
+  /** Scheduling niceness, -20 (first) to 19; below 0 needs root (else the service runs at 0, said in its log). */
+  int nice = 0;
 };
 
 struct Manifest {

@@ -4,6 +4,9 @@
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
+
+#include <cstring>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -203,6 +206,12 @@ int Supervisor::Run() {
         ::dup2(out, 2);
       }
       if (nul >= 0) ::dup2(nul, 0);
+      if (const int nice = manifest_.services[i].nice; nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0) {
+        const std::string why = "supervisor: nice " + std::to_string(nice) + " not applied: " + std::strerror(errno) + "\n";
+        if (::write(2, why.data(), why.size()) < 0) {
+          // nothing more to say: the service starts at its inherited niceness
+        }
+      }
       ::execv(l.argv[0], l.argv.data());
       ::_exit(127);
     }

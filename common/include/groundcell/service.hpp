@@ -105,7 +105,9 @@ class ServiceContext {
                          std::function<void(uint64_t)> on_deadline_missed = {}) {
     using Handler = std::function<void(const T&, const SampleInfo&)>;
     auto deliver = [this](const Handler& f, const T& s, const SampleInfo& i) {
+      inputs_waiting_.fetch_add(1, std::memory_order_relaxed);
       std::lock_guard<std::recursive_mutex> lock(mu_);
+      inputs_waiting_.fetch_sub(1, std::memory_order_relaxed);
       if (stopping_) return;
       {
         Busy busy(progress_);
@@ -154,6 +156,11 @@ class ServiceContext {
   template <class T>
   AnswerWriter<T> AdvertiseAnswers(const Topic<T>& topic);
   std::recursive_mutex& mutex() { return mu_; }
+  /**
+   * Whether a record has arrived and its callback waits for the service mutex: a tick doing
+   * long work under the mutex (the watchdog closing turns) should let it in first.
+   */
+  bool InputWaiting() const { return inputs_waiting_.load(std::memory_order_relaxed) > 0; }
   Progress& progress() { return progress_; }
   /**
    * Whether input `id` is met for the first time: not delivered before in this run (a
@@ -239,6 +246,7 @@ class ServiceContext {
   bool journal_problem_logged_ = false;
   int64_t started_wall_ns_ = 0;
   std::atomic<int64_t> input_delay_ns_{0};
+  std::atomic<int> inputs_waiting_{0};  // typed callbacks waiting for mu_
   DelayLine delay_line_;
 };
 

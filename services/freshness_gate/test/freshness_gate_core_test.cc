@@ -118,28 +118,39 @@ TEST(FreshnessCore, EvidenceOlderThanItsLimitOnTheWallClockIsStaleThoughFreshOnT
   EXPECT_TRUE(Core().Evaluate(in).pass);
 }
 
-// Evidence fresh when grounding bound it that aged past its limit while the record waited in the
-// mesh (a stalled or overloaded gate) is the mesh's delay, not the instruction's evidence: an
-// honest deadline_missed, never stale_observation. Evidence already past its limit when bound is
-// stale (a camera that stopped).
+// Evidence fresh when the turn began that aged past its limit while the record waited in the mesh
+// (a stalled or overloaded gate) is the mesh's delay, not the instruction's evidence: an honest
+// deadline_missed, never stale_observation; so is older evidence bound while a newer observation
+// within the limit is at hand (the binding came late). Evidence already past its limit when the
+// turn began, with nothing newer, is stale (a camera that stopped).
 TEST(FreshnessCore, EvidenceThatAgedWhileTheRecordWaitedIsADeadlineMissNotStale) {
   const groundcell::SceneSnapshot s = Snap(10, 0, 0.0, 0.40);
   const int64_t observed = 1'000'000'000'000;
   const groundcell::GroundedTask t = ObservedAt(Task(s), observed);
   FreshnessInput in{&t, &s, {&s}, 0.3};
-  in.bound_wall_ns = observed + 300'000'000;  // bound 0.3 s after it was observed
+  in.said_wall_ns = observed + 300'000'000;   // said 0.3 s after it was observed
   in.use_wall_ns = observed + 1'400'000'000;  // used 1.1 s later, past the 1 s limit
   FreshnessDecision d = Core().Evaluate(in);
   EXPECT_FALSE(d.pass);
   EXPECT_EQ(d.reason, REASON_DEADLINE_MISSED) << d.detail;
   EXPECT_TRUE(d.stale.empty());
   EXPECT_NE(d.detail.find("was observed 1.400 s ago on the wall clock"), std::string::npos) << d.detail;
-  EXPECT_NE(d.detail.find("it was 0.300 s old when grounding bound it 1.100 s earlier"), std::string::npos) << d.detail;
-  in.bound_wall_ns = observed + 1'200'000'000;  // already past its limit when bound
+  EXPECT_NE(d.detail.find("it was 0.300 s old when the turn began 1.100 s before"), std::string::npos) << d.detail;
+  in.said_wall_ns = observed + 1'200'000'000;  // already past its limit when said, nothing newer
   d = Core().Evaluate(in);
   EXPECT_EQ(d.reason, REASON_STALE_OBSERVATION) << d.detail;
+  // a newer observation of the scene, 0.2 s old, is at hand: the camera is alive, the binding was late
+  groundcell::SceneSnapshot newer = Snap(11, 1, 1.2, 0.40);
+  newer.observed_wall_ns(observed + 1'200'000'000);
+  in.observed = {&s, &newer};
+  d = Core().Evaluate(in);
+  EXPECT_EQ(d.reason, REASON_DEADLINE_MISSED) << d.detail;
+  EXPECT_NE(d.detail.find("a newer observation of the scene, 0.200 s old, came too late to be bound"),
+            std::string::npos)
+      << d.detail;
   // stale on the recording clock as well: stale, whatever happened on the way
-  in.bound_wall_ns = observed + 300'000'000;
+  in.observed = {&s};
+  in.said_wall_ns = observed + 300'000'000;
   in.use_time_s = 1.6;
   d = Core().Evaluate(in);
   EXPECT_EQ(d.reason, REASON_STALE_OBSERVATION) << d.detail;

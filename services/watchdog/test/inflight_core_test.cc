@@ -17,6 +17,15 @@ groundcell::Provenance Prov(uint64_t turn, int64_t expires) {
   return p;
 }
 
+TEST(InflightCore, AtMostMaxDueTurnsAreTakenAndTheRestStayFollowed) {
+  InflightCore c(STAGE_GEOMETRY);
+  for (uint64_t turn = 1; turn <= 5; ++turn) c.OnRecord("gc/instruction", turn, Prov(turn, 100 * kMs), {}, 0);
+  EXPECT_EQ(c.TakeDue(500 * kMs, 0, 2).size(), 2U);
+  EXPECT_EQ(c.in_flight(), 3U);
+  EXPECT_EQ(c.TakeDue(500 * kMs, 0).size(), 3U);
+  EXPECT_EQ(c.in_flight(), 0U);
+}
+
 TEST(InflightCore, DueAtItsRecordsExpiryPlusGraceWaitingOnTheNextStage) {
   InflightCore c(STAGE_GEOMETRY);
   c.OnRecord("gc/instruction", 1, Prov(1, 100 * kMs), {}, 0);

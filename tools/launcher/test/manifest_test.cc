@@ -41,6 +41,7 @@ TEST(Manifest, DeployCellYaml) {
     EXPECT_DOUBLE_EQ(s.restart_backoff_s, 0.2);
     EXPECT_DOUBLE_EQ(s.stop_timeout_s, 5.0);
     EXPECT_TRUE(s.args.empty());
+    EXPECT_EQ(s.nice, s.name == "watchdog" ? -5 : 0);  // the safety net first under overload
   }
 }
 
@@ -215,6 +216,7 @@ TEST_F(ManifestFileTest, UnknownVersion) {
 
 TEST_F(ManifestFileTest, OtherBadValues) {
   EXPECT_EQ(Bad(Head() + "  - name: a\n    exec: x\n    max_restarts: -1\n").key(), "services[0].max_restarts");
+  EXPECT_EQ(Bad(Head() + "  - name: a\n    exec: x\n    nice: -21\n").key(), "services[0].nice");
   EXPECT_EQ(Bad(Head() + "  - name: a\n    exec: x\n    restart_backoff: 0.2\n").key(),
             "services[0].restart_backoff");
   EXPECT_EQ(Bad(Head() + "  - name: a\n    exec: x\n    stop_timeout: 0 s\n").key(), "services[0].stop_timeout");
