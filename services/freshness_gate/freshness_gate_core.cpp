@@ -60,6 +60,7 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
   } else if (!cell_.cameras.empty()) {
     cell_generation = cell_.cameras.front().calibration_generation;
   }
+  const double newest_age_s = NewestObservationAge(in);  // the camera's latest view at hand
   for (const auto& link : t.evidence()) {
     groundcell::EvidenceLink e = link;
     e.use_time_s(in.use_time_s);
@@ -92,7 +93,6 @@ FreshnessDecision FreshnessCore::Evaluate(const FreshnessInput& in) const {
                                  std::string(idl::ToString(e.kind())) + F(" limit of %.3f s", limit->second);
         const double said_age_s =
             in.said_wall_ns > 0 ? static_cast<double>(in.said_wall_ns - e.observed_wall_ns()) / 1e9 : wall_age_s;
-        const double newest_age_s = NewestObservationAge(in);
         if (said_age_s <= limit->second) {
           d.aged_in_mesh.push_back(line + F("; it was %.3f s old when the turn began %.3f s before", said_age_s,
                                             static_cast<double>(in.use_wall_ns - in.said_wall_ns) / 1e9));

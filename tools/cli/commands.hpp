@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace groundcell::launcher {
+struct Manifest;
+}
+
 namespace groundcell::cli {
 
 /** Where a command finds its mesh. */
@@ -31,7 +35,7 @@ int Up(const UpOptions& o);
  * none when it is {"none"}. Error naming the manifest's services when `only` names one it does
  * not have.
  */
-std::vector<std::string> HostShare(const std::string& manifest, const std::vector<std::string>& only);
+std::vector<std::string> HostShare(const launcher::Manifest& manifest, const std::vector<std::string>& only);
 
 struct DownOptions {
   MeshLocation where;

@@ -89,8 +89,7 @@ bool WaitGone(int pid, double timeout_s) {
 
 std::string BinDir() { return std::filesystem::read_symlink("/proc/self/exe").parent_path().string(); }
 
-std::vector<std::string> HostShare(const std::string& manifest_file, const std::vector<std::string>& only) {
-  const launcher::Manifest manifest = launcher::LoadManifest(manifest_file);
+std::vector<std::string> HostShare(const launcher::Manifest& manifest, const std::vector<std::string>& only) {
   std::vector<std::string> names;
   for (const auto& s : manifest.services) names.push_back(s.name);
   if (only.empty()) return names;
@@ -99,7 +98,7 @@ std::vector<std::string> HostShare(const std::string& manifest_file, const std::
     if (std::find(names.begin(), names.end(), o) == names.end()) {
       std::string all;
       for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-      throw Error("--services: no service '" + o + "' in " + manifest_file + " (" + all + ")");
+      throw Error("--services: no service '" + o + "' in " + manifest.file + " (" + all + ")");
     }
   }
   std::vector<std::string> share;
@@ -115,7 +114,7 @@ int Up(const UpOptions& o) {
   std::string cell;
   try {
     manifest = launcher::LoadManifest(o.manifest);
-    const std::vector<std::string> share = HostShare(o.manifest, o.services);
+    const std::vector<std::string> share = HostShare(manifest, o.services);
     for (const auto& s : manifest.services) deployed.push_back(s.name);
     if (share.empty()) throw Error("--services none: nothing to start");
     std::erase_if(manifest.services, [&](const launcher::ServiceSpec& s) {

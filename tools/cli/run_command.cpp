@@ -20,6 +20,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/run_paths.hpp"
+#include "manifest.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
 #include "run_report.hpp"
@@ -40,8 +41,9 @@ int Run(const RunOptions& o) {
   bool starts_some = false;           // `--services none`: every service runs on other hosts
   try {
     suite = LoadSuite(o.suite);
-    services = HostShare(o.manifest, {});
-    starts_some = !HostShare(o.manifest, o.services).empty();
+    const launcher::Manifest manifest = launcher::LoadManifest(o.manifest);
+    services = HostShare(manifest, {});
+    starts_some = !HostShare(manifest, o.services).empty();
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell run: %s\n", e.what());
     return 2;

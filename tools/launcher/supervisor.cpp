@@ -5,12 +5,11 @@
 #include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
-
-#include <cstring>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -129,12 +128,14 @@ int Supervisor::Run() {
   st.run_dir = options_.run_dir;
   st.started_wall_ns = WallNowNs();
 
-  std::string deployed;  // every service knows the deployment (the watchdog: where a turn ends)
-  for (const ServiceSpec& spec : manifest_.services) deployed += (deployed.empty() ? "" : ",") + spec.name;
-  if (!options_.deployed.empty()) {
-    deployed.clear();
-    for (const std::string& name : options_.deployed) deployed += (deployed.empty() ? "" : ",") + name;
+  // every service knows the whole deployment (the watchdog: where a turn ends), also the
+  // services of other hosts when this supervisor runs one host's share
+  std::vector<std::string> names = options_.deployed;
+  if (names.empty()) {
+    for (const ServiceSpec& spec : manifest_.services) names.push_back(spec.name);
   }
+  std::string deployed;
+  for (const std::string& name : names) deployed += (deployed.empty() ? "" : ",") + name;
   std::vector<Launch> launches(manifest_.services.size());
   std::vector<int64_t> restart_at(manifest_.services.size(), 0);
   for (size_t i = 0; i < manifest_.services.size(); ++i) {
