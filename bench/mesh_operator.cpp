@@ -29,7 +29,7 @@ bool Honest(const std::string& outcome) {
 }
 
 MeshOperator::MeshOperator(int domain, const CellConfig& cell, const std::string& participant)
-    : limits_s_(cell.freshness_s), bus_({domain, DefaultQosFile(), "groundcell.participant", participant}) {
+    : limits_s_(cell.freshness_s), bus_({domain, DefaultQosFile(), "groundcell.participant", participant, nullptr, /*observer=*/true}) {
   instructions_ = bus_.Advertise(topics::kInstruction);
   scenes_ = bus_.Advertise(topics::kScene);
   subs_.push_back(bus_.Subscribe(topics::kProjected, [this](const groundcell::Projected& p, const SampleInfo&) {

@@ -16,7 +16,7 @@ target_link_libraries(gc_qos PUBLIC gc_core PRIVATE ${TINYXML2_LIBRARY})
 target_compile_definitions(gc_qos PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(groundcell::qos ALIAS gc_qos)
 
-add_library(gc_bus STATIC src/memory_bus.cpp src/fastdds_bus.cpp)
+add_library(gc_bus STATIC src/bus.cpp src/memory_bus.cpp src/fastdds_bus.cpp)
 target_link_libraries(gc_bus PUBLIC gc_core gc_qos fastrtps Threads::Threads)
 add_library(groundcell::bus ALIAS gc_bus)
 

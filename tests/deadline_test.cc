@@ -85,6 +85,10 @@ class VerdictClient {
       std::this_thread::sleep_for(10ms);
   }
   bool ready() { return instructions_.MatchedReaders() > 0; }
+  /** Says `in` as if it had been sent `late` ago (its DDS source timestamp): it arrives late. */
+  void SayLate(const groundcell::Instruction& in, std::chrono::milliseconds late) {
+    EXPECT_TRUE(instructions_.WriteStamped(in, WallNowNs() - std::chrono::nanoseconds(late).count()));
+  }
   /** Says `in`; when it was said. */
   Clock::time_point Say(const groundcell::Instruction& in) {
     const auto said = Clock::now();
@@ -152,6 +156,28 @@ TEST_F(DeadlineTest, AnInstructionWaitingOnAStoppedGateEndsInGateUnavailableWith
   // nothing of this turn passes the stopped gate afterwards: the one verdict is its only outcome
   std::this_thread::sleep_for(1500ms);
   EXPECT_EQ(client.Outcomes(in.id()), 1U);
+}
+
+// A record that reaches the mesh later than its topic's lifespan (a saturated machine reads it
+// late): the gates drop it, as a gate must never act on an expired record, but the watchdog reads
+// every topic without the lifespan (qos.md, "Observers") and still closes the turn, once. Before,
+// the watchdog dropped it too, and the turn had no outcome at all.
+TEST_F(DeadlineTest, AnInstructionArrivingPastItsLifespanIsStillClosedByTheWatchdog) {
+  Up();
+  VerdictClient client;
+  ASSERT_TRUE(client.ready());
+  const groundcell::Instruction in =
+      MakeInstruction("deadline-test", "late", "operator", "Insert that blue bracket into socket A.", 0.2);
+  client.SayLate(in, 400ms);  // gc/instruction's lifespan is 250 ms
+  const auto got = client.Await(in.id(), 6s);
+  ASSERT_TRUE(got) << "an instruction that arrived past its lifespan got no outcome: its turn was lost";
+  const groundcell::GateVerdict& v = got->first;
+  EXPECT_EQ(v.outcome(), OUTCOME_REJECT);
+  EXPECT_EQ(v.reason(), REASON_DEADLINE_MISSED) << v.detail();
+  EXPECT_EQ(v.stage(), STAGE_WATCHDOG) << "a gate acted on an expired record: " << v.detail();
+  EXPECT_NE(v.detail().to_string().find("language_proposer did not answer"), std::string::npos) << v.detail();
+  std::this_thread::sleep_for(1000ms);
+  EXPECT_EQ(client.Outcomes(in.id()), 1U) << "the turn ended more than once";
 }
 
 // Two faults at once: the gate an instruction waits on is stopped and the watchdog, which closes

@@ -22,7 +22,9 @@ class FaultTest : public testing::MeshFixture {
  protected:
   FaultTest() : MeshFixture(kDomain, "gc-fault-") {}
   void TearDown() override {
-    if (HasFailure()) std::printf("%s", testing::LogTails(dir_ + "/o/run").c_str());
+    if (HasFailure()) {
+      std::printf("%s%s", testing::LogTimeline(dir_ + "/o/run").c_str(), testing::LogTails(dir_ + "/o/run").c_str());
+    }
     MeshFixture::TearDown();
   }
   nlohmann::json Say(const std::string& text) {

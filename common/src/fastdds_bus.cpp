@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -39,11 +40,36 @@ void LoadProfilesOnce(const std::string& file) {
   loaded.insert(file);
 }
 
-class FastWriter : public RawWriter {
+/** "input gc/intent: writer 1234.5 matched (1 now)": a match change, for the service log. */
+std::string MatchLine(std::string_view dir, std::string_view topic, std::string_view peer,
+                      const eprosima::fastrtps::rtps::InstanceHandle_t& remote, int change, int current) {
+  return std::string(dir) + " " + std::string(topic) + ": " + std::string(peer) + " " +
+         ParticipantTag(remote.value) + (change > 0 ? " matched (" : " unmatched (") + std::to_string(current) +
+         " now)";
+}
+
+class FastWriter : public RawWriter, public dds::DataWriterListener {
  public:
-  FastWriter(dds::Publisher* pub, dds::DataWriter* w) : pub_(pub), w_(w) {}
-  ~FastWriter() override { pub_->delete_datawriter(w_); }
+  FastWriter(dds::Publisher* pub, std::string topic, std::function<void(const std::string&)> log)
+      : pub_(pub), topic_(std::move(topic)), log_(std::move(log)) {}
+  ~FastWriter() override {
+    if (w_ != nullptr) {
+      w_->set_listener(nullptr);
+      pub_->delete_datawriter(w_);
+    }
+  }
+  void Attach(dds::DataWriter* w) { w_ = w; }
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& st) override {
+    if (log_ && st.current_count_change != 0) {
+      log_(MatchLine("output", topic_, "reader", st.last_subscription_handle, st.current_count_change, st.current_count));
+    }
+  }
   bool Write(const void* sample) override { return w_->write(const_cast<void*>(sample)); }
+  bool WriteStamped(const void* sample, int64_t source_wall_ns) override {
+    const eprosima::fastrtps::Time_t at(static_cast<int32_t>(source_wall_ns / 1'000'000'000),
+                                        static_cast<uint32_t>(source_wall_ns % 1'000'000'000));
+    return w_->write_w_timestamp(const_cast<void*>(sample), dds::HANDLE_NIL, at) == ReturnCode_t::RETCODE_OK;
+  }
   bool WaitForAcks(std::chrono::milliseconds timeout) override {
     const auto ns = std::chrono::nanoseconds(timeout).count();
     return w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
@@ -58,13 +84,22 @@ class FastWriter : public RawWriter {
 
  private:
   dds::Publisher* pub_;
-  dds::DataWriter* w_;
+  std::string topic_;
+  std::function<void(const std::string&)> log_;
+  dds::DataWriter* w_ = nullptr;
 };
 
 class FastReader : public RawReader, public dds::DataReaderListener {
  public:
-  FastReader(const idl::RecordTypeInfo& type, RawHandlers h) : type_(type), h_(std::move(h)) {
+  FastReader(const idl::RecordTypeInfo& type, RawHandlers h, std::string topic,
+             std::function<void(const std::string&)> log)
+      : type_(type), h_(std::move(h)), topic_(std::move(topic)), log_(std::move(log)) {
     buffer_ = type_.create();
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& st) override {
+    if (log_ && st.current_count_change != 0) {
+      log_(MatchLine("input", topic_, "writer", st.last_publication_handle, st.current_count_change, st.current_count));
+    }
   }
   ~FastReader() override {
     if (reader_ != nullptr) {
@@ -100,6 +135,8 @@ class FastReader : public RawReader, public dds::DataReaderListener {
  private:
   const idl::RecordTypeInfo& type_;
   RawHandlers h_;
+  std::string topic_;
+  std::function<void(const std::string&)> log_;
   void* buffer_ = nullptr;
   std::mutex mu_;
   dds::Subscriber* sub_ = nullptr;
@@ -108,7 +145,14 @@ class FastReader : public RawReader, public dds::DataReaderListener {
 
 }  // namespace
 
-FastDdsBus::FastDdsBus(const FastDdsBusOptions& options) {
+std::string ParticipantTag(const unsigned char* p) {
+  const uint32_t pid = p[4] | (p[5] << 8) | (p[6] << 16) | (static_cast<uint32_t>(p[7]) << 24);
+  const uint32_t id = p[8] | (p[9] << 8) | (p[10] << 16) | (static_cast<uint32_t>(p[11]) << 24);
+  return std::to_string(pid) + "." + std::to_string(id);
+}
+
+FastDdsBus::FastDdsBus(const FastDdsBusOptions& options)
+    : observer_(options.observer), match_log_(options.match_log) {
   setenv("SKIP_DEFAULT_XML_FILE", "1", 0);
   const std::string file = options.qos_file.empty() ? DefaultQosFile() : options.qos_file;
   LoadProfilesOnce(file);
@@ -153,20 +197,33 @@ dds::Topic* FastDdsBus::TopicFor(const TopicSpec& topic, const idl::RecordTypeIn
 
 std::unique_ptr<RawWriter> FastDdsBus::CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) {
   dds::Topic* t = TopicFor(topic, type);
-  dds::DataWriter* w = publisher_->create_datawriter_with_profile(t, std::string(topic.profile));
+  auto writer = std::make_unique<FastWriter>(publisher_, std::string(topic.name), match_log_);
+  dds::DataWriter* w = publisher_->create_datawriter_with_profile(
+      t, std::string(topic.profile), match_log_ ? writer.get() : nullptr, dds::StatusMask::publication_matched());
   if (w == nullptr) {
     throw Error("cannot create a writer for " + std::string(topic.name) + " with QoS profile '" +
                 std::string(topic.profile) + "'");
   }
-  return std::make_unique<FastWriter>(publisher_, w);
+  writer->Attach(w);
+  return writer;
 }
 
 std::unique_ptr<RawReader> FastDdsBus::CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                                                     RawHandlers handlers) {
   dds::Topic* t = TopicFor(topic, type);
-  auto reader = std::make_unique<FastReader>(type, std::move(handlers));
-  dds::DataReader* r =
-      subscriber_->create_datareader_with_profile(t, std::string(topic.profile), reader.get(), dds::StatusMask::all());
+  auto reader = std::make_unique<FastReader>(type, std::move(handlers), std::string(topic.name), match_log_);
+  dds::DataReader* r = nullptr;
+  if (observer_) {
+    dds::DataReaderQos q;
+    if (subscriber_->get_datareader_qos_from_profile(std::string(topic.profile), q) != ReturnCode_t::RETCODE_OK) {
+      throw Error("no reader QoS profile '" + std::string(topic.profile) + "' for " + std::string(topic.name));
+    }
+    q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
+    r = subscriber_->create_datareader(t, q, reader.get(), dds::StatusMask::all());
+  } else {
+    r = subscriber_->create_datareader_with_profile(t, std::string(topic.profile), reader.get(),
+                                                    dds::StatusMask::all());
+  }
   if (r == nullptr) {
     throw Error("cannot create a reader for " + std::string(topic.name) + " with QoS profile '" +
                 std::string(topic.profile) + "'");

@@ -101,4 +101,12 @@ std::vector<const groundcell::SceneSnapshot*> SceneStore::ObservedBy(const std::
   return out;
 }
 
+std::string SceneStore::Progress(const std::string& session) const {
+  const auto it = sessions_.find(session);
+  if (it == sessions_.end() || it->second.empty()) return "no frame of scene session '" + session + "'";
+  const auto& frames = it->second;
+  return std::to_string(Contiguous(frames)) + " of " + std::to_string(frames.begin()->second.frame_count()) +
+         " frames of scene session '" + session + "' in order (" + std::to_string(frames.size()) + " received)";
+}
+
 }  // namespace groundcell

@@ -13,6 +13,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <mutex>
 #include <thread>
 
@@ -45,12 +49,41 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
                        : info.status == S::DROPPED_PARTICIPANT  ? "dropped (its lease expired)"
                                                                 : "changed";
     if (info.status == S::CHANGED_QOS_PARTICIPANT) return;
-    log_->info("participant {} {}", info.info.m_participantName.to_string(), what);
+    log_->info("participant {} {} ({})", info.info.m_participantName.to_string(), what,
+               ParticipantTag(info.info.m_guid.guidPrefix.value));
   }
 
  private:
   std::shared_ptr<spdlog::logger> log_;
 };
+
+/**
+ * The UDP ports this process has bound (its DDS locators), from /proc: logged at start, so that a
+ * restarted service that took over a dead one's ports can be told from one that did not.
+ */
+std::string OwnUdpPorts() {
+  std::set<std::string> inodes;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
+    const std::string target = std::filesystem::read_symlink(e.path(), ec).string();
+    if (target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
+  }
+  std::set<unsigned> ports;
+  std::ifstream udp("/proc/self/net/udp");
+  std::string line;
+  std::getline(udp, line);  // header
+  while (std::getline(udp, line)) {
+    std::istringstream in(line);
+    std::string slot, local, remote, state, queues, timer, retr, uid, timeout, inode;
+    in >> slot >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode;
+    const size_t colon = local.find(':');
+    if (colon == std::string::npos || inodes.count(inode) == 0) continue;
+    ports.insert(static_cast<unsigned>(std::stoul(local.substr(colon + 1), nullptr, 16)));
+  }
+  std::string out;
+  for (unsigned p : ports) out += (out.empty() ? "" : " ") + std::to_string(p);
+  return out.empty() ? "none" : out;
+}
 
 /** Reads the service's injected faults (docs/faults.md) and applies them; a bad file changes nothing. */
 void ApplyInjectedFaults(ServiceContext& ctx) {
@@ -221,7 +254,8 @@ groundcell::Heartbeat MakeHeartbeat(const std::string& service, Stage stage, uin
   return hb;
 }
 
-int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make) {
+int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make,
+                   bool observer) {
   ServiceOptions o;
   try {
     o = ParseServiceOptions(argc, argv, default_name);
@@ -257,6 +291,8 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     DiscoveryLog discovery(log);
     FastDdsBusOptions bus_options{o.domain, o.qos_file, "groundcell.participant", o.name};
     bus_options.discovery_listener = &discovery;
+    bus_options.observer = observer;
+    bus_options.match_log = [log](const std::string& line) { log->info("{}", line); };
     FastDdsBus bus(bus_options);
     ServiceContext ctx(o, bus, log);
     Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
@@ -264,7 +300,8 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     std::unique_ptr<Service> service = make(ctx);
     ctx.SetTick([&service] { service->Tick(); });
     ApplyInjectedFaults(ctx);
-    log->info("started pid={} domain={} qos={} heartbeat_ms={}", ::getpid(), o.domain, o.qos_file, o.heartbeat_ms);
+    log->info("started pid={} domain={} qos={} heartbeat_ms={} udp_ports={}", ::getpid(), o.domain, o.qos_file,
+              o.heartbeat_ms, OwnUdpPorts());
 
     const int64_t hb_period = static_cast<int64_t>(o.heartbeat_ms) * 1000000;
     const int64_t tick_period = std::chrono::nanoseconds(service->TickPeriod()).count();

@@ -27,7 +27,7 @@ GroundingGate::GroundingGate(ServiceContext& ctx)
       security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::IntentRecord& r) { return TryGround(r); },
-          [this](const groundcell::IntentRecord& r) { RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, "waited for its instruction record and the scene snapshots that could matter"); }, core_.cell().budgets.Of(STAGE_GROUNDING)) {
+          [this](const groundcell::IntentRecord& r) { RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, WaitingFor(r)); }, core_.cell().budgets.Of(STAGE_GROUNDING)) {
   subs_.push_back(ctx.Subscribe(topics::kInstruction, [this](const groundcell::Instruction& in, const SampleInfo&) {
     RememberSession(in.id(), in.scene_ref().to_string());
   }));
@@ -65,6 +65,20 @@ bool GroundingGate::WaitForNewerObservation(const groundcell::IntentRecord& r, c
   // judge with a quarter of the stage's budget left: enough to publish before the expiry
   const int64_t margin = static_cast<int64_t>(core_.cell().budgets.Of(STAGE_GROUNDING) * 0.25e9);
   return now < expires - margin;
+}
+
+std::string GroundingGate::WaitingFor(const groundcell::IntentRecord& r) const {
+  const auto sit = session_of_.find(r.prov().root_id());
+  if (sit == session_of_.end()) {
+    return "waited for its instruction record " + HexU64(r.prov().root_id()) + " (never received: no scene session)";
+  }
+  const SceneStore::Lookup found = scenes_.LatestArrived(sit->second, r.prov().use_time_s());
+  if (!found.settled) return "waited for the snapshots that could matter: " + scenes_.Progress(sit->second);
+  if (found.snapshot != nullptr) {
+    return "waited for an observation newer than snapshot " + HexU64(found.snapshot->id()) + ", observed " +
+           std::to_string((WallNowNs() - found.snapshot->observed_wall_ns()) / 1'000'000) + " ms ago";
+  }
+  return "its evidence was settled when it expired";
 }
 
 void GroundingGate::RememberSession(uint64_t root, const std::string& session) {

@@ -34,6 +34,8 @@ class GroundingGate : public Service {
   /** Whether to wait for a newer observation than `s`, which is past its wall-clock limit (see .cpp). */
   bool WaitForNewerObservation(const groundcell::IntentRecord& r, const groundcell::SceneSnapshot& s);
   void PublishVerdict(const groundcell::IntentRecord& r, const GroundingDecision& d, uint32_t asked);
+  /** What the intent still waits for, for the log of an input that expired waiting. */
+  std::string WaitingFor(const groundcell::IntentRecord& r) const;
 
   ServiceContext& ctx_;
   GroundingCore core_;

@@ -13,6 +13,8 @@ class Ledger : public Service {
  public:
   static constexpr const char* kName = "ledger";
   static constexpr Stage kStage = STAGE_NONE;
+  /** It records every record, also one that reaches it past its lifespan. */
+  static constexpr bool kObserver = true;
 
   explicit Ledger(ServiceContext& ctx);
   ~Ledger() override;

@@ -1,5 +1,7 @@
 #include "inflight_core.hpp"
 
+#include <algorithm>
+
 #include "groundcell/deadlines.hpp"
 
 namespace groundcell::watchdog {
@@ -7,6 +9,8 @@ namespace groundcell::watchdog {
 namespace {
 /** How long an ended turn is remembered: longer than any record of it can still arrive (verdicts: 30 s). */
 constexpr int64_t kEndedHorizonNs = 60'000'000'000;
+/** A turn's own reading delay is waited for up to this long: past it, the turn is closed late all the same. */
+constexpr int64_t kMaxReadLateNs = 5'000'000'000;
 }  // namespace
 
 void InflightCore::Forget(uint64_t turn, int64_t now_wall_ns) {
@@ -20,7 +24,8 @@ void InflightCore::Forget(uint64_t turn, int64_t now_wall_ns) {
 }
 
 void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcell::Provenance& prov,
-                            const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns) {
+                            const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns,
+                            int64_t read_late_ns) {
   const uint64_t turn = prov.turn_id();
   if (turn == 0 || closed_.count(turn) != 0) return;  // a record from before deadlines, or of an ended turn
   const Stage next = ConsumerOf(topic);
@@ -36,6 +41,7 @@ void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcel
     return;  // an earlier stage's record arriving late: the turn is already further on
   }
   Turn& t = it->second;
+  t.read_late_ns = std::max(t.read_late_ns, std::clamp<int64_t>(read_late_ns, 0, kMaxReadLateNs));
   t.held.waiting_on = next;
   t.held.topic = std::string(topic);
   t.held.record = id;
@@ -54,7 +60,7 @@ std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_
   std::vector<Due> due;
   for (const auto& [turn, t] : turns_) {
     if (due.size() >= max) break;
-    if (now_wall_ns < t.expires_wall_ns + grace_ns) continue;
+    if (now_wall_ns < t.expires_wall_ns + grace_ns + t.read_late_ns) continue;
     due.push_back(t.held);
     // a record without its own expiry was held to the turn's deadline: say that one
     if (due.back().prov.expires_wall_ns() == 0) due.back().prov.expires_wall_ns(t.expires_wall_ns);

@@ -22,9 +22,12 @@ class InflightCore {
   /** `terminal`: the furthest deployed stage, whose output ends a turn (e.g. geometry -> gc/projected). */
   explicit InflightCore(Stage terminal, size_t max_turns = 50000) : terminal_(terminal), max_turns_(max_turns) {}
 
-  /** A record of `topic` (instruction, answer or a pipeline topic) with its provenance and lineage. */
+  /**
+   * A record of `topic` (instruction, answer or a pipeline topic) with its provenance and lineage;
+   * `read_late_ns`: how long it took from its write to this watchdog (the DDS source timestamp).
+   */
   void OnRecord(std::string_view topic, uint64_t id, const groundcell::Provenance& prov,
-                const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns);
+                const std::vector<groundcell::GatePass>& lineage, int64_t now_wall_ns, int64_t read_late_ns = 0);
   /** A verdict: its turn is over. */
   void OnVerdict(const groundcell::Provenance& prov, int64_t now_wall_ns);
 
@@ -36,7 +39,11 @@ class InflightCore {
     groundcell::Provenance prov;    // that record's provenance (turn, deadline, expiry)
     std::vector<groundcell::GatePass> lineage;
   };
-  /** Turns whose expiry passed more than `grace_ns` ago, at most `max`; they are forgotten once returned. */
+  /**
+   * Turns whose expiry passed more than `grace_ns` ago, plus how late the watchdog received the
+   * turn's own records (a turn read late is answered late: its gate's verdict is likely behind
+   * it in the same queue), at most `max`; they are forgotten once returned.
+   */
   std::vector<Due> TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max = SIZE_MAX);
 
   size_t in_flight() const { return turns_.size(); }
@@ -45,6 +52,7 @@ class InflightCore {
   struct Turn {
     Due held;
     int64_t expires_wall_ns = 0;
+    int64_t read_late_ns = 0;  // the most any of its records took from publication to this watchdog
   };
   void Forget(uint64_t turn, int64_t now_wall_ns);
 

@@ -68,10 +68,11 @@ void Watchdog::Follow(const Topic<T>& topic) {
   turns_.push_back(ctx_.Subscribe(topic, [this, name = topic.spec->name](const T& r, const SampleInfo& info) {
     const int64_t now = WallNowNs();
     NoteLag(info.source_wall_ns, now);
+    const int64_t late = info.source_wall_ns > 0 ? now - info.source_wall_ns : 0;
     if constexpr (requires { r.lineage(); }) {
-      inflight_->OnRecord(name, r.id(), r.prov(), r.lineage(), now);
+      inflight_->OnRecord(name, r.id(), r.prov(), r.lineage(), now, late);
     } else {
-      inflight_->OnRecord(name, r.id(), r.prov(), {}, now);
+      inflight_->OnRecord(name, r.id(), r.prov(), {}, now, late);
     }
   }));
 }

@@ -19,6 +19,8 @@ class Watchdog : public Service {
  public:
   static constexpr const char* kName = "watchdog";
   static constexpr Stage kStage = STAGE_WATCHDOG;
+  /** It closes every turn, also one whose records reach it past their lifespan. */
+  static constexpr bool kObserver = true;
 
   explicit Watchdog(ServiceContext& ctx);
   std::chrono::milliseconds TickPeriod() const override { return std::chrono::milliseconds(10); }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <deque>
 #include <filesystem>
@@ -161,6 +162,27 @@ std::string LogTails(const std::string& run_dir, size_t lines) {
     for (const auto& line : tail) out += line + "\n";
   }
   return out.empty() ? "(no logs under " + run_dir + "/logs)\n" : out;
+}
+
+std::string LogTimeline(const std::string& run_dir, size_t lines) {
+  std::vector<std::string> merged;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(run_dir) / "logs", ec)) {
+    if (e.path().extension() != ".log") continue;
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line);) {
+      const bool chatter = line.find("\"msg\":\"participant ") != std::string::npos ||
+                           line.find("\"msg\":\"input gc/") != std::string::npos ||
+                           line.find("\"msg\":\"output gc/") != std::string::npos;
+      if (!chatter) merged.push_back(line);
+    }
+  }
+  // each line begins {"ts":"<ISO 8601 UTC>": sorted as text, they are in time order
+  std::stable_sort(merged.begin(), merged.end());
+  const size_t from = merged.size() > lines ? merged.size() - lines : 0;
+  std::string out = "---- timeline of " + run_dir + "/logs (discovery left out)\n";
+  for (size_t i = from; i < merged.size(); ++i) out += merged[i] + "\n";
+  return out;
 }
 
 std::vector<std::string> ShmEntries() {

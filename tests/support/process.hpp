@@ -52,6 +52,13 @@ class Background {
  */
 std::string LogTails(const std::string& run_dir, size_t lines = 40);
 
+/**
+ * Every service's log lines of `run_dir` merged in time order, the discovery chatter
+ * ("participant ... discovered/dropped", readers and writers matched) left out: what the mesh did, in the order it did it.
+ * The last `lines` of them.
+ */
+std::string LogTimeline(const std::string& run_dir, size_t lines = 150);
+
 /** Entries of /dev/shm. */
 std::vector<std::string> ShmEntries();
 /** Target of /proc/<pid>/exe, or "" when the process is gone. */

@@ -33,7 +33,8 @@ const std::vector<Watched>& WatchedTopics() {
 
 PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage)
     : terminal_stage_(terminal_stage),
-      bus_(std::make_unique<FastDdsBus>(FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli"})) {
+      bus_(std::make_unique<FastDdsBus>(
+          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true})) {
   instructions_ = bus_->Advertise(topics::kInstruction);
   answers_ = bus_->Advertise(topics::kAnswer);
   playback_ = bus_->Advertise(topics::kPlayback);

@@ -37,6 +37,12 @@ class RawWriter {
   virtual int MatchedReaders() const = 0;
   /** Waits until reliable readers acknowledged what was written; false on timeout. */
   virtual bool WaitForAcks(std::chrono::milliseconds timeout) { (void)timeout; return true; }
+  /**
+   * Publishes one sample as if written at `source_wall_ns` (its DDS source timestamp, which
+   * LIFESPAN is judged against): a record that is already late, for tests and replay. Throws
+   * Error on a bus that cannot stamp.
+   */
+  virtual bool WriteStamped(const void* sample, int64_t source_wall_ns);
 };
 
 class RawReader {
@@ -52,6 +58,7 @@ class Writer {
   Writer() = default;
   explicit Writer(std::unique_ptr<RawWriter> raw) : raw_(std::move(raw)) {}
   bool Write(const T& sample) { return raw_->Write(&sample); }
+  bool WriteStamped(const T& sample, int64_t source_wall_ns) { return raw_->WriteStamped(&sample, source_wall_ns); }
   int MatchedReaders() const { return raw_->MatchedReaders(); }
   bool WaitForAcks(std::chrono::milliseconds timeout) { return raw_->WaitForAcks(timeout); }
   bool valid() const { return raw_ != nullptr; }

@@ -1,6 +1,7 @@
 // The bus over Fast DDS: one participant per process, profiles loaded by name from the QoS file.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,7 +26,18 @@ struct FastDdsBusOptions {
   std::string participant_name;                           // shown in discovery, e.g. the service name
   /** Optional: told of every participant, reader and writer discovered or lost (groundcell discovery). */
   eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
+  /**
+   * An observer (the watchdog, the ledger, a client) keeps every record it receives however late:
+   * its readers take the topic's profile without its LIFESPAN. A gate must not act on a record
+   * past its lifespan; whoever accounts for every turn must still see it (docs/qos.md).
+   */
+  bool observer = false;
+  /** Optional: told each time a reader or writer of this participant matches or unmatches a remote one. */
+  std::function<void(const std::string& line)> match_log = nullptr;
 };
+
+/** A remote participant's GUID prefix as "pid.participant" (Fast DDS puts the process ID in it), for logs. */
+std::string ParticipantTag(const unsigned char* guid_prefix);
 
 class FastDdsBus : public Bus {
  public:
@@ -47,6 +59,8 @@ class FastDdsBus : public Bus {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  bool observer_ = false;
+  std::function<void(const std::string&)> match_log_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
 };
 

@@ -39,6 +39,9 @@ class SceneStore {
 
   bool Has(const std::string& session) const { return sessions_.count(session) != 0; }
 
+  /** What has arrived of `session`, for a gate to say what it waited for: "3 of 4 frames of scene session 'x'". */
+  std::string Progress(const std::string& session) const;
+
   /**
    * A kept snapshot by its record ID, also one a later playback replaced (the last 256 of those:
    * a task bound to it is still judged against it); nullptr if unknown or forgotten.

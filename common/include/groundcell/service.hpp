@@ -290,11 +290,24 @@ using ServiceFactory = std::function<std::unique_ptr<Service>(ServiceContext&)>;
 ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view default_name);
 
 /** The runner itself. Returns the process exit code: 0 clean stop, 2 bad arguments, 1 failure. */
-int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make);
+/** `observer`: the service accounts for turns and keeps records past their lifespan (FastDdsBusOptions). */
+int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage stage, const ServiceFactory& make,
+                   bool observer = false);
+
+/** A service class says it is an observer with `static constexpr bool kObserver = true;`. */
+template <class S>
+constexpr bool IsObserver() {
+  if constexpr (requires { S::kObserver; }) {
+    return S::kObserver;
+  } else {
+    return false;
+  }
+}
 
 template <class S>
 int RunService(int argc, char** argv) {
-  return RunServiceMain(argc, argv, S::kName, S::kStage, [](ServiceContext& ctx) { return std::make_unique<S>(ctx); });
+  return RunServiceMain(
+      argc, argv, S::kName, S::kStage, [](ServiceContext& ctx) { return std::make_unique<S>(ctx); }, IsObserver<S>());
 }
 
 /** Heartbeat record of a running service (shared by the runner and tests); `progress` may be null. */

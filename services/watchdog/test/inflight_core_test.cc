@@ -43,6 +43,17 @@ TEST(InflightCore, DueAtItsRecordsExpiryPlusGraceWaitingOnTheNextStage) {
   EXPECT_EQ(c.in_flight(), 0U);
 }
 
+TEST(InflightCore, ATurnReadLateIsGivenAsLongAgainBeforeItIsClosed) {
+  InflightCore c(STAGE_GEOMETRY);
+  c.OnRecord("gc/candidate", 2, Prov(1, 100 * kMs), {}, 450 * kMs, 400 * kMs);  // read 400 ms after its write
+  c.OnRecord("gc/candidate", 8, Prov(7, 100 * kMs), {}, 450 * kMs, 0);
+  const auto first = c.TakeDue(460 * kMs, 50 * kMs);
+  ASSERT_EQ(first.size(), 1U);
+  EXPECT_EQ(first[0].prov.turn_id(), 7U);
+  EXPECT_TRUE(c.TakeDue(549 * kMs, 50 * kMs).empty());  // 100 + 50 + 400
+  EXPECT_EQ(c.TakeDue(550 * kMs, 50 * kMs).size(), 1U);
+}
+
 TEST(InflightCore, AnEarlierStagesLateRecordDoesNotMoveTheTurnBack) {
   InflightCore c(STAGE_GEOMETRY);
   c.OnRecord("gc/intent", 3, Prov(1, 500 * kMs), {}, 0);
