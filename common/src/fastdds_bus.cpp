@@ -40,7 +40,7 @@ void LoadProfilesOnce(const std::string& file) {
   loaded.insert(file);
 }
 
-/** "input gc/intent: writer 1234.5 matched (1 now)": a match change, for the service log. */
+/** "input gc/intent: writer 361046230.0 matched (1 now)": a match change, for the service log. */
 std::string MatchLine(std::string_view dir, std::string_view topic, std::string_view peer,
                       const eprosima::fastrtps::rtps::InstanceHandle_t& remote, int change, int current) {
   return std::string(dir) + " " + std::string(topic) + ": " + std::string(peer) + " " +

@@ -36,7 +36,10 @@ struct FastDdsBusOptions {
   std::function<void(const std::string& line)> match_log = nullptr;
 };
 
-/** A remote participant's GUID prefix as "pid.participant" (Fast DDS puts the process ID in it), for logs. */
+/**
+ * A participant's GUID prefix as "process.participant", for logs: the process number Fast DDS puts
+ * in every prefix (its own number, not the Linux PID) and the participant number within it.
+ */
 std::string ParticipantTag(const unsigned char* guid_prefix);
 
 class FastDdsBus : public Bus {
