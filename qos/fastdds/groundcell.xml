@@ -23,6 +23,12 @@
   heartbeat DEADLINE and the watchdog), and the writer-liveliness protocol took part in the same
   lock cycle in the first deadlock seen.
 
+  Socket buffers of 4 MiB (receiveBufferSize, sendBufferSize; the kernel caps them at
+  net.core.rmem_max / wmem_max, 208 KiB on a stock Debian, which still works): under chaos the
+  watchdog, which reads every topic, fell behind and its receive buffer overflowed; a datagram it
+  missed from a reliable writer holds every later sample of that writer until it is resent, and a
+  killed writer never resends, so turns a gate had answered were closed again as "gate lost".
+
   Each topic (common/include/groundcell/topics.hpp) names one profile; the data_writer and the
   data_reader profile of that name are used for its writers and readers.
 -->
@@ -38,6 +44,8 @@
         <type>UDPv4</type>
         <maxInitialPeersRange>40</maxInitialPeersRange>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <sendBufferSize>4194304</sendBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="groundcell.participant">
