@@ -98,7 +98,9 @@ TEST_F(StallTest, GateStoppedPastItsLeaseIsRestartedNotLeftHalfConnected) {
   EXPECT_LT(killed_ms, 6000) << "status showed the restart only after " << killed_ms << " ms";
   std::printf("stopped past the lease: killed after %.1f s of silence, restart seen in status after %lld ms\n",
               silent_s, static_cast<long long>(killed_ms));
-  // the restarted gate is a new participant, discovered whole by its peers
+  // the restarted gate is a new participant, discovered whole by its peers (`say` refuses while
+  // a gate on its path is still starting, so wait for its first heartbeat)
+  ASSERT_TRUE(WaitRunning("grounding_gate")) << Service("grounding_gate").dump();
   ExpectAsked(testing::Run(SayArgs("after"), env_, 30s));
 }
 

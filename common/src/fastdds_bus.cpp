@@ -12,9 +12,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
 #include <cstdlib>
 #include <set>
 
+#include "groundcell/clock.hpp"
 #include "groundcell/qos.hpp"
 
 namespace groundcell {
@@ -97,6 +99,7 @@ class FastReader : public RawReader, public dds::DataReaderListener {
     buffer_ = type_.create();
   }
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& st) override {
+    if (st.current_count_change > 0) last_match_wall_ns_ = WallNowNs();
     if (log_ && st.current_count_change != 0) {
       log_(MatchLine("input", topic_, "writer", st.last_publication_handle, st.current_count_change, st.current_count));
     }
@@ -117,6 +120,7 @@ class FastReader : public RawReader, public dds::DataReaderListener {
     reader_->get_subscription_matched_status(st);
     return st.current_count;
   }
+  int64_t LastWriterMatchWallNs() const override { return last_match_wall_ns_; }
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(mu_);
     dds::SampleInfo info;
@@ -141,6 +145,7 @@ class FastReader : public RawReader, public dds::DataReaderListener {
   std::mutex mu_;
   dds::Subscriber* sub_ = nullptr;
   dds::DataReader* reader_ = nullptr;
+  std::atomic<int64_t> last_match_wall_ns_{0};
 };
 
 }  // namespace

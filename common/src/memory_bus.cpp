@@ -59,6 +59,8 @@ class MemoryReader : public RawReader {
     std::lock_guard<std::mutex> lock(bus_.mu_);
     return r_->topic->writers;
   }
+  /** A writer's history reaches a reader in memory when either is created: nothing is ever on its way. */
+  int64_t LastWriterMatchWallNs() const override { return 0; }
 
  private:
   MemoryBus& bus_;

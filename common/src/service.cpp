@@ -40,7 +40,7 @@ constexpr int kExitRejoin = 75;
 /** Logs which participants this one finds and loses, so a log shows what its discovery saw. */
 class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit DiscoveryLog(std::shared_ptr<spdlog::logger> log) : log_(std::move(log)) {}
+  DiscoveryLog(std::shared_ptr<spdlog::logger> log, PeerJoins& joins) : log_(std::move(log)), joins_(joins) {}
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
@@ -49,12 +49,14 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
                        : info.status == S::DROPPED_PARTICIPANT  ? "dropped (its lease expired)"
                                                                 : "changed";
     if (info.status == S::CHANGED_QOS_PARTICIPANT) return;
+    if (info.status == S::DISCOVERED_PARTICIPANT) joins_.Joined(info.info.m_participantName.to_string(), WallNowNs());
     log_->info("participant {} {} ({})", info.info.m_participantName.to_string(), what,
                ParticipantTag(info.info.m_guid.guidPrefix.value));
   }
 
  private:
   std::shared_ptr<spdlog::logger> log_;
+  PeerJoins& joins_;
 };
 
 /**
@@ -288,13 +290,15 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     const auto dropped_after =
         QosLibrary::LoadFastDdsXml(o.qos_file).ParticipantDroppedAfter("groundcell.participant");
     const int64_t rejoin_gap_ns = dropped_after ? dropped_after->count() : INT64_MAX;
-    DiscoveryLog discovery(log);
+    PeerJoins joins;
+    DiscoveryLog discovery(log, joins);
     FastDdsBusOptions bus_options{o.domain, o.qos_file, "groundcell.participant", o.name};
     bus_options.discovery_listener = &discovery;
     bus_options.observer = observer;
     bus_options.match_log = [log](const std::string& line) { log->info("{}", line); };
     FastDdsBus bus(bus_options);
     ServiceContext ctx(o, bus, log);
+    ctx.SetPeerJoins(&joins);
     Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
     const int64_t started = WallNowNs();
     std::unique_ptr<Service> service = make(ctx);

@@ -56,11 +56,15 @@ void InflightCore::OnVerdict(const groundcell::Provenance& prov, int64_t now_wal
   if (prov.turn_id() != 0) Forget(prov.turn_id(), now_wall_ns);
 }
 
-std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max) {
+std::vector<InflightCore::Due> InflightCore::TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max,
+                                                     const HoldUntil& hold_until) {
   std::vector<Due> due;
   for (const auto& [turn, t] : turns_) {
     if (due.size() >= max) break;
     if (now_wall_ns < t.expires_wall_ns + grace_ns + t.read_late_ns) continue;
+    const int64_t deadline = t.held.prov.deadline_wall_ns();
+    const int64_t hold = hold_until ? hold_until(t.held.waiting_on) : 0;
+    if (now_wall_ns < hold && (deadline == 0 || now_wall_ns < deadline + grace_ns)) continue;
     due.push_back(t.held);
     // a record without its own expiry was held to the turn's deadline: say that one
     if (due.back().prov.expires_wall_ns() == 0) due.back().prov.expires_wall_ns(t.expires_wall_ns);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <utility>
 #include <string>
 #include <unordered_map>
@@ -42,9 +43,14 @@ class InflightCore {
   /**
    * Turns whose expiry passed more than `grace_ns` ago, plus how late the watchdog received the
    * turn's own records (a turn read late is answered late: its gate's verdict is likely behind
-   * it in the same queue), at most `max`; they are forgotten once returned.
+   * it in the same queue), at most `max`; they are forgotten once returned. A due turn waiting
+   * on stage S is held back until `hold_until(S)` (S's service just joined, or a writer matched
+   * just now: records it wrote may still be on their way), but never past the turn's deadline
+   * plus `grace_ns`.
    */
-  std::vector<Due> TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max = SIZE_MAX);
+  using HoldUntil = std::function<int64_t(Stage)>;
+  std::vector<Due> TakeDue(int64_t now_wall_ns, int64_t grace_ns, size_t max = SIZE_MAX,
+                           const HoldUntil& hold_until = nullptr);
 
   size_t in_flight() const { return turns_.size(); }
 

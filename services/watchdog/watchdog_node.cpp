@@ -26,6 +26,21 @@ bool Unavailable(HealthState h) {
 /** Turns closed per tick while a record waits for the service mutex. */
 constexpr size_t kCloseBatch = 8;
 
+/**
+ * How long after a writer matched one of the followed topics its transient-local history may
+ * still be arriving: two heartbeat periods of the one-host profile (100 ms, qos/fastdds/
+ * groundcell.xml) and the repair. A restarted gate's first verdicts race the match (docs/qos.md,
+ * "Writer heartbeat"); closing its turns before they arrive gives a turn two outcomes.
+ */
+constexpr int64_t kLateHistoryNs = 250'000'000;
+
+/**
+ * How long after a gate's service joined the domain (restarted, or back from a stop past its
+ * lease) its turns are held: it takes up inputs and writes verdicts before this watchdog has
+ * matched its writers (discovery to match took up to 460 ms at 200 instructions/s).
+ */
+constexpr int64_t kJoinHoldNs = 1'000'000'000;
+
 }  // namespace
 
 Watchdog::Watchdog(ServiceContext& ctx)
@@ -85,7 +100,13 @@ void Watchdog::Tick() {
   // waiting, close a few turns and let it in (the next tick, 10 ms on, closes more), so a gate's
   // verdict read late is never followed by a second outcome from the watchdog.
   const size_t batch = ctx_.InputWaiting() ? kCloseBatch : SIZE_MAX;
-  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs + lag_ns_, batch)) {
+  int64_t matched = 0;
+  for (const Subscription& sub : turns_) matched = std::max(matched, sub->LastWriterMatchWallNs());
+  const auto hold_until = [&](Stage stage) {
+    const int64_t joined = ctx_.PeerJoinedWallNs(ServiceOfStage(stage));
+    return std::max(matched > 0 ? matched + kLateHistoryNs : 0, joined > 0 ? joined + kJoinHoldNs : 0);
+  };
+  for (const InflightCore::Due& d : inflight_->TakeDue(now, kCloseGraceNs + lag_ns_, batch, hold_until)) {
     const std::string service = ServiceOfStage(d.waiting_on);
     const HealthState health = core_.HealthOf(service);
     // unavailable now, or at some time while the record waited for it (lost and restarted since)

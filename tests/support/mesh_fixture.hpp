@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +47,20 @@ class MeshFixture : public ::testing::Test {
     }
     ADD_FAILURE() << "no service " << name << " in " << r.out;
     return {};
+  }
+
+  /**
+   * Waits (at most `timeout`) until service `name` runs with a heartbeat from its own process, as
+   * `say` requires of every gate on its path; false when it does not.
+   */
+  bool WaitRunning(const std::string& name, std::chrono::milliseconds timeout = std::chrono::seconds(15)) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    do {
+      const nlohmann::json s = Service(name);
+      if (!s.is_null() && s.at("state") == "running") return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    } while (std::chrono::steady_clock::now() < until);
+    return false;
   }
 
   ScratchDir scratch_;

@@ -49,6 +49,13 @@ class RawReader {
  public:
   virtual ~RawReader() = default;
   virtual int MatchedWriters() const = 0;
+  /**
+   * When a writer last matched this reader (wall clock ns). A reliable writer's history reaches
+   * a reader that joined late only after the writer's next heartbeat when the first sending raced
+   * the match, so records written before that time may still be on their way. 0: never, or a bus
+   * that hands a writer's history over at once (in memory).
+   */
+  virtual int64_t LastWriterMatchWallNs() const = 0;
 };
 
 /** A typed writer. */

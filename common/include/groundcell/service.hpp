@@ -86,6 +86,29 @@ class Progress {
 template <class T>
 class AnswerWriter;
 
+/**
+ * When each named participant (a service) last joined the domain, as this process's discovery saw
+ * it. A service that just joined (restarted, or back from a stop past its lease) has written
+ * records before this process matched its writers; they arrive a little later.
+ */
+class PeerJoins {
+ public:
+  void Joined(const std::string& name, int64_t wall_ns) {
+    std::lock_guard<std::mutex> lock(mu_);
+    joined_[name] = wall_ns;
+  }
+  /** Wall ns; 0 when `name` was not seen joining. */
+  int64_t LastJoinedWallNs(const std::string& name) const {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto it = joined_.find(name);
+    return it == joined_.end() ? 0 : it->second;
+  }
+
+ private:
+  mutable std::mutex mu_;
+  std::map<std::string, int64_t> joined_;
+};
+
 /** What a service gets: its options, the bus, a logger, and one mutex serialising its callbacks. */
 class ServiceContext {
  public:
@@ -201,6 +224,12 @@ class ServiceContext {
   }
   /** Inputs refused by FirstSight because an earlier run had answered them. */
   uint64_t replays_skipped() const { return replays_skipped_; }
+  /** Set once by the runner, before the service is made: the discovery of this process's participant. */
+  void SetPeerJoins(const PeerJoins* joins) { peer_joins_ = joins; }
+  /** When the service `name` last joined the domain (wall ns); 0 when not seen, or on a bus without discovery. */
+  int64_t PeerJoinedWallNs(const std::string& name) const {
+    return peer_joins_ == nullptr ? 0 : peer_joins_->LastJoinedWallNs(name);
+  }
   /** The services of the deployment (--param deployed=a,b,...), empty when not told. */
   std::vector<std::string> Deployed() const;
   /**
@@ -222,6 +251,7 @@ class ServiceContext {
  private:
   ServiceOptions options_;
   Bus& bus_;
+  const PeerJoins* peer_joins_ = nullptr;
   /** Marks a callback as running for the heartbeat's oldest-pending age. */
   struct Busy {
     explicit Busy(Progress& p) : p_(p) { p_.SetBusySince(MonotonicNowNs()); }

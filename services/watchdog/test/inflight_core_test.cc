@@ -54,6 +54,23 @@ TEST(InflightCore, ATurnReadLateIsGivenAsLongAgainBeforeItIsClosed) {
   EXPECT_EQ(c.TakeDue(550 * kMs, 50 * kMs).size(), 1U);
 }
 
+TEST(InflightCore, ADueTurnIsHeldWhileItsGateJustJoinedButNotPastItsDeadline) {
+  InflightCore c(STAGE_GEOMETRY);
+  // the schema gate (which answers gc/candidate) just joined: hold its turns until 400 ms
+  const InflightCore::HoldUntil hold = [](Stage s) { return s == STAGE_SCHEMA ? 400 * kMs : 0; };
+  c.OnRecord("gc/candidate", 2, Prov(1, 100 * kMs), {}, 0);  // deadline 1100 ms
+  c.OnRecord("gc/intent", 6, Prov(5, 100 * kMs), {}, 0);     // grounding's: not held
+  const auto grounding = c.TakeDue(200 * kMs, 50 * kMs, SIZE_MAX, hold);
+  ASSERT_EQ(grounding.size(), 1U);
+  EXPECT_EQ(grounding[0].waiting_on, STAGE_GROUNDING);
+  EXPECT_TRUE(c.TakeDue(399 * kMs, 50 * kMs, SIZE_MAX, hold).empty());
+  EXPECT_EQ(c.TakeDue(400 * kMs, 50 * kMs, SIZE_MAX, hold).size(), 1U);
+  const InflightCore::HoldUntil long_hold = [](Stage) { return 5000 * kMs; };
+  c.OnRecord("gc/candidate", 4, Prov(3, 100 * kMs), {}, 0);
+  EXPECT_TRUE(c.TakeDue(1149 * kMs, 50 * kMs, SIZE_MAX, long_hold).empty());
+  EXPECT_EQ(c.TakeDue(1150 * kMs, 50 * kMs, SIZE_MAX, long_hold).size(), 1U);  // its deadline plus the grace
+}
+
 TEST(InflightCore, AnEarlierStagesLateRecordDoesNotMoveTheTurnBack) {
   InflightCore c(STAGE_GEOMETRY);
   c.OnRecord("gc/intent", 3, Prov(1, 500 * kMs), {}, 0);
