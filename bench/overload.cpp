@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
         while (std::chrono::steady_clock::now() < due) std::this_thread::sleep_for(std::chrono::milliseconds(50));
         rss_warm = op.Rss();
       });
+      const int64_t start_ns = groundcell::MonotonicNowNs();
       const bench::PacedRun run = bench::SendPaced(
           rate, seconds,
           [&](long i) {
@@ -151,9 +152,11 @@ int main(int argc, char** argv) {
       std::map<std::string, size_t> outcomes;
       std::vector<double> latency_ms;
       std::string first_wrong;
+      std::vector<double> lost_at;  // when each lost instruction was sent, s from the start of this rate
       for (const auto& [id, s] : seen) {
         if (s.first_ns == 0) {
           ++lost;
+          lost_at.push_back(static_cast<double>(s.sent_ns - start_ns) / 1e9);
           continue;
         }
         ++outcomes[s.outcome];
@@ -177,6 +180,11 @@ int main(int argc, char** argv) {
                   duplicate, false_security, stale, bench::Percentile(latency_ms, 0.5),
                   bench::Percentile(latency_ms, 0.99), kinds.c_str());
       if (!first_wrong.empty()) std::printf("\n  first wrong outcome: %s\n\n", first_wrong.c_str());
+      if (!lost_at.empty()) {
+        std::sort(lost_at.begin(), lost_at.end());
+        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu)\n", lost_at.front(), lost_at.back(),
+                    lost_at.size());
+      }
       std::printf("\n  RSS (kB) after warm-up -> at the end of %d/s:", rate);
       for (const auto& [service, warm] : rss_warm) {
         const auto end = rss_end.find(service);
