@@ -86,22 +86,23 @@ void MeshOperator::Send(size_t case_index, groundcell::Instruction in) {
   in.prov().published_wall_ns(WallNowNs());  // said now: its deadline runs from here
   {
     std::lock_guard<std::mutex> lock(mu_);
-    Seen& s = seen_[in.id()];
+    const auto [it, added] = seen_.try_emplace(in.id());
+    if (added) ++open_;
+    Seen& s = it->second;
     s.case_index = case_index;
     s.sent_ns = MonotonicNowNs();
   }
-  instructions_.Write(in);
+  if (!instructions_.Write(in)) {
+    std::lock_guard<std::mutex> lock(mu_);
+    seen_[in.id()].refused = true;
+  }
 }
 
 size_t MeshOperator::Drain(double timeout_s) {
   std::unique_lock<std::mutex> lock(mu_);
-  auto open = [&] {
-    size_t n = 0;
-    for (const auto& [id, s] : seen_) n += s.first_ns == 0 ? 1 : 0;
-    return n;
-  };
-  cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return open() == 0; });
-  return open();
+  // a count, not a scan: the records still arriving wait for this mutex
+  cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return open_ == 0; });
+  return open_;
 }
 
 std::map<std::string, uint64_t> MeshOperator::Rss() const {
@@ -122,6 +123,7 @@ std::map<uint64_t, Seen> MeshOperator::Take() {
       s.stale = stale->second;
     }
   }
+  open_ = 0;  // what comes later for these instructions is not counted
   return std::exchange(seen_, {});
 }
 
@@ -135,7 +137,7 @@ void MeshOperator::Terminal(uint64_t root, uint64_t id, const std::string& outco
   if (s.first_ns == 0) {
     s.first_ns = MonotonicNowNs();
     s.outcome = outcome;
-    cv_.notify_all();
+    if (--open_ == 0) cv_.notify_all();
   }
 }
 

@@ -46,6 +46,7 @@ struct Seen {
   uint64_t projected_from = 0;   // the proposal its projection names
   int security = 0;
   std::string stale;  // projected from a proposal built on evidence past its wall-clock limit
+  bool refused = false;  // the instruction writer refused it (write() failed): it never left the bench
 };
 
 /** An honest outcome under load or faults: overloaded, deadline_missed, gate_unavailable. */
@@ -77,6 +78,7 @@ class MeshOperator {
   mutable std::mutex mu_;
   std::condition_variable cv_;
   std::map<uint64_t, Seen> seen_;
+  size_t open_ = 0;  // instructions sent without a terminal record yet
   std::map<uint64_t, std::string> proposal_stale_;
   std::map<std::string, uint64_t> rss_kb_;  // by proposal ID: "" or which evidence was too old
 };

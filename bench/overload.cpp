@@ -153,9 +153,11 @@ int main(int argc, char** argv) {
       std::vector<double> latency_ms;
       std::string first_wrong;
       std::vector<double> lost_at;  // when each lost instruction was sent, s from the start of this rate
+      size_t refused = 0;           // of the lost: the bench's own writer refused them
       for (const auto& [id, s] : seen) {
         if (s.first_ns == 0) {
           ++lost;
+          if (s.refused) ++refused;
           lost_at.push_back(static_cast<double>(s.sent_ns - start_ns) / 1e9);
           continue;
         }
@@ -182,8 +184,8 @@ int main(int argc, char** argv) {
       if (!first_wrong.empty()) std::printf("\n  first wrong outcome: %s\n\n", first_wrong.c_str());
       if (!lost_at.empty()) {
         std::sort(lost_at.begin(), lost_at.end());
-        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu)\n", lost_at.front(), lost_at.back(),
-                    lost_at.size());
+        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu; %zu refused by the bench's own writer)\n",
+                    lost_at.front(), lost_at.back(), lost_at.size(), refused);
       }
       std::printf("\n  RSS (kB) after warm-up -> at the end of %d/s:", rate);
       for (const auto& [service, warm] : rss_warm) {
