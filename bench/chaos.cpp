@@ -228,8 +228,9 @@ int main(int argc, char** argv) {
     for (const std::string& e : examples) std::printf("  %s\n", e.c_str());
     if (!lost_at.empty()) {
       std::sort(lost_at.begin(), lost_at.end());
-      std::printf("  lost: sent from %.2f s to %.2f s (n %zu; first: %s)\n", lost_at.front(), lost_at.back(),
-                  lost_at.size(), lost_ids.c_str());
+      std::printf("  lost: sent from %.2f s to %.2f s (n %zu; first: %s; %llu outcome samples lost by the bench's readers)\n",
+                  lost_at.front(), lost_at.back(), lost_at.size(), lost_ids.c_str(),
+                  static_cast<unsigned long long>(op.OutcomesLost()));
     }
     std::printf("\n| at (s) | fault | service | pid | recovery (ms) | note |\n|---|---|---|---|---|---|\n");
     std::vector<double> kill_ms, stop_ms;

@@ -63,6 +63,8 @@ class MeshOperator {
   /** Waits until every instruction sent has an outcome, or `timeout_s`; returns how many are still open. */
   size_t Drain(double timeout_s);
   std::map<uint64_t, Seen> Take();
+  /** Samples of gc/projected and gc/verdict the bench's own readers lost (DDS SAMPLE_LOST), in all. */
+  uint64_t OutcomesLost() const { return subs_[0]->SamplesLost() + subs_[1]->SamplesLost(); }
   /** The resident memory of every service, from its latest heartbeat (kB). */
   std::map<std::string, uint64_t> Rss() const;
 

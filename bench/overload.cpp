@@ -184,8 +184,10 @@ int main(int argc, char** argv) {
       if (!first_wrong.empty()) std::printf("\n  first wrong outcome: %s\n\n", first_wrong.c_str());
       if (!lost_at.empty()) {
         std::sort(lost_at.begin(), lost_at.end());
-        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu; %zu refused by the bench's own writer)\n",
-                    lost_at.front(), lost_at.back(), lost_at.size(), refused);
+        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu; %zu refused by the bench's own writer; "
+                    "%llu outcome samples lost by the bench's readers so far)\n",
+                    lost_at.front(), lost_at.back(), lost_at.size(), refused,
+                    static_cast<unsigned long long>(op.OutcomesLost()));
       }
       std::printf("\n  RSS (kB) after warm-up -> at the end of %d/s:", rate);
       for (const auto& [service, warm] : rss_warm) {

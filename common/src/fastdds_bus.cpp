@@ -121,6 +121,17 @@ class FastReader : public RawReader, public dds::DataReaderListener {
     return st.current_count;
   }
   int64_t LastWriterMatchWallNs() const override { return last_match_wall_ns_; }
+  uint64_t SamplesLost() const override { return lost_; }
+  void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& st) override {
+    lost_ = static_cast<uint64_t>(st.total_count);
+    // at most one line a second: a burst loses thousands
+    const int64_t now = WallNowNs();
+    if (log_ && now - lost_logged_wall_ns_ >= 1'000'000'000) {
+      lost_logged_wall_ns_ = now;
+      log_("input " + topic_ + ": " + std::to_string(lost_) +
+           " samples lost in all (a writer removed them from its history before they reached this reader)");
+    }
+  }
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(mu_);
     dds::SampleInfo info;
@@ -146,6 +157,8 @@ class FastReader : public RawReader, public dds::DataReaderListener {
   dds::Subscriber* sub_ = nullptr;
   dds::DataReader* reader_ = nullptr;
   std::atomic<int64_t> last_match_wall_ns_{0};
+  std::atomic<uint64_t> lost_{0};
+  int64_t lost_logged_wall_ns_ = 0;  // listener thread only
 };
 
 }  // namespace

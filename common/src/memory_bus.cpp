@@ -61,6 +61,8 @@ class MemoryReader : public RawReader {
   }
   /** A writer's history reaches a reader in memory when either is created: nothing is ever on its way. */
   int64_t LastWriterMatchWallNs() const override { return 0; }
+  /** Delivery in memory is a call: nothing is ever lost on the way. */
+  uint64_t SamplesLost() const override { return 0; }
 
  private:
   MemoryBus& bus_;

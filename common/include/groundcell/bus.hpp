@@ -56,6 +56,11 @@ class RawReader {
    * that hands a writer's history over at once (in memory).
    */
   virtual int64_t LastWriterMatchWallNs() const = 0;
+  /**
+   * Samples this reader will never get (DDS SAMPLE_LOST: the writer had removed them from its
+   * history before they reached this reader), in all. 0 on a bus that cannot lose (in memory).
+   */
+  virtual uint64_t SamplesLost() const = 0;
 };
 
 /** A typed writer. */
