@@ -76,7 +76,8 @@ approval_timeout: 30 s
 # wall-clock budgets: how long the stage a record goes to may take to answer it (it waits for
 # evidence within it), and a whole turn from when it is said to its terminal outcome. A record
 # not answered in time ends its turn in reject(deadline_missed), or reject(gate_unavailable) when
-# the stage's service is lost; the pipeline topics' LIFESPAN in qos/ is the same budget.
+# the stage's service is lost; the pipeline topics' DEADLINE and reader LIFESPAN in qos/ are the
+# same budget, and their writers keep each record for the end-to-end budget.
 budgets:
   end_to_end: 2 s
   proposer: 250 ms

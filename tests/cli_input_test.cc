@@ -140,7 +140,7 @@ TEST_F(CliInputTest, CellBudgetsTheQosProfilesDoNotCarryAreRefused) {
   const auto r = Cli({"up", "--cell", path});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path + ": budgets do not match the QoS profiles of "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("gc/intent: writer profile 'pipeline.intent' has lifespan 750 ms, the grounding budget is 500 ms"),
+  EXPECT_NE(r.err.find("gc/intent: writer profile 'pipeline.intent' has deadline 750 ms, the grounding budget is 500 ms"),
             std::string::npos)
       << r.err;
   ExpectNothingStarted();

@@ -1,5 +1,7 @@
 #include "groundcell/deadlines.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -118,14 +120,26 @@ std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLi
     const Stage reader = ConsumerOf(t->name);
     if (reader == STAGE_NONE || reader > STAGE_APPROVAL) continue;  // not a hop of today's path
     const auto budget = std::chrono::nanoseconds(Ns(budgets.Of(reader)));
+    const auto turn = std::chrono::nanoseconds(Ns(budgets.end_to_end_s));
+    const std::string stage_budget = "the " + std::string(idl::ToString(reader)) + " budget";
     const std::string profile(t->profile);
     for (const auto& [side, q] : {std::pair{"writer", qos.Writer(profile)}, std::pair{"reader", qos.Reader(profile)}}) {
       if (q == nullptr) continue;  // a missing profile is reported where the topic is created
-      for (const auto& [policy, value] : {std::pair{"lifespan", q->lifespan}, std::pair{"deadline", q->deadline}}) {
-        if (value != budget) {
-          out.push_back(std::string(t->name) + ": " + side + " profile '" + profile + "' has " + policy + " " +
-                        FormatDuration(value) + ", the " + std::string(idl::ToString(reader)) + " budget is " +
-                        FormatDuration(budget));
+      const bool writer = std::string_view(side) == "writer";
+      struct Want {
+        const char* policy;
+        std::optional<std::chrono::nanoseconds> value;
+        std::chrono::nanoseconds expected;
+        std::string what;
+      };
+      // the writer keeps a record for the whole turn, so an observer that reads late or a
+      // restarted watchdog still gets it; the reader's lifespan is the stage's budget
+      for (const Want& w : {Want{"lifespan", q->lifespan, writer ? turn : budget,
+                                 writer ? "the end-to-end budget" : stage_budget},
+                            Want{"deadline", q->deadline, budget, stage_budget}}) {
+        if (w.value != w.expected) {
+          out.push_back(std::string(t->name) + ": " + side + " profile '" + profile + "' has " + w.policy + " " +
+                        FormatDuration(w.value) + ", " + w.what + " is " + FormatDuration(w.expected));
         }
       }
     }

@@ -1,5 +1,6 @@
 #include "groundcell/memory_bus.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -116,7 +117,9 @@ std::unique_ptr<RawReader> MemoryBus::CreateReader(const TopicSpec& topic, const
     t.readers.push_back(r);
     if (r->qos->durability == QosProfile::Durability::kTransientLocal) {
       const int64_t now = MonotonicNowNs();
-      const int64_t lifespan = t.writer_qos->lifespan ? t.writer_qos->lifespan->count() : INT64_MAX;
+      // the writer's history keeps a sample for its own lifespan; the reader takes it only within its own
+      int64_t lifespan = t.writer_qos->lifespan ? t.writer_qos->lifespan->count() : INT64_MAX;
+      if (r->qos->lifespan) lifespan = std::min<int64_t>(lifespan, r->qos->lifespan->count());
       for (auto& [inst, q] : t.history) {
         // under mu_: Deliver() and CheckDeadlines() (maybe on the deadline thread) use this map too
         if (!q.empty()) r->deadline_start[inst] = now;

@@ -254,7 +254,7 @@ std::string DefaultQosFile() {
 
 std::string TopicQosTable(const QosLibrary& lib) {
   std::string out =
-      "| topic | record | profile | reliability | durability | history | deadline | lifespan | publishers | why |\n"
+      "| topic | record | profile | reliability | durability | history | deadline | lifespan (writer / reader) | publishers | why |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const TopicSpec* t : AllTopics()) {
     const QosProfile* w = lib.Writer(std::string(t->profile));
@@ -267,7 +267,10 @@ std::string TopicQosTable(const QosLibrary& lib) {
            (w->reliability == QosProfile::Reliability::kReliable ? "reliable" : "best effort") + " | " +
            (w->durability == QosProfile::Durability::kTransientLocal ? "transient local" : "volatile") + " | " +
            (w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth) : "keep all") +
-           " | " + FormatDuration(r->deadline) + " | " + FormatDuration(w->lifespan) + " | " +
+           " | " + FormatDuration(r->deadline) + " | " +
+           (w->lifespan == r->lifespan ? FormatDuration(w->lifespan)
+                                       : FormatDuration(w->lifespan) + " / " + FormatDuration(r->lifespan)) +
+           " | " +
            std::string(t->publishers) + " | " + std::string(t->why) + " |\n";
   }
   return out;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -132,14 +133,25 @@ TEST(Deadlines, PipelineTopicsCarryTheDefaultCellsBudgetsAsDeadlineAndLifespan) 
     EXPECT_EQ(BudgetQosMismatches(cell.budgets, lib), std::vector<std::string>{}) << file;
     const QosProfile* intent = lib.Writer("pipeline.intent");
     ASSERT_NE(intent, nullptr);
-    EXPECT_EQ(*intent->lifespan, std::chrono::nanoseconds(750'000'000));
+    EXPECT_EQ(*intent->lifespan, std::chrono::nanoseconds(2'000'000'000));  // the writer keeps it for the turn
+    EXPECT_EQ(*lib.Reader("pipeline.intent")->lifespan, std::chrono::nanoseconds(750'000'000));
   }
-  // a cell whose grounding budget differs from the profile is named, both policies, both sides
+  // a cell whose grounding budget differs from the profile is named: both deadlines, the reader's lifespan
   Budgets other = cell.budgets;
   other.stage_s[STAGE_GROUNDING] = 0.5;
   const auto m = BudgetQosMismatches(other, QosLibrary::LoadFastDdsXml(DefaultQosFile()));
-  ASSERT_EQ(m.size(), 4U);
-  EXPECT_EQ(m[0], "gc/intent: writer profile 'pipeline.intent' has lifespan 750 ms, the grounding budget is 500 ms");
+  ASSERT_EQ(m.size(), 3U);
+  EXPECT_EQ(m[0], "gc/intent: writer profile 'pipeline.intent' has deadline 750 ms, the grounding budget is 500 ms");
+  EXPECT_EQ(m[1], "gc/intent: reader profile 'pipeline.intent' has lifespan 750 ms, the grounding budget is 500 ms");
+  // and one whose turn budget differs, every writer's lifespan
+  Budgets longer = cell.budgets;
+  longer.end_to_end_s = 3.0;
+  const auto w = BudgetQosMismatches(longer, QosLibrary::LoadFastDdsXml(DefaultQosFile()));
+  ASSERT_FALSE(w.empty());
+  EXPECT_NE(std::find(w.begin(), w.end(),
+                      "gc/intent: writer profile 'pipeline.intent' has lifespan 2 s, the end-to-end budget is 3 s"),
+            w.end())
+      << ::testing::PrintToString(w);
 }
 
 TEST(Deadlines, StagesAndTheirServices) {

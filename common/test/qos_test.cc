@@ -56,9 +56,11 @@ TEST(QosLibrary, OtherProfiles) {
   EXPECT_EQ(instr->durability, QosProfile::Durability::kTransientLocal);
   EXPECT_EQ(instr->depth, 2000);
   EXPECT_EQ(lib.Writer("bench")->durability, QosProfile::Durability::kVolatile);
-  // instructions and answers: the proposer's budget (250 ms) as lifespan and deadline
+  // instructions and answers: the proposer's budget (250 ms) as deadline and as the reader's
+  // lifespan; the writer keeps them for the turn (2 s)
   ASSERT_TRUE(instr->lifespan.has_value());
-  EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(250ms));
+  EXPECT_EQ(*instr->lifespan, std::chrono::nanoseconds(2s));
+  EXPECT_EQ(*lib.Reader("instruction")->lifespan, std::chrono::nanoseconds(250ms));
   ASSERT_TRUE(instr->deadline.has_value());
   EXPECT_EQ(*instr->deadline, std::chrono::nanoseconds(250ms));
   const QosProfile* playback = lib.Writer("playback");
@@ -154,8 +156,8 @@ TEST(TopicQosTable, MatchesDocsQosMd) {
 
 TEST(TopicQosTable, Content) {
   const std::string table = TopicQosTable(QosLibrary::LoadFastDdsXml(kQosFile));
-  EXPECT_EQ(table.rfind("| topic | record | profile | reliability | durability | history | deadline | lifespan | "
-                        "publishers | why |\n|---|",
+  EXPECT_EQ(table.rfind("| topic | record | profile | reliability | durability | history | deadline | "
+                        "lifespan (writer / reader) | publishers | why |\n|---|",
                         0),
             0u);
   // header, separator and one row per topic
@@ -165,7 +167,7 @@ TEST(TopicQosTable, Content) {
             std::string::npos)
       << table;
   EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | transient local | keep last 2000 | "
-                       "250 ms | 250 ms | cli,suite_runner |"),
+                       "250 ms | 2 s / 250 ms | cli,suite_runner |"),
             std::string::npos)
       << table;
 }

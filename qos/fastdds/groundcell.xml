@@ -140,7 +140,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>250000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -157,7 +157,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>250000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -174,7 +174,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>750000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -191,7 +191,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>500000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -208,7 +208,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>500000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -225,7 +225,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>750000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>

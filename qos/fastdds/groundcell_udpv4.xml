@@ -125,7 +125,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>250000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -142,7 +142,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>250000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -159,7 +159,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>750000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -176,7 +176,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>500000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -193,7 +193,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>500000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>500000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
@@ -210,7 +210,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>750000000</nanosec></period></deadline>
-        <lifespan><duration><sec>0</sec><nanosec>750000000</nanosec></duration></lifespan>
+        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>

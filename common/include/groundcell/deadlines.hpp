@@ -84,9 +84,11 @@ groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage 
 Stage ConsumerOf(std::string_view topic);
 
 /**
- * Where the QoS profiles of the path's topics disagree with the cell's budgets (each topic's
- * DEADLINE and LIFESPAN must equal the budget of the stage that reads it), one line each; empty
- * when they agree.
+ * Where the QoS profiles of the path's topics disagree with the cell's budgets, one line each;
+ * empty when they agree. Each topic's DEADLINE (both sides) and its reader's LIFESPAN must equal
+ * the budget of the stage that reads it; its writer's LIFESPAN the end-to-end budget, so that the
+ * writer's history keeps a record for as long as its turn may need it (observers that read late,
+ * a restarted watchdog).
  */
 std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLibrary& qos);
 

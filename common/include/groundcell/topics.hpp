@@ -28,11 +28,11 @@ struct Topic {
 namespace topics {
 
 inline constexpr TopicSpec kInstructionSpec{"gc/instruction", "Instruction", "instruction", "cli,suite_runner",
-                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it; deadline and lifespan = the proposer's budget"};
+                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it; deadline and the reader's lifespan = the proposer's budget, the writer keeps it for the turn (end-to-end budget)"};
 inline constexpr TopicSpec kAnswerSpec{"gc/answer", "ClarificationAnswer", "instruction", "cli,suite_runner",
                                        "as instructions: an answer starts a turn of its dialogue"};
 inline constexpr TopicSpec kCandidateSpec{"gc/candidate", "ProposerCandidate", "pipeline.candidate", "language_proposer",
-                                          "pipeline hop: reliable, deep, transient-local (late matches lose nothing; readers drop repeats by ID); deadline and lifespan = the schema gate's budget, so an expired record is never delivered"};
+                                          "pipeline hop: reliable, deep, transient-local (late matches lose nothing; readers drop repeats by ID); deadline and the reader's lifespan = the schema gate's budget, so an expired record is never delivered to the gate; the writer keeps it for the turn, for observers"};
 inline constexpr TopicSpec kIntentSpec{"gc/intent", "IntentRecord", "pipeline.intent", "schema_gate",
                                        "pipeline hop; only the trusted schema gate publishes; the grounding gate's budget"};
 inline constexpr TopicSpec kGroundedSpec{"gc/grounded", "GroundedTask", "pipeline.grounded", "grounding_gate",
