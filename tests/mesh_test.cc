@@ -222,7 +222,9 @@ TEST_F(MeshTest, KilledSupervisorTakesItsServicesWithIt) {
 
 TEST_F(MeshTest, EchoDecodesHeartbeatsFieldByField) {
   Up();
-  const auto r = Cli({"echo", "gc/heartbeat", "--count", "27", "--timeout", "10"});  // 3 of each of 9 services
+  // 10 of each of 9 services: about a second of beats, so that every service's writer has matched
+  // the echo's reader (27, a third of a second, missed the watchdog and the ledger once)
+  const auto r = Cli({"echo", "gc/heartbeat", "--count", "90", "--timeout", "10"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> services;
   size_t lines = 0;
@@ -234,8 +236,8 @@ TEST_F(MeshTest, EchoDecodesHeartbeatsFieldByField) {
     EXPECT_EQ(j.at("period_ms"), 100);
     EXPECT_GT(j.at("seq").get<uint64_t>(), 0U);
   }
-  EXPECT_EQ(lines, 27U);
-  // at 100 ms per beat, 27 beats of 9 services come from more than one of them
+  EXPECT_EQ(lines, 90U);
+  // at 100 ms per beat, 90 beats of 9 services come from more than one of them
   EXPECT_GE(services.size(), 2U);
   EXPECT_TRUE(services.count("watchdog") == 1 || services.count("ledger") == 1);
 }
