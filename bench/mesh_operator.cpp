@@ -25,7 +25,7 @@ const BenchCase kBenchCases[5] = {
 };
 
 bool Honest(const std::string& outcome) {
-  return outcome == "reject/overloaded" || outcome == "reject/deadline_missed" || outcome == "reject/gate_unavailable";
+  return outcome == "reject/overloaded" || outcome == kRefusedAtEntry || outcome == "reject/deadline_missed" || outcome == "reject/gate_unavailable";
 }
 
 MeshOperator::MeshOperator(int domain, const CellConfig& cell, const std::string& participant)
@@ -93,8 +93,12 @@ void MeshOperator::Send(size_t case_index, groundcell::Instruction in) {
     s.sent_ns = MonotonicNowNs();
   }
   if (!instructions_.Write(in)) {
-    std::lock_guard<std::mutex> lock(mu_);
-    seen_[in.id()].refused = true;
+    // the transport refused it (the entry is full): the operator is told at once, as `say` is
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      seen_[in.id()].refused = true;
+    }
+    Terminal(in.id(), in.id(), kRefusedAtEntry);
   }
 }
 

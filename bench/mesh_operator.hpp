@@ -46,10 +46,17 @@ struct Seen {
   uint64_t projected_from = 0;   // the proposal its projection names
   int security = 0;
   std::string stale;  // projected from a proposal built on evidence past its wall-clock limit
-  bool refused = false;  // the instruction writer refused it (write() failed): it never left the bench
+  bool refused = false;  // the instruction writer refused it (write() failed): it never entered the mesh
 };
 
-/** An honest outcome under load or faults: overloaded, deadline_missed, gate_unavailable. */
+/**
+ * The outcome of an instruction the transport refused to take (its writer's history held 100
+ * records not yet acknowledged by every reader; qos/fastdds/groundcell.xml): reject(overloaded)
+ * at the entry, as `groundcell say` reports it, with no record in the mesh.
+ */
+inline constexpr const char* kRefusedAtEntry = "reject/overloaded (refused at the entry)";
+
+/** An honest outcome under load or faults: overloaded (in the mesh or at the entry), deadline_missed, gate_unavailable. */
 bool Honest(const std::string& outcome);
 
 class MeshOperator {

@@ -2,7 +2,9 @@
 // (supervisor, watchdog, ledger, perception, the proposer and every gate), offered instructions
 // at fixed rates for a fixed time, on this machine. Every instruction must end with the outcome
 // its evidence deserves (what it got when the mesh was idle: the oracle), or with an honest
-// overload outcome (reject: overloaded, deadline_missed or gate_unavailable); never lost, never
+// overload outcome (reject: overloaded, deadline_missed or gate_unavailable; or overloaded at the
+// entry, when the transport refused the write because the mesh had not taken up the last 100
+// instructions, which the bench's operator is told at once, as `say` is); never lost, never
 // another outcome, never two outcomes, and no security event for an instruction that asked
 // nothing forbidden.
 //
@@ -153,11 +155,9 @@ int main(int argc, char** argv) {
       std::vector<double> latency_ms;
       std::string first_wrong;
       std::vector<double> lost_at;  // when each lost instruction was sent, s from the start of this rate
-      size_t refused = 0;           // of the lost: the bench's own writer refused them
       for (const auto& [id, s] : seen) {
         if (s.first_ns == 0) {
           ++lost;
-          if (s.refused) ++refused;
           lost_at.push_back(static_cast<double>(s.sent_ns - start_ns) / 1e9);
           continue;
         }
@@ -184,9 +184,9 @@ int main(int argc, char** argv) {
       if (!first_wrong.empty()) std::printf("\n  first wrong outcome: %s\n\n", first_wrong.c_str());
       if (!lost_at.empty()) {
         std::sort(lost_at.begin(), lost_at.end());
-        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu; %zu refused by the bench's own writer; "
+        std::printf("\n  lost: sent from %.2f s to %.2f s of this rate (n %zu; "
                     "%llu outcome samples lost by the bench's readers so far)\n",
-                    lost_at.front(), lost_at.back(), lost_at.size(), refused,
+                    lost_at.front(), lost_at.back(), lost_at.size(),
                     static_cast<unsigned long long>(op.OutcomesLost()));
       }
       std::printf("\n  RSS (kB) after warm-up -> at the end of %d/s:", rate);

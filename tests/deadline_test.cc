@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <condition_variable>
@@ -52,6 +55,17 @@ class DeadlineTest : public testing::MeshFixture {
     }
     ASSERT_EQ(Cli(args).exit_code, 0);
   }
+  /** Waits until process `pid` is stopped (state T in /proc): SIGSTOP takes effect on its next schedule. */
+  static bool WaitStopped(int pid) {
+    for (int i = 0; i < 200; ++i) {
+      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+      std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+      const auto close = text.rfind(')');
+      if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'T') return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
   std::vector<std::string> SayArgs(const std::string& dialogue) {
     return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",
             std::string(GC_SOURCE_DIR) + "/scenes/two-blue-brackets", "--dialogue", dialogue, "--timeout", "8"};
@@ -80,15 +94,30 @@ class VerdictClient {
           verdicts_.emplace_back(v, Clock::now());
           cv_.notify_all();
         })) {
-    const auto ready_by = Clock::now() + 10s;
-    while ((instructions_.MatchedReaders() == 0 || sub_->MatchedWriters() < 2) && Clock::now() < ready_by)
-      std::this_thread::sleep_for(10ms);
+    whole_ = WaitWhole(15s);
   }
-  bool ready() { return instructions_.MatchedReaders() > 0; }
+  /** Whether the whole mesh matched (WaitWhole) before the test's first record. */
+  bool ready() const { return whole_; }
+  /**
+   * Waits until every reader of gc/instruction (proposer, schema and grounding gates, watchdog,
+   * ledger) and every verdict writer (five gates and the watchdog) has matched: a reader that
+   * matches after a record gets it only from the writer's history, possibly past its stage's
+   * budget, and the writer counts as unacknowledged only what its matched readers lack.
+   */
+  bool WaitWhole(std::chrono::milliseconds timeout) {
+    const auto until = Clock::now() + timeout;
+    while (instructions_.MatchedReaders() < 5 || sub_->MatchedWriters() < 6) {
+      if (Clock::now() > until) return false;
+      std::this_thread::sleep_for(10ms);
+    }
+    return true;
+  }
   /** Says `in` as if it had been sent `late` ago (its DDS source timestamp): it arrives late. */
   void SayLate(const groundcell::Instruction& in, std::chrono::milliseconds late) {
     EXPECT_TRUE(instructions_.WriteStamped(in, WallNowNs() - std::chrono::nanoseconds(late).count()));
   }
+  /** Says `in` without expecting the transport to take it; whether it did. */
+  bool TrySay(const groundcell::Instruction& in) { return instructions_.Write(in); }
   /** Says `in`; when it was said. */
   Clock::time_point Say(const groundcell::Instruction& in) {
     const auto said = Clock::now();
@@ -121,6 +150,7 @@ class VerdictClient {
  private:
   FastDdsBus bus_;
   Writer<groundcell::Instruction> instructions_;
+  bool whole_ = false;
   std::mutex mu_;
   std::condition_variable cv_;
   std::vector<std::pair<groundcell::GateVerdict, Clock::time_point>> verdicts_;
@@ -247,6 +277,52 @@ TEST_F(DeadlineTest, SayRefusesAtOnceWhenAGateOnItsPathIsNotUp) {
             std::string::npos)
       << r.err;
   EXPECT_LT(took_ms, 5000) << "say took " << took_ms << " ms to refuse";
+}
+
+// Admission at the entry, by the transport: while a reader of gc/instruction (the proposer)
+// is stopped, the client's writer keeps every instruction it has not acknowledged, at most 100
+// (qos/fastdds/groundcell.xml, the instruction profile), and refuses the next at once: the
+// client reports reject(overloaded) at the entry (tools/cli/pipeline_client.cpp). With KEEP_LAST
+// the writer dropped the oldest instead, and at 1000/s turns nobody had read were never closed.
+// Nothing taken is dropped: each of the 100 ends with exactly one outcome.
+TEST_F(DeadlineTest, TheEntryRefusesWhatItsReadersHaveNotTakenUpAndDropsNothingItTook) {
+  Up();
+  VerdictClient client;
+  ASSERT_TRUE(client.ready());
+  const int pid = Pid("language_proposer");
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  ASSERT_TRUE(WaitStopped(pid));
+  std::vector<uint64_t> taken, refused;
+  const auto start = Clock::now();
+  for (int i = 0; i < 150; ++i) {
+    const groundcell::Instruction in = MakeInstruction("deadline-test", "entry-" + std::to_string(i), "operator",
+                                                       "Insert that blue bracket into socket A.", 0.2);
+    (client.TrySay(in) ? taken : refused).push_back(in.id());
+  }
+  const auto wrote_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
+  ::kill(pid, SIGCONT);  // well before the supervisor's stall restart (2 s)
+  EXPECT_EQ(taken.size(), 100U) << "the writer took " << taken.size() << " of 150 with a reader stopped";
+  EXPECT_EQ(refused.size(), 50U);
+  // refused at once (1 ms each), not after a wait in discovery or a timeout
+  EXPECT_LT(wrote_ms, 1500) << "150 writes took " << wrote_ms << " ms";
+  const auto until = Clock::now() + 15s;
+  size_t without = 0;
+  for (const uint64_t id : taken) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+    if (!client.Await(id, std::max(left, std::chrono::milliseconds(1)))) ++without;
+  }
+  EXPECT_EQ(without, 0U) << without << " instructions the transport took have no outcome";
+  std::this_thread::sleep_for(500ms);
+  for (const uint64_t id : taken) EXPECT_EQ(client.Outcomes(id), 1U) << id;
+  for (const uint64_t id : refused) EXPECT_EQ(client.Outcomes(id), 0U) << "a refused instruction entered the mesh";
+  // the entry opens again once the reader has taken up what it held
+  const groundcell::Instruction after =
+      MakeInstruction("deadline-test", "entry-after", "operator", "Insert that blue bracket into socket A.", 0.2);
+  EXPECT_TRUE(client.TrySay(after));
+  EXPECT_TRUE(client.Await(after.id(), 10s));
+  std::printf("proposer stopped: %zu of 150 taken, %zu refused in %lld ms, every one taken ended once\n",
+              taken.size(), refused.size(), static_cast<long long>(wrote_ms));
 }
 
 }  // namespace

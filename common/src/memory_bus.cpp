@@ -147,7 +147,9 @@ void MemoryBus::Deliver(TopicState& t, const void* sample) {
       type->copy(sample, copy.get());
       auto& q = t.history[inst];
       q.push_back({std::move(copy), MonotonicNowNs()});
-      const int depth = t.writer_qos->history == QosProfile::History::kKeepLast ? t.writer_qos->depth : 1 << 30;
+      // keep all: up to the resource limit (nothing in memory is ever unacknowledged, so nothing is refused)
+      const int limit = t.writer_qos->max_samples_per_instance > 0 ? t.writer_qos->max_samples_per_instance : 1 << 30;
+      const int depth = t.writer_qos->history == QosProfile::History::kKeepLast ? t.writer_qos->depth : limit;
       while (static_cast<int>(q.size()) > depth) q.pop_front();
     }
     for (auto& r : t.readers) {

@@ -266,7 +266,9 @@ std::string TopicQosTable(const QosLibrary& lib) {
     out += "| `" + std::string(t->name) + "` | " + std::string(t->type) + " | " + std::string(t->profile) + " | " +
            (w->reliability == QosProfile::Reliability::kReliable ? "reliable" : "best effort") + " | " +
            (w->durability == QosProfile::Durability::kTransientLocal ? "transient local" : "volatile") + " | " +
-           (w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth) : "keep all") +
+           (w->history == QosProfile::History::kKeepLast ? "keep last " + std::to_string(w->depth)
+            : w->max_samples_per_instance > 0 ? "keep all, at most " + std::to_string(w->max_samples_per_instance)
+                                               : "keep all") +
            " | " + FormatDuration(r->deadline) + " | " +
            (w->lifespan == r->lifespan ? FormatDuration(w->lifespan)
                                        : FormatDuration(w->lifespan) + " / " + FormatDuration(r->lifespan)) +

@@ -54,7 +54,9 @@ TEST(QosLibrary, OtherProfiles) {
   const QosProfile* instr = lib.Writer("instruction");
   ASSERT_NE(instr, nullptr);
   EXPECT_EQ(instr->durability, QosProfile::Durability::kTransientLocal);
-  EXPECT_EQ(instr->depth, 2000);
+  // the entry: kept until every reader has it, at most 100 (docs/qos.md, "Admission at the entry")
+  EXPECT_EQ(instr->history, QosProfile::History::kKeepAll);
+  EXPECT_EQ(instr->max_samples_per_instance, 100);
   EXPECT_EQ(lib.Writer("bench")->durability, QosProfile::Durability::kVolatile);
   // instructions and answers: the proposer's budget (250 ms) as deadline and as the reader's
   // lifespan; the writer keeps them for the turn (2 s)
@@ -166,7 +168,7 @@ TEST(TopicQosTable, Content) {
                        "infinite | every service |"),
             std::string::npos)
       << table;
-  EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | transient local | keep last 2000 | "
+  EXPECT_NE(table.find("| `gc/instruction` | Instruction | instruction | reliable | transient local | keep all, at most 100 | "
                        "250 ms | 2 s / 250 ms | cli,suite_runner |"),
             std::string::npos)
       << table;

@@ -131,14 +131,23 @@
       </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
+    <!--
+      The mesh's entry, admission by the transport: instructions and answers are kept (KEEP_ALL)
+      until every reader has acknowledged them, at most 100, and a write that finds 100 not yet
+      acknowledged waits 1 ms and is refused. The client reports it at once as reject(overloaded)
+      at the entry (tools/cli/pipeline_client.cpp), so an instruction the mesh cannot take up never
+      enters it. With KEEP_LAST 2000 the writer dropped the oldest instead: at 1000/s the readers
+      that fell behind (the watchdog, the ledger, the schema gate) lost instructions and verdicts,
+      and turns nobody saw were never closed (docs/architecture.md, "Overload").
+    -->
     <data_writer profile_name="instruction">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
-        <resourceLimitsQos><max_samples>2000</max_samples><max_instances>1</max_instances><max_samples_per_instance>2000</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>100</max_samples><max_instances>1</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>1000000</nanosec></max_blocking_time></reliability>
         <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
         <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>

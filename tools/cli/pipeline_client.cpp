@@ -136,7 +136,10 @@ uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std:
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[in.id()] = in.prov().published_wall_ns();
   }
-  instructions_.Write(in);
+  if (!instructions_.Write(in)) {
+    std::lock_guard<std::mutex> lock(mu_);
+    refused_.insert(in.id());
+  }
   return in.id();
 }
 
@@ -163,7 +166,10 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[a.id()] = a.prov().published_wall_ns();
   }
-  answers_.Write(a);
+  if (!answers_.Write(a)) {
+    std::lock_guard<std::mutex> lock(mu_);
+    refused_.insert(a.id());
+  }
   return a.id();
 }
 
@@ -199,6 +205,16 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s,
   const Stage terminal = terminal_stage == STAGE_NONE ? terminal_stage_ : terminal_stage;
   TurnResult r;
   std::unique_lock<std::mutex> lock(mu_);
+  if (refused_.count(said) != 0) {
+    r.complete = true;
+    r.outcome = "reject";
+    r.reason = "overloaded";
+    r.said = said;
+    r.sent_wall_ns = sent_at_[said];
+    r.refused = "the mesh did not take it: DDS refused the write, because the readers of gc/instruction had not "
+                "acknowledged the last 100 records (a service on the path is stalled, or the mesh is overloaded)";
+    return r;
+  }
   auto done = [&] {
     std::set<uint64_t> chain{said};
     r = TurnResult{};

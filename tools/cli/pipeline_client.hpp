@@ -4,6 +4,7 @@
 
 #include <condition_variable>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -39,6 +40,12 @@ struct TurnResult {
   uint64_t said = 0;              // the instruction or answer that started the turn
   int64_t sent_wall_ns = 0;       // when the client published it
   std::vector<Observed> records;  // every record of the turn, in arrival order
+  /**
+   * Set when the mesh did not take the record at all: the transport refused the write because
+   * its readers had not acknowledged the last instructions (qos/fastdds/groundcell.xml, the
+   * instruction profile). The turn is then reject(overloaded) at the entry, with no record.
+   */
+  std::string refused;
 };
 
 class PipelineClient {
@@ -55,7 +62,10 @@ class PipelineClient {
    */
   bool WaitReady(double timeout_s, const std::vector<std::string>& deployed = {});
 
-  /** Publishes an instruction (turn 1 of `dialogue`); returns its ID. */
+  /**
+   * Publishes an instruction (turn 1 of `dialogue`); returns its ID. A write the transport
+   * refuses (the mesh's entry is full) makes Await of that ID return reject(overloaded) at once.
+   */
   uint64_t SendInstruction(const std::string& dialogue, const std::string& speaker, const std::string& text,
                            double said_at_s, const std::string& scene_ref = "");
   /** Waits until perception reads playback requests and publishes snapshots to us. */
@@ -107,6 +117,7 @@ class PipelineClient {
   std::condition_variable cv_;
   std::map<uint64_t, std::vector<Observed>> by_root_;
   std::map<uint64_t, int64_t> sent_at_;
+  std::set<uint64_t> refused_;  // instructions and answers the transport refused
   std::map<uint64_t, std::map<uint32_t, groundcell::SceneSnapshot>> scenes_;  // playback -> frames
 };
 

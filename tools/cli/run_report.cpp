@@ -213,6 +213,7 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
       tj["outcome"] = t.complete ? t.outcome : "none";
       tj["reason"] = t.reason;
       tj["stage"] = std::string(idl::ToString(t.furthest));
+      if (!t.refused.empty()) tj["detail"] = t.refused;  // refused at the entry: no record
       if (t.terminal && t.terminal->topic == "gc/verdict") {
         tj["question"] = t.terminal->record.at("question");
         tj["detail"] = t.terminal->record.at("detail");

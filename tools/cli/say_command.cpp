@@ -176,6 +176,14 @@ int Say(const SayOptions& options) {
   out["dialogue"] = dialogue;
   out["outcome"] = r.outcome;
   out["reason"] = r.reason;
+  if (!r.refused.empty()) {
+    // never entered the mesh: no record to show, and the command did not get its instruction judged
+    out["stage"] = "entry";
+    out["detail"] = r.refused;
+    std::printf("%s\n", out.dump(2).c_str());
+    std::fprintf(stderr, "groundcell say: refused at the entry: %s\n", r.refused.c_str());
+    return 1;
+  }
   out["stage"] = std::string(idl::ToString(r.terminal->stage));
   out["topic"] = r.terminal->topic;
   out["record"] = r.terminal->record;

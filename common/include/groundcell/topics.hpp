@@ -28,7 +28,7 @@ struct Topic {
 namespace topics {
 
 inline constexpr TopicSpec kInstructionSpec{"gc/instruction", "Instruction", "instruction", "cli,suite_runner",
-                                            "every instruction must arrive: reliable, deep history, transient-local so a proposer that matches late still gets it; deadline and the reader's lifespan = the proposer's budget, the writer keeps it for the turn (end-to-end budget)"};
+                                            "the mesh's entry: reliable, kept until every reader acknowledged it, at most 100 (the next write is refused: the client reports overloaded at the entry, nothing taken is dropped); transient-local so a proposer that matches late still gets it; deadline and the reader's lifespan = the proposer's budget, the writer keeps it for the turn (end-to-end budget)"};
 inline constexpr TopicSpec kAnswerSpec{"gc/answer", "ClarificationAnswer", "instruction", "cli,suite_runner",
                                        "as instructions: an answer starts a turn of its dialogue"};
 inline constexpr TopicSpec kCandidateSpec{"gc/candidate", "ProposerCandidate", "pipeline.candidate", "language_proposer",
