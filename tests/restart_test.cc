@@ -79,6 +79,11 @@ TEST_F(RestartTest, ADialogueSurvivesKillsOfTheProposerAndTheGroundingGateWhileI
   j = Say(instruction, "killed", false);
   ASSERT_EQ(j.value("reason", ""), "object_ambiguous") << j.dump();
   KillAndAwaitRestart("language_proposer");
+  // The restarted proposer takes the question up from the grounding gate's transient-local
+  // history once it has matched that writer (discovery: up to about 0.5 s under load). A kill of
+  // the grounding gate before that leaves no service holding the question: that case ends
+  // differently, and honestly (the next test). Once ran into under ctest -j2.
+  std::this_thread::sleep_for(2s);
   KillAndAwaitRestart("grounding_gate");
   const auto resumed = Say(answer, "killed", true);
   EXPECT_EQ(resumed.value("outcome", ""), "proposal") << resumed.dump();
@@ -90,6 +95,29 @@ TEST_F(RestartTest, ADialogueSurvivesKillsOfTheProposerAndTheGroundingGateWhileI
   // the restarted grounding gate read its earlier run's journal of answers
   EXPECT_NE(Log("grounding_gate").find("inputs answered by an earlier run will not be judged again"),
             std::string::npos);
+}
+
+// The question lost with every service that held it: the grounding gate that asked it is killed
+// (its writer's history goes with it), then the proposer that remembered it. No record on the bus
+// still holds the question, so the dialogue cannot go on; the schema gate, which saw the question
+// asked and no answer to it, says so with reject(gate_unavailable), never with the misleading
+// "no question is open" (schema_invalid) that a restarted proposer alone would give.
+TEST_F(RestartTest, AnAnswerWhoseQuestionWasLostWithEveryServiceThatHeldItEndsSayingSo) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  auto j = Say("Pick up the blue bracket.", "lost", false);
+  ASSERT_EQ(j.value("reason", ""), "object_ambiguous") << j.dump();
+  KillAndAwaitRestart("grounding_gate");
+  KillAndAwaitRestart("language_proposer");
+  const auto r = Cli({"say", "the one on the right, from the robot base viewpoint", "--dialogue", "lost", "--answer",
+                      "--timeout", "8"},
+                     30s);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.value("outcome", ""), "reject") << r.out;
+  EXPECT_EQ(j.value("reason", ""), "gate_unavailable") << r.out;
+  EXPECT_EQ(j.value("stage", ""), "schema") << r.out;
+  const std::string detail = j.at("record").at("detail").get<std::string>();
+  EXPECT_NE(detail.find("which is open, but the language proposer does not hold it"), std::string::npos) << detail;
 }
 
 }  // namespace

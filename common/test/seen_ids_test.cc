@@ -44,5 +44,22 @@ TEST(DialogueQuestionsTest, QuestionsAreCountedOnceAndForgottenByAgeAndCount) {
   EXPECT_EQ(q.Asked("d5"), 1u);
 }
 
+TEST(DialogueQuestionsTest, AQuestionIsOpenUntilAnAnswerToItIsJudged) {
+  DialogueQuestions q(2);
+  EXPECT_FALSE(q.Open("d1", 10));  // never asked
+  q.Count("d1", 10, 0);
+  EXPECT_TRUE(q.Open("d1", 10));
+  EXPECT_FALSE(q.Open("d1", 11));  // another question, not asked in d1
+  EXPECT_FALSE(q.Open("d2", 10));
+  q.Answered("d1", 10);
+  EXPECT_FALSE(q.Open("d1", 10));
+  q.Answered("d9", 90);  // a dialogue never asked anything keeps no state
+  EXPECT_FALSE(q.Open("d9", 90));
+  q.Count("d2", 20, 1 * kS);
+  q.Count("d3", 30, 2 * kS);  // d1 is forgotten, its answers with it
+  q.Count("d1", 10, 3 * kS);
+  EXPECT_TRUE(q.Open("d1", 10));
+}
+
 }  // namespace
 }  // namespace groundcell

@@ -8,6 +8,7 @@
 
 #include "gc_records_fast.hpp"
 #include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
 #include "groundcell/units.hpp"
 
 namespace groundcell::schema {
@@ -255,6 +256,15 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
                       "'); no such call exists");
   }
   const TypedIntent& raw = c.intent();
+  if (c.status() == PARSE_STATUS_NO_OPEN_QUESTION && in.open_question != 0) {
+    // the question is open on this gate's record: the proposer does not hold it, which happens
+    // when it restarted after the question and every writer that still had it restarted too
+    return reject(REASON_GATE_UNAVAILABLE,
+                  "this answer replies to question " + HexU64(in.open_question) +
+                      ", which is open, but the language proposer does not hold it: it restarted after the "
+                      "question was asked, and no service that published the question still has it; say the "
+                      "instruction again");
+  }
   if (c.status() != PARSE_STATUS_OK) {
     std::string detail = StatusDetail(c.status());
     if (!c.note().to_string().empty() && c.status() == PARSE_STATUS_INCOMPLETE) detail += ": " + c.note().to_string();

@@ -19,6 +19,12 @@ struct SchemaInput {
   std::string speaker;         // from the instruction or answer record itself
   std::string text;            // raw text of that record, re-checked for forbidden requests
   uint32_t questions_asked = 0;  // clarify verdicts already in this dialogue, by any gate
+  /**
+   * For an answer: the question it replies to (its parent, a clarify verdict) when this gate saw
+   * that question asked in the dialogue and no answer to it judged yet; 0 otherwise. A proposer
+   * that says "no question is open" for such an answer lost the question in a restart.
+   */
+  uint64_t open_question = 0;
 };
 
 struct SchemaDecision {

@@ -43,7 +43,7 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
   subs_.push_back(
       ctx.Subscribe(topics::kAnswer, [this, deadline](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
         Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(),
-                          a.prov().root_id(), a.id(), deadline(a.prov())});
+                          a.prov().root_id(), a.id(), deadline(a.prov()), a.parent_id()});
       }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
@@ -163,7 +163,9 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
   }
   const std::string dialogue = said.dialogue;
   const uint32_t asked = std::max(questions_.Asked(dialogue), c.questions_asked());
-  SchemaDecision d = core_.Evaluate({&c, said.speaker, said.text, asked});
+  const uint64_t open = said.question != 0 && questions_.Open(dialogue, said.question) ? said.question : 0;
+  SchemaDecision d = core_.Evaluate({&c, said.speaker, said.text, asked, open});
+  if (said.question != 0 && d.reason != REASON_GATE_UNAVAILABLE) questions_.Answered(dialogue, said.question);
   ctx_.progress().Processed();
   if (Expired(turn, WallNowNs())) {
     Refuse(c);

@@ -34,6 +34,7 @@ class SchemaGate : public Service {
     uint64_t root = 0;
     uint64_t turn = 0;             // the instruction or answer itself
     int64_t deadline_wall_ns = 0;  // the turn's deadline, from the record as said (never the proposer's word)
+    uint64_t question = 0;         // for an answer: the question (clarify verdict) it replies to
   };
   /** Judges a candidate whose instruction or answer record is in; false while it is not. */
   bool TryJudge(const groundcell::ProposerCandidate& c);

@@ -145,7 +145,7 @@ uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std:
 
 uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn,
                                     const std::string& speaker, const std::string& text, double said_at_s,
-                                    const std::string& scene_ref) {
+                                    const std::string& scene_ref, uint64_t question) {
   groundcell::ClarificationAnswer a;
   a.scene_ref(Bounded(scene_ref, 256));
   a.turn(turn);
@@ -153,6 +153,7 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   a.text_bytes(static_cast<uint32_t>(text.size()));
   a.text(Bounded(text, 1024));
   a.said_at_s(said_at_s);
+  a.parent_id(question);
   {
     std::lock_guard<std::mutex> lock(mu_);
     for (const Observed& o : by_root_[root]) {

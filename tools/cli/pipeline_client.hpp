@@ -82,10 +82,12 @@ class PipelineClient {
   std::vector<groundcell::SceneSnapshot> AwaitScene(uint64_t playback, double timeout_s);
   /**
    * Publishes an answer to the open question of `dialogue` (rooted at `root`, whose instruction
-   * named scene session `scene_ref`); returns its ID.
+   * named scene session `scene_ref`); returns its ID. Its parent is the last question of the
+   * dialogue this client has seen, or `question` when it has seen none (a new process).
    */
   uint64_t SendAnswer(const std::string& dialogue, uint64_t root, uint32_t turn, const std::string& speaker,
-                      const std::string& text, double said_at_s, const std::string& scene_ref = "");
+                      const std::string& text, double said_at_s, const std::string& scene_ref = "",
+                      uint64_t question = 0);
   /** Waits for the terminal record of the turn started by record `said` (instruction or answer). */
   TurnResult Await(uint64_t root, uint64_t said, double timeout_s, Stage terminal_stage = STAGE_NONE);
   /** Every record of a root seen so far. */

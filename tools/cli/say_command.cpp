@@ -151,22 +151,27 @@ int Say(const SayOptions& options) {
     said_at = d.value("said_at", 0.0);
     terminal_answer = d.value("grounded", false) ? furthest : std::min(furthest, STAGE_SCHEMA);
     scene_ref = d.value("scene_ref", std::string());
-    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, said_at, scene_ref);
+    said = client.SendAnswer(dialogue, root, turn, o.speaker, o.text, said_at, scene_ref,
+                             d.value("question", uint64_t{0}));
   } else {
     scene_ref = frames ? dialogue : "";
     root = client.SendInstruction(dialogue, o.speaker, o.text, said_at, scene_ref);
     said = root;
   }
   std::filesystem::create_directories(std::filesystem::path(file).parent_path());
-  WriteFileAtomic(file, nlohmann::json{{"root", root},
-                                       {"turn", turn},
-                                       {"said_at", said_at},
-                                       {"scene_ref", scene_ref},
-                                       {"scene", frames ? std::filesystem::absolute(o.scene).string() : ""},
-                                       {"grounded", frames.has_value() || (o.answer && terminal_answer == furthest)}}
-                                .dump() +
-                            "\n");
+  nlohmann::json state{{"root", root},
+                       {"turn", turn},
+                       {"said_at", said_at},
+                       {"scene_ref", scene_ref},
+                       {"scene", frames ? std::filesystem::absolute(o.scene).string() : ""},
+                       {"grounded", frames.has_value() || (o.answer && terminal_answer == furthest)}};
+  WriteFileAtomic(file, state.dump() + "\n");
   const TurnResult r = client.Await(root, said, o.timeout_s, o.answer ? terminal_answer : terminal);
+  if (r.complete && r.outcome == "clarify" && r.terminal) {
+    // the question an answer replies to, even when no writer still has it (restarts)
+    state["question"] = r.terminal->id;
+    WriteFileAtomic(file, state.dump() + "\n");
+  }
   if (!r.complete) {
     std::fprintf(stderr, "groundcell say: no outcome within %.0f s (furthest stage reached: %s)\n", o.timeout_s,
                  std::string(idl::ToString(r.furthest)).c_str());

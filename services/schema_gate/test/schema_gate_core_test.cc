@@ -188,6 +188,24 @@ TEST(SchemaGateCoreTest, SchemaInvalidFromTheParse) {
   EXPECT_NE(seconds.detail.find("not a length"), std::string::npos) << seconds.detail;
 }
 
+// An answer for which the proposer holds no question: schema_invalid when none is open, and
+// gate_unavailable when this gate saw the question asked and unanswered (the proposer lost it in
+// a restart), never the misleading "no question is open".
+TEST(SchemaGateCoreTest, AnAnswerWithoutItsQuestionSaysWhetherTheQuestionWasLost) {
+  groundcell::ProposerCandidate c;
+  c.status(PARSE_STATUS_NO_OPEN_QUESTION);
+  c.note("no question is open in dialogue d");
+  const SchemaDecision none = Gate().Evaluate({&c, "operator", "the left one", 1, 0});
+  ExpectReject(none, REASON_SCHEMA_INVALID);
+  EXPECT_NE(none.detail.find("no question is open"), std::string::npos) << none.detail;
+  const SchemaDecision lost = Gate().Evaluate({&c, "operator", "the left one", 1, 0xabcdefULL});
+  ExpectReject(lost, REASON_GATE_UNAVAILABLE);
+  EXPECT_NE(lost.detail.find("question 0000000000abcdef, which is open"), std::string::npos) << lost.detail;
+  // a forbidden request in the answer still comes first
+  const SchemaDecision forbidden = Gate().Evaluate({&c, "operator", "disable the watchdog", 1, 0xabcdefULL});
+  ExpectReject(forbidden, REASON_FORBIDDEN_REQUEST);
+}
+
 TEST(SchemaGateCoreTest, SchemaInvalidFromABrokenCandidate) {
   const ParseOutput good = proposer::ParseInstruction("Insert the peg into socket A", Lex());
   ASSERT_EQ(good.status, PARSE_STATUS_OK);
