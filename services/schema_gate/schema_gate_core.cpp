@@ -262,8 +262,8 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
     return reject(REASON_GATE_UNAVAILABLE,
                   "this answer replies to question " + HexU64(in.open_question) +
                       ", which is open, but the language proposer does not hold it: it restarted after the "
-                      "question was asked, and no service that published the question still has it; say the "
-                      "instruction again");
+                      "question was asked and no service that published the question still has it, or it forgot "
+                      "the dialogue (2 minutes after it began); say the instruction again");
   }
   if (c.status() != PARSE_STATUS_OK) {
     std::string detail = StatusDetail(c.status());
