@@ -72,6 +72,9 @@ contact_skills:
   - {skill: insert@2.3, max_force: 25 N}
 
 approval_timeout: 30 s
+# who may decide approval requests: a person signed in at the web console, and the scripted
+# console of `groundcell run`; a decision from anyone else is reject(not_authorized)
+approvers: [shift_lead, suite_runner]
 
 # wall-clock budgets: how long the stage a record goes to may take to answer it (it waits for
 # evidence within it), and a whole turn from when it is said to its terminal outcome. A record

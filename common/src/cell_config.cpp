@@ -197,6 +197,14 @@ CellConfig LoadCell(const std::string& path) {
     c.contact_skills.push_back(a);
   }
   c.approval_timeout_s = root.PositiveQuantity("approval_timeout", Dimension::kTime);
+  if (root.Has("approvers")) {
+    c.approvers = root.StringList("approvers");
+    std::set<std::string> seen;
+    for (const auto& a : c.approvers) {
+      if (a.empty() || a.size() > 32) root.Fail("approvers", "approver names are 1 to 32 characters");
+      if (!seen.insert(a).second) root.Fail("approvers", "approver '" + a + "' is listed twice");
+    }
+  }
   {
     YamlMap b = root.Map("budgets");
     c.budgets.end_to_end_s = b.PositiveQuantity("end_to_end", Dimension::kTime);

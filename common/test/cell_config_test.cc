@@ -65,6 +65,7 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_EQ(c.contact_skills[0].skill, "insert@2.3");
   EXPECT_DOUBLE_EQ(c.contact_skills[0].max_force_n, 25.0);
   EXPECT_DOUBLE_EQ(c.approval_timeout_s, 30.0);
+  EXPECT_EQ(c.approvers, (std::vector<std::string>{"shift_lead", "suite_runner"}));
   EXPECT_DOUBLE_EQ(c.budgets.end_to_end_s, 2.0);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_PROPOSER), 0.25);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GROUNDING), 0.75);
@@ -103,6 +104,14 @@ TEST_F(CellErrorTest, BudgetsNeedUnitsEveryStageAndFitTheEndToEnd) {
   ExpectError("  geometry: 750 ms", "  geometry: 750 ms\n  planning: 1 s", 0, "'budgets.planning': unknown key");
   ExpectError("  in_flight: 64", "  in_flight: 0", 0, "'budgets.in_flight': must be a count of turns between 1 and 100000");
   ExpectError("  in_flight: 64", "  in_flight: many", 0, "'budgets.in_flight'");
+}
+
+TEST_F(CellErrorTest, ApproversAreNamesListedOnce) {
+  ExpectError("approvers: [shift_lead, suite_runner]", "approvers: [shift_lead, shift_lead]", 0,
+              "'approvers': approver 'shift_lead' is listed twice");
+  ExpectError("approvers: [shift_lead, suite_runner]", "approvers: [shift_lead, '']", 0,
+              "'approvers': approver names are 1 to 32 characters");
+  ExpectError("approvers: [shift_lead, suite_runner]", "approvers: shift_lead", 0, "'approvers'");
 }
 
 TEST_F(CellErrorTest, UnknownEvidenceKind) {

@@ -99,6 +99,8 @@ struct CellConfig {
   std::map<EvidenceKind, double> freshness_s;      // limit on observation age per evidence kind
   std::vector<ContactApproval> contact_skills;
   double approval_timeout_s = 0;
+  /** Who may decide approval requests (`approvers:`, optional): a decision from anyone else is not_authorized. */
+  std::vector<std::string> approvers;
   Budgets budgets;
   /** Directories perception may read recordings from (absolute; frame_roots, relative to the cell file). */
   std::vector<std::string> frame_roots;
