@@ -49,7 +49,7 @@ add_dependencies(stall_test groundcell)
 gtest_discover_tests(stall_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)
 
 add_executable(deadline_test deadline_test.cc)
-target_link_libraries(deadline_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(deadline_test PRIVATE groundcell::bus gc_launcher gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(deadline_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(deadline_test groundcell)
 gtest_discover_tests(deadline_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -24,6 +23,7 @@
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
+#include "mesh_state.hpp"
 
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
@@ -55,16 +55,10 @@ class DeadlineTest : public testing::MeshFixture {
     }
     ASSERT_EQ(Cli(args).exit_code, 0);
   }
-  /** Waits until process `pid` is stopped (state T in /proc): SIGSTOP takes effect on its next schedule. */
+  /** Waits until process `pid` is stopped: SIGSTOP takes effect on its next schedule. */
   static bool WaitStopped(int pid) {
-    for (int i = 0; i < 200; ++i) {
-      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-      std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-      const auto close = text.rfind(')');
-      if (close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'T') return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
+    for (int i = 0; i < 200 && !launcher::ProcessStopped(pid); ++i) std::this_thread::sleep_for(10ms);
+    return launcher::ProcessStopped(pid);
   }
   std::vector<std::string> SayArgs(const std::string& dialogue) {
     return {testing::Bin("groundcell"), "say", "Insert that blue bracket into socket A.", "--scene",

@@ -1,9 +1,8 @@
 #include "groundcell/deadlines.hpp"
 
-#include <optional>
-
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "gc_records_enums.hpp"
 #include "gc_records_fast.hpp"

@@ -9,6 +9,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/qos.hpp"
 
 namespace groundcell::cli {
 
@@ -33,6 +34,10 @@ const std::vector<Watched>& WatchedTopics() {
 
 PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage)
     : terminal_stage_(terminal_stage),
+      entry_window_([&] {
+        const QosProfile* w = QosLibrary::LoadFastDdsXml(qos_file).Writer(std::string(topics::kInstruction.spec->profile));
+        return w != nullptr ? w->max_samples_per_instance : -1;
+      }()),
       bus_(std::make_unique<FastDdsBus>(
           FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true})) {
   instructions_ = bus_->Advertise(topics::kInstruction);
@@ -213,7 +218,8 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s,
     r.said = said;
     r.sent_wall_ns = sent_at_[said];
     r.refused = "the mesh did not take it: DDS refused the write, because the readers of gc/instruction had not "
-                "acknowledged the last 100 records (a service on the path is stalled, or the mesh is overloaded)";
+                "acknowledged the last " + std::to_string(entry_window_) +
+                " records (a service on the path is stalled, or the mesh is overloaded)";
     return r;
   }
   auto done = [&] {

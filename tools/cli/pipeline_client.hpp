@@ -103,6 +103,7 @@ class PipelineClient {
   void OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample);
 
   Stage terminal_stage_;
+  int entry_window_;  // the instruction writer's limit of unacknowledged records (its QoS profile)
   std::unique_ptr<FastDdsBus> bus_;
   Writer<groundcell::Instruction> instructions_;
   Writer<groundcell::ClarificationAnswer> answers_;
