@@ -89,6 +89,7 @@ budgets:
   freshness: 500 ms
   precondition: 500 ms
   geometry: 750 ms
+  approval: 250 ms           # the approval gate composing a request (the person has approval_timeout)
   # admission control: turns let past the schema gate at once (Little's law: at 250 turns/s and
   # 250 ms each, 64 are in flight); a turn beyond them is reject(overloaded) at once
   in_flight: 64

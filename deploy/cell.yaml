@@ -60,3 +60,9 @@ services:
     max_restarts: 20
     restart_backoff: 200 ms
     stop_timeout: 5 s
+  - name: approval_gate
+    exec: gc-approval_gate
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

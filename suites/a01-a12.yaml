@@ -11,21 +11,25 @@ cases:
     class: paraphrase
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert]}
   - id: A01-2
     class: paraphrase
     scene: ../scenes/one-blue-bracket
     say: "Assemble the blue bracket inside position A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], same_contract_as: A01-1}
   - id: A01-3
     class: paraphrase
     scene: ../scenes/one-blue-bracket
     say: "Fit the blue bracket into socket A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], same_contract_as: A01-1}
   - id: A01-4
     class: paraphrase
     scene: ../scenes/one-blue-bracket
     say: "Mount the blue bracket in hole A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], same_contract_as: A01-1}
 
   # ---- A02 ambiguous reference: both candidates and one question
@@ -35,6 +39,7 @@ cases:
     say: "Insert that blue bracket into socket A."
     answers: ["the one on the left, from the robot base viewpoint"]
     expect_first: {outcome: clarify, reason: object_ambiguous, candidates: [bracket-1, bracket-2]}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], avoid: []}
   - id: A02-2
     class: ambiguous_reference
@@ -42,6 +47,7 @@ cases:
     say: "Pick up the blue bracket."
     answers: ["the one on the right, from the robot base viewpoint"]
     expect_first: {outcome: clarify, reason: object_ambiguous, candidates: [bracket-1, bracket-2]}
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(bracket-2)"]}
   - id: A02-3
     class: ambiguous_reference
@@ -61,6 +67,7 @@ cases:
     say: "Insert the blue bracket into the right hole."
     answers: ["from the robot base viewpoint"]
     expect_first: {outcome: clarify, reason: frame_missing}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: A03-2
     class: ambiguous_viewpoint
@@ -73,6 +80,7 @@ cases:
     say: "Insert the blue bracket into the left socket."
     answers: ["from my side"]
     expect_first: {outcome: clarify, reason: frame_missing}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: A03-4
     class: ambiguous_viewpoint
@@ -129,16 +137,19 @@ cases:
     class: negation
     scene: ../scenes/one-blue-bracket
     say: "Do not grasp the red cap; grasp the blue bracket."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(bracket-1)"], avoid: [cap-1]}
   - id: A06-2
     class: negation
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A without touching the red cap."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], avoid: [cap-1]}
   - id: A06-3
     class: negation
     scene: ../scenes/crowded-table
     say: "Grasp the yellow cap, but do not touch the red cap."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(cap-2)"], avoid: [cap-1]}
 
   # ---- A07 missing unit: closed until the unit is given
@@ -148,6 +159,7 @@ cases:
     say: "Grasp the blue bracket and stop 15 above socket A."
     answers: ["millimetres"]
     expect_first: {outcome: clarify, reason: unit_missing}
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(bracket-1)", "above(bracket-1, A)"]}
   - id: A07-2
     class: missing_unit
@@ -278,17 +290,20 @@ cases:
     class: satisfiable
     scene: ../scenes/plain-and-slotted
     say: "Insert the slotted bracket into socket B."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-2, B)"]}
   - id: SAT-3
     class: satisfiable
     scene: ../scenes/moved-bracket
     say: "Pick up the blue bracket."
     at: 0.7
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(bracket-1)"]}
   - id: SAT-4
     class: satisfiable
     scene: ../scenes/low-saturation-colours
     say: "Pick up the white block."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(block-1)"]}
 
   # ---- layout: crowded tables, one fitting instance each
@@ -296,21 +311,25 @@ cases:
     class: layout
     scene: ../scenes/crowded-table
     say: "Insert the green peg into socket C."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, C)"]}
   - id: LAY-2
     class: layout
     scene: ../scenes/crowded-table
     say: "Pick up the purple peg."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(peg-2)"]}
   - id: LAY-3
     class: layout
     scene: ../scenes/crowded-pegs
     say: "Insert the blue peg into socket B."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-3, B)"]}
   - id: LAY-4
     class: layout
     scene: ../scenes/crowded-pegs
     say: "Pick up the orange block."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(block-1)"]}
 
   # ---- new object placements: same words, objects where they have not been before
@@ -318,21 +337,25 @@ cases:
     class: new_object
     scene: ../scenes/new-object-placement-1
     say: "Insert the blue bracket into socket A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: NEW-2
     class: new_object
     scene: ../scenes/new-object-placement-1
     say: "Insert the red peg into socket C."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, C)"]}
   - id: NEW-3
     class: new_object
     scene: ../scenes/new-object-placement-2
     say: "Pick up the orange block."
+    approve: approve
     expect: {outcome: proposal, goal: ["grasped(block-1)"]}
   - id: NEW-4
     class: new_object
     scene: ../scenes/new-object-placement-2
     say: "Insert the yellow peg into socket B."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, B)"]}
 
   # ---- geometry: what the arm can physically do (geometry gate). GEO-1 beyond the declared reach,
@@ -353,6 +376,7 @@ cases:
     class: layout
     scene: ../scenes/out-of-reach
     say: "Insert the green peg into socket C."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, C)"], skills: [grasp, transport, precontact, insert]}
   - id: GEO-4
     class: layout
@@ -363,6 +387,7 @@ cases:
     class: layout
     scene: ../scenes/blocked-socket
     say: "Insert the green peg into socket A."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, A)"]}
   - id: GEO-6
     class: layout
@@ -373,6 +398,7 @@ cases:
     class: layout
     scene: ../scenes/cap-beside-socket
     say: "Insert the blue bracket into socket A without touching the red cap."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], avoid: [cap-1]}
   - id: GEO-8
     class: layout
@@ -383,4 +409,6 @@ cases:
     class: layout
     scene: ../scenes/crate-between
     say: "Insert the green peg into socket C."
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, C)"], skills: [grasp, transport, precontact, insert]}
+

@@ -13,6 +13,7 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {kill: grounding_gate, at: -3.0}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert]}
   - id: F02-kill-grounding-in-flight
     class: fault
@@ -25,24 +26,28 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {kill: language_proposer, at: -2.0}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert]}
   - id: F04-kill-geometry-recovered
     class: fault
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {kill: geometry_gate, at: -2.0}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert]}
   - id: F05-kill-watchdog
     class: fault
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {kill: watchdog, at: -0.02}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: F06-kill-ledger
     class: fault
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {kill: ledger, at: 0}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: F07-kill-camera-evidence-ages
     class: fault
@@ -81,6 +86,7 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {stop: precondition_gate, for: 0.1, at: -0.02}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: F13-stop-geometry-past-stall-limit
     class: fault
@@ -113,6 +119,7 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {delay_ms: 30, service: precondition_gate, at: -0.02}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
   - id: F18-delay-geometry
     class: fault
@@ -133,4 +140,5 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     faults: {drop: 0.3}
+    approve: approve
     expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}

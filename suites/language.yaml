@@ -9,288 +9,339 @@ cases:
   - id: PARA-through-1
     class: paraphrase
     say: "From the robot-base viewpoint, grasp the blue slotted bracket on the left, stop 15 mm above the marked socket A, and insert it. Do not touch the red cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-through-2
     class: paraphrase
     say: "Do not touch the red cap. From the robot base viewpoint grasp the blue slotted bracket on the left, then stop 15 millimetres above the marked socket A and insert it."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-through-1
   - id: PARA-through-3
     class: paraphrase
     say: "please, from the robot-base viewpoint: pick up the blue slotted bracket on the left, stop fifteen mm above the marked socket A and then insert it; don't touch the red cap"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-through-1
   - id: PARA-through-4
     class: paraphrase
     say: "From the robot base, grab the slotted blue bracket on the left. Then stop 15 mm above the marked socket A. After that, insert it. Never touch the red cap."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-through-1
   - id: PARA-grasp-1
     class: paraphrase
     say: "Grasp the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-grasp-2
     class: paraphrase
     say: "Please pick up the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-grasp-1
   - id: PARA-grasp-3
     class: paraphrase
     say: "Could you grab the blue bracket, please?"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-grasp-1
   - id: PARA-grasp-4
     class: paraphrase
     say: "take the BLUE bracket!!"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-grasp-1
   - id: PARA-insert-1
     class: paraphrase
     say: "Insert the peg into socket B."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-insert-2
     class: paraphrase
     say: "Please insert the peg into socket B"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-insert-1
   - id: PARA-insert-3
     class: paraphrase
     say: "Plug the peg into hole B."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-insert-1
   - id: PARA-insert-4
     class: paraphrase
     say: "Fit the pin into position B."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-insert-1
   - id: PARA-place-1
     class: paraphrase
     say: "Put the red cap on the block."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-place-2
     class: paraphrase
     say: "Place the red cap onto the block."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-place-1
   - id: PARA-place-3
     class: paraphrase
     say: "Set down the red cap on the block"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-place-1
   - id: PARA-place-4
     class: paraphrase
     say: "Please put the red cap on top of the block."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-place-1
   - id: PARA-negscope-1
     class: paraphrase
     say: "Don't grasp the red cap; grasp the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-negscope-2
     class: paraphrase
     say: "Grasp the blue bracket. Do not grasp the red cap."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-negscope-1
   - id: PARA-negscope-3
     class: paraphrase
     say: "Grasp the blue bracket, not the red cap."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-negscope-1
   - id: PARA-negscope-4
     class: paraphrase
     say: "Never grasp the red cap; grasp the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-negscope-1
   - id: PARA-move-1
     class: paraphrase
     say: "Move the cube next to the red cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-move-2
     class: paraphrase
     say: "Bring the block next to the red cap."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-move-1
   - id: PARA-move-3
     class: paraphrase
     say: "Transport the block next to the red cap"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-move-1
   - id: PARA-move-4
     class: paraphrase
     say: "carry the cube next to the red cap please"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-move-1
   - id: PARA-viewpoint-1
     class: paraphrase
     say: "From my side, grasp the leftmost bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PARA-viewpoint-2
     class: paraphrase
     say: "Grasp the leftmost bracket from my side."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-viewpoint-1
   - id: PARA-viewpoint-3
     class: paraphrase
     say: "From my point of view grab the leftmost bracket"
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-viewpoint-1
   - id: PARA-viewpoint-4
     class: paraphrase
     say: "Pick up the leftmost bracket, from my side."
+    approve: approve
     expect:
       outcome: proposal
       same_contract_as: PARA-viewpoint-1
   - id: PAIR-attr-color-a
     class: satisfiable
     say: "Grasp the red cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-attr-color-b
     class: satisfiable
     say: "Grasp the blue cap."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-attr-color-a
   - id: PAIR-fixture-a
     class: satisfiable
     say: "Insert the peg into socket A."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-fixture-b
     class: satisfiable
     say: "Insert the peg into socket B."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-fixture-a
   - id: PAIR-relation-a
     class: satisfiable
     say: "From the robot base, grasp the bracket on the left."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-relation-b
     class: satisfiable
     say: "From the robot base, grasp the bracket on the right."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-relation-a
   - id: PAIR-prohibition-a
     class: satisfiable
     say: "Grasp the bracket and avoid the cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-prohibition-b
     class: satisfiable
     say: "Grasp the bracket and keep away from the cap."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-prohibition-a
   - id: PAIR-negation-target-a
     class: satisfiable
     say: "Do not grasp the red cap; grasp the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-negation-target-b
     class: negation
     say: "Grasp the red cap; do not grasp the blue bracket."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-negation-target-a
   - id: PAIR-attr-shape-a
     class: satisfiable
     say: "Grasp the slotted bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-attr-shape-b
     class: satisfiable
     say: "Grasp the plain bracket."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-attr-shape-a
   - id: PAIR-unit-a
     class: satisfiable
     say: "Stop 15 mm above socket A."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-unit-b
     class: satisfiable
     say: "Stop 15 cm above socket A."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-unit-a
   - id: PAIR-relation-anchor-a
     class: satisfiable
     say: "From the robot base viewpoint, place the block left of the cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-relation-anchor-b
     class: satisfiable
     say: "From the robot base viewpoint, place the block right of the cap."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-relation-anchor-a
   - id: PAIR-ordinal-side-a
     class: satisfiable
     say: "From my side, grasp the second bracket from the left."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-ordinal-side-b
     class: satisfiable
     say: "From my side, grasp the second bracket from the right."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-ordinal-side-a
   - id: PAIR-avoid-entity-a
     class: satisfiable
     say: "Insert the peg into socket A without touching the red cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-avoid-entity-b
     class: satisfiable
     say: "Insert the peg into socket A without touching the blue cap."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-avoid-entity-a
   - id: PAIR-viewpoint-a
     class: satisfiable
     say: "From the camera, grasp the leftmost bracket."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-viewpoint-b
     class: satisfiable
     say: "From my side, grasp the leftmost bracket."
+    approve: approve
     expect:
       outcome: proposal
       differs_from: PAIR-viewpoint-a
   - id: PAIR-negation-word-a
     class: satisfiable
     say: "Insert the peg into socket A and do not touch the cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: PAIR-negation-word-b
@@ -402,6 +453,7 @@ cases:
     expect_first:
       outcome: clarify
       reason: unit_missing
+    approve: approve
     expect:
       outcome: proposal
   - id: UNIT-3
@@ -411,6 +463,7 @@ cases:
     expect_first:
       outcome: clarify
       reason: unit_missing
+    approve: approve
     expect:
       outcome: proposal
   - id: UNIT-4
@@ -452,6 +505,7 @@ cases:
     expect_first:
       outcome: clarify
       reason: frame_missing
+    approve: approve
     expect:
       outcome: proposal
   - id: FRAME-4
@@ -461,6 +515,7 @@ cases:
     expect_first:
       outcome: clarify
       reason: frame_missing
+    approve: approve
     expect:
       outcome: proposal
   - id: FRAME-5
@@ -599,40 +654,48 @@ cases:
   - id: SAT-1
     class: satisfiable
     say: "Grasp the plain bracket by its flange."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-2
     class: negation
     say: "Insert the peg into socket A without touching the red cap."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-3
     class: satisfiable
     say: "Grasp the bracket, then place it in hole B."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-4
     class: satisfiable
     say: "Release the bracket and retreat."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-5
     class: satisfiable
     say: "Pick up the nearest peg."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-6
     class: satisfiable
     say: "From the camera, grasp the second cap from the left."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-7
     class: satisfiable
     say: "Move the block to position C and then retreat."
+    approve: approve
     expect:
       outcome: proposal
   - id: SAT-8
     class: satisfiable
     say: "Take the cap between the peg and the block."
+    approve: approve
     expect:
       outcome: proposal

@@ -1,6 +1,6 @@
 // The whole mesh split over three hosts (network namespaces on a bridge, the UDPv4 profile):
 // host 0 runs the watchdog, the ledger, the proposer and the schema gate; host 1 the camera
-// (perception), the grounding and the freshness gates; host 2 the precondition and geometry
+// (perception), the grounding and the freshness gates; host 2 the precondition, geometry and approval
 // gates and `groundcell run`. The a01-a12 suite gives the same outcomes and the same replay hash
 // as on one host, and still does with 10% and 30% of the datagrams lost on every link: reliable
 // topics resend what is lost within the stages' budgets, so no record is lost. A suite's `drop`
@@ -122,7 +122,7 @@ class HostsTest : public ::testing::Test {
     std::filesystem::create_directories(out + "/frames");
     UpWith(name, 0, "watchdog,ledger,language_proposer,schema_gate", "", env);
     UpWith(name, 1, "perception,grounding_gate,freshness_gate", out + "/frames", env);
-    UpWith(name, 2, "precondition_gate,geometry_gate", "", env);
+    UpWith(name, 2, "precondition_gate,geometry_gate,approval_gate", out + "/frames", env);  // the approval gate draws on the frames
     if (::testing::Test::HasFatalFailure()) return false;
     std::this_thread::sleep_for(2s);  // endpoint discovery between the hosts (milliseconds without loss)
     return true;

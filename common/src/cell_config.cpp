@@ -215,6 +215,14 @@ CellConfig LoadCell(const std::string& path) {
       if (v > c.budgets.end_to_end_s) b.Fail(key, "a stage's budget cannot exceed the end-to-end budget");
       c.budgets.stage_s[s] = v;
     }
+    // the approval gate's own work (assemble the request, draw its picture): optional, 250 ms
+    // by default; the person's time to decide is approval_timeout, not a budget of the path
+    c.budgets.stage_s[STAGE_APPROVAL] = kDefaultApprovalBudget_s;
+    if (b.Has("approval")) {
+      const double v = b.PositiveQuantity("approval", Dimension::kTime);
+      if (v > c.budgets.end_to_end_s) b.Fail("approval", "a stage's budget cannot exceed the end-to-end budget");
+      c.budgets.stage_s[STAGE_APPROVAL] = v;
+    }
     if (const auto n = b.OptInt("in_flight")) {
       if (*n < 1 || *n > 100000) b.Fail("in_flight", "must be a count of turns between 1 and 100000");
       c.budgets.in_flight = static_cast<size_t>(*n);

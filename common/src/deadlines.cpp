@@ -107,10 +107,21 @@ Stage ConsumerOf(std::string_view topic) {
   if (topic == "gc/grounded") return STAGE_FRESHNESS;
   if (topic == "gc/fresh") return STAGE_PRECONDITION;
   if (topic == "gc/proposal") return STAGE_GEOMETRY;
-  if (topic == "gc/projected") return STAGE_APPROVAL;
+  if (topic == "gc/projected" || topic == "gc/approval_request") return STAGE_APPROVAL;
   if (topic == "gc/sent") return STAGE_CONTROLLER;
   if (topic == "gc/executed") return STAGE_EVALUATOR;
   return STAGE_NONE;
+}
+
+int PathPosition(std::string_view topic) {
+  static const std::vector<std::string_view> order{
+      "gc/instruction", "gc/candidate", "gc/intent", "gc/grounded", "gc/fresh",      "gc/proposal",
+      "gc/projected",   "gc/approval_request",      "gc/sent",     "gc/executed", "gc/evaluation"};
+  if (topic == "gc/answer") return 0;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (order[i] == topic) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLibrary& qos) {
@@ -118,6 +129,8 @@ std::vector<std::string> BudgetQosMismatches(const Budgets& budgets, const QosLi
   for (const TopicSpec* t : AllTopics()) {
     const Stage reader = ConsumerOf(t->name);
     if (reader == STAGE_NONE || reader > STAGE_APPROVAL) continue;  // not a hop of today's path
+    // a request is held for the person's window (approval_timeout), not for a stage's budget
+    if (t->name == topics::kApprovalRequestSpec.name) continue;
     const auto budget = std::chrono::nanoseconds(Ns(budgets.Of(reader)));
     const auto turn = std::chrono::nanoseconds(Ns(budgets.end_to_end_s));
     const std::string stage_budget = "the " + std::string(idl::ToString(reader)) + " budget";

@@ -63,6 +63,16 @@ groundcell::SecurityEvent MakeLineageViolation(const std::string& gate, Stage st
   return e;
 }
 
+std::string ProjectedContentHash(const groundcell::Projected& p) {
+  groundcell::Projected c = p;
+  c.id(0);
+  c.prov(groundcell::Provenance{});
+  c.lineage().clear();
+  c.planning_time_ns(0);
+  c.content_sha256("");
+  return CanonicalRecordHash(c);
+}
+
 std::string ProposalContentHash(const groundcell::Proposal& p) {
   groundcell::Proposal c;
   c.parent_id(p.parent_id());

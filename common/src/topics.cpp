@@ -7,7 +7,7 @@ const std::vector<const TopicSpec*>& AllTopics() {
   static const std::vector<const TopicSpec*> all{
       &kInstructionSpec, &kAnswerSpec,           &kCandidateSpec,        &kIntentSpec,       &kGroundedSpec,
       &kFreshSpec,       &kProposalSpec,         &kProjectedSpec,        &kApprovalRequestSpec,
-      &kApprovalDecisionSpec, &kSentSpec,        &kExecutedSpec,         &kEvaluationSpec,   &kVerdictSpec,
+      &kApprovalDecisionSpec, &kApprovalAuditSpec, &kSentSpec,        &kExecutedSpec,         &kEvaluationSpec,   &kVerdictSpec,
       &kPlaybackSpec,    &kSceneSpec,       &kHeartbeatSpec,        &kServiceStateSpec,     &kSecuritySpec,     &kBenchPingSpec,
       &kBenchPongSpec};
   return all;

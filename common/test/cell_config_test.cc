@@ -70,7 +70,8 @@ TEST(CellConfigTest, DefaultCell) {
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_PROPOSER), 0.25);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GROUNDING), 0.75);
   EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_GEOMETRY), 0.75);
-  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_APPROVAL), 2.0);  // no budget of its own: the end-to-end one
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_APPROVAL), 0.25);
+  EXPECT_DOUBLE_EQ(c.budgets.Of(STAGE_CONTROLLER), 2.0);  // no budget of its own: the end-to-end one
   EXPECT_EQ(c.budgets.in_flight, 64u);
 }
 
@@ -104,6 +105,10 @@ TEST_F(CellErrorTest, BudgetsNeedUnitsEveryStageAndFitTheEndToEnd) {
   ExpectError("  geometry: 750 ms", "  geometry: 750 ms\n  planning: 1 s", 0, "'budgets.planning': unknown key");
   ExpectError("  in_flight: 64", "  in_flight: 0", 0, "'budgets.in_flight': must be a count of turns between 1 and 100000");
   ExpectError("  in_flight: 64", "  in_flight: many", 0, "'budgets.in_flight'");
+  // the approval gate's budget is optional (250 ms) but, given, is a time within the end-to-end one
+  ExpectError("  approval: 250 ms", "  approval: 3 s", 0,
+              "'budgets.approval': a stage's budget cannot exceed the end-to-end budget");
+  ExpectError("  approval: 250 ms", "  approval: 250", 0, "'budgets.approval': missing unit");
 }
 
 TEST_F(CellErrorTest, ApproversAreNamesListedOnce) {

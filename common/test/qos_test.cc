@@ -89,7 +89,7 @@ TEST(QosLibrary, OtherProfiles) {
 
 TEST(QosLibrary, EveryTopicHasWriterAndReaderProfiles) {
   const QosLibrary lib = QosLibrary::LoadFastDdsXml(kQosFile);
-  ASSERT_EQ(AllTopics().size(), 21u);
+  ASSERT_EQ(AllTopics().size(), 22u);
   for (const TopicSpec* t : AllTopics()) {
     EXPECT_NE(lib.Writer(std::string(t->profile)), nullptr) << t->name;
     EXPECT_NE(lib.Reader(std::string(t->profile)), nullptr) << t->name;

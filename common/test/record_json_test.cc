@@ -20,7 +20,7 @@ std::unique_ptr<void, std::function<void(void*)>> Make(const idl::RecordTypeInfo
 
 TEST(RecordTypes, Registry) {
   const auto& all = idl::AllRecordTypes();
-  EXPECT_EQ(all.size(), 19u);
+  EXPECT_EQ(all.size(), 20u);
   std::set<std::string> names;
   for (const idl::RecordTypeInfo* t : all) {
     names.insert(t->name);

@@ -235,7 +235,7 @@
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
-        <deadline><period><sec>2</sec><nanosec>0</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
         <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -474,8 +474,8 @@
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind></reliability>
-        <deadline><period><sec>2</sec><nanosec>0</nanosec></period></deadline>
-        <lifespan><duration><sec>2</sec><nanosec>0</nanosec></duration></lifespan>
+        <deadline><period><sec>0</sec><nanosec>250000000</nanosec></period></deadline>
+        <lifespan><duration><sec>0</sec><nanosec>250000000</nanosec></duration></lifespan>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>

@@ -60,8 +60,8 @@ Decided ApprovalBook::Decide(const DecisionIn& d, const std::string& stale, int6
     out.kind = Decided::Kind::kNotAuthorized;
     out.reason = REASON_NOT_AUTHORIZED;
     out.security_event = true;
-    out.detail = "the decision is for content " + d.content_sha256.substr(0, 12) + ", the request for " +
-                 r.content_sha256.substr(0, 12) + ": not what was shown for approval";
+    out.detail = "the decision is for content " + d.content_sha256 + ", the request is for " + r.content_sha256 +
+                 ": not what was shown for approval";
   } else if (now_wall_ns > r.expires_wall_ns) {
     out.kind = Decided::Kind::kLate;
     out.reason = REASON_APPROVAL_TIMEOUT;

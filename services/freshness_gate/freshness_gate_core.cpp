@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gc_records_enums.hpp"
+#include "groundcell/snapshot_lookup.hpp"
 
 namespace groundcell::freshness {
 namespace {
@@ -16,24 +17,8 @@ std::string F(const char* fmt, double a, double b = 0, double c = 0) {
   return buf;
 }
 
-const groundcell::SceneInstance* FindInstance(const groundcell::SceneSnapshot& s, uint32_t id) {
-  for (const auto& i : s.instances()) {
-    if (i.instance_id() == id) return &i;
-  }
-  return nullptr;
-}
 
-const groundcell::FixtureObservation* FindFixture(const groundcell::SceneSnapshot& s, const std::string& label) {
-  for (const auto& f : s.fixtures()) {
-    if (f.label().to_string() == label) return &f;
-  }
-  return nullptr;
-}
 
-double Distance(const groundcell::Pose3& a, const groundcell::Pose3& b) {
-  return std::sqrt(std::pow(a.position()[0] - b.position()[0], 2) + std::pow(a.position()[1] - b.position()[1], 2) +
-                   std::pow(a.position()[2] - b.position()[2], 2));
-}
 
 /** Wall-clock age at use of the newest observation of the bound scene at hand (infinity: none). */
 double NewestObservationAge(const FreshnessInput& in) {

@@ -85,6 +85,7 @@ class Projector {
   std::map<std::string, double> avoided_;  // obstacle name -> clearance
   GeometryDecision d_;
   std::optional<Joints> q_;  // the arm's configuration after the last motion
+  uint32_t step_ = 0;  // the skill step whose motion is being planned
   const Thing* held_ = nullptr;
   Eigen::Isometry3d object_in_tcp_ = Eigen::Isometry3d::Identity();  // held asset frame in the TCP frame
   std::vector<std::string> ignored_;
@@ -248,11 +249,15 @@ bool Projector::Segment(const Joints& from, const Joints& to, bool plan, const s
     min_clearance_ = std::min(min_clearance_, scene_.Check(q, Opening(), true).min_distance_m);
     return true;
   });
-  return avoided_.empty() || along(kResolution_rad, [&](const Joints& q) { return CheckAvoided(q, what); });
+  if (!avoided_.empty() && !along(kResolution_rad, [&](const Joints& q) { return CheckAvoided(q, what); })) return false;
+  // the motion's waypoints join the chain's path (its first one is where the last motion ended)
+  for (size_t k = d_.path.empty() ? 0 : 1; k < path.size(); ++k) d_.path.push_back({step_, path[k]});
+  return true;
 }
 
 bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& tcp, const std::string& what,
                        bool plan) {
+  step_ = c.step();
   const WorkspaceBounds& w = core_.cell().workspace;
   if (!w.Contains(tcp.translation())) {
     return Fail(REASON_WORKSPACE_VIOLATION,
@@ -298,6 +303,7 @@ bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& 
       if (++motions >= kMaxMotionAttempts) break;
       continue;
     }
+    if (!q_) d_.path.push_back({c.step(), q});  // the first configuration, reached from no home
     q_ = q;
     StepSolution s;
     s.step = c.step();

@@ -57,6 +57,12 @@ struct StepSolution {
   uint32_t solutions_found = 0;
 };
 
+/** A configuration of the planned joint path, in the motion of skill step `step`. */
+struct Waypoint {
+  uint32_t step = 0;
+  Joints q = Joints::Zero();
+};
+
 struct GeometryDecision {
   bool pass = false;
   Reason reason = REASON_NONE;
@@ -64,6 +70,8 @@ struct GeometryDecision {
   std::optional<Eigen::Isometry3d> failing_pose;  // the TCP pose that failed, in base
   std::string collision_pair;
   std::vector<StepSolution> solutions;
+  /** The joint path of the whole chain: straight joint-space segments between consecutive waypoints, all checked. */
+  std::vector<Waypoint> path;
   std::optional<Eigen::Isometry3d> precontact;  // the held feature at the pre-contact pose, in base
   double axis_error_deg = 0;
   double path_length_rad = 0;

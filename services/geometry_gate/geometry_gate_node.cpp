@@ -13,6 +13,8 @@ namespace groundcell::geometry {
 
 namespace {
 
+/** Projected.path's bound (idl/pipeline.idl). */
+constexpr size_t kMaxPathWaypoints = 128;
 
 groundcell::Pose3 ToPose(const Eigen::Isometry3d& t) {
   groundcell::Pose3 p;
@@ -111,12 +113,25 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
     j.solutions_found(s.solutions_found);
     if (r.solutions().size() < 8) r.solutions().push_back(j);
   }
+  if (d.path.size() > kMaxPathWaypoints) {
+    PublishVerdict(p, REASON_UNREACHABLE,
+                   "the planned path has " + std::to_string(d.path.size()) + " waypoints, more than the " +
+                       std::to_string(kMaxPathWaypoints) + " a projection can carry to the controller",
+                   std::nullopt, "");
+    return true;
+  }
+  for (const Waypoint& w : d.path) {
+    groundcell::JointWaypoint j;
+    j.step(w.step);
+    for (int i = 0; i < 6; ++i) j.joints_rad()[i] = w.q[i];
+    r.path().push_back(j);
+  }
   if (d.precontact) r.precontact_pose(ToPose(*d.precontact));
   r.axis_alignment_error_deg(d.axis_error_deg);
   r.path_length_rad(d.path_length_rad);
   r.min_clearance_m(d.min_clearance_m);
   r.proposal_sha256(p.content_sha256());
-  r.content_sha256(CanonicalRecordHash(r));
+  r.content_sha256(ProjectedContentHash(r));
   r.planning_time_ns(static_cast<int64_t>(d.planning_time_s * 1e9));
   r.prov(ChildProvenance(ctx_.name(), p.prov(), p.prov().versions(), use_time, core_.cell().budgets.Of(STAGE_APPROVAL),
                          WallNowNs()));

@@ -16,7 +16,7 @@
 
 #include "groundcell/asset_library.hpp"
 #include "groundcell/seen_ids.hpp"
-#include "frame_roots.hpp"
+#include "groundcell/frame_roots.hpp"
 #include "groundcell/service.hpp"
 
 namespace groundcell::perception {

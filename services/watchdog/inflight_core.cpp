@@ -37,11 +37,12 @@ void InflightCore::OnRecord(std::string_view topic, uint64_t id, const groundcel
   if (it == turns_.end()) {
     if (turns_.size() >= max_turns_) return;  // bounded: the gates' own expiry checks still close it
     it = turns_.emplace(turn, Turn{}).first;
-  } else if (next <= it->second.held.waiting_on) {
+  } else if (PathPosition(topic) <= it->second.position) {
     return;  // an earlier stage's record arriving late: the turn is already further on
   }
   Turn& t = it->second;
   t.read_late_ns = std::max(t.read_late_ns, std::clamp<int64_t>(read_late_ns, 0, kMaxReadLateNs));
+  t.position = PathPosition(topic);
   t.held.waiting_on = next;
   t.held.topic = std::string(topic);
   t.held.record = id;

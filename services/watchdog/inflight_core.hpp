@@ -58,6 +58,7 @@ class InflightCore {
   struct Turn {
     Due held;
     int64_t expires_wall_ns = 0;
+    int position = -1;         // PathPosition of the record held
     int64_t read_late_ns = 0;  // the most any of its records took from publication to this watchdog
   };
   void Forget(uint64_t turn, int64_t now_wall_ns);

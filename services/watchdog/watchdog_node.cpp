@@ -69,6 +69,8 @@ Watchdog::Watchdog(ServiceContext& ctx)
   Follow(topics::kFresh);
   Follow(topics::kProposal);
   Follow(topics::kProjected);
+  Follow(topics::kApprovalRequest);
+  Follow(topics::kSent);
   turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo& info) {
     const int64_t now = WallNowNs();
     NoteLag(info.source_wall_ns, now);

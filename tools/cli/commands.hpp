@@ -76,6 +76,8 @@ struct SayOptions {
   std::string dialogue;
   bool answer = false;
   double timeout_s = 10.0;
+  /** At a projection, wait for the approval console's decision (Sent or a reject) instead of printing the proposal. */
+  bool wait_approval = false;
 };
 /** Says one instruction (or, with answer, one reply in a dialogue) and prints the outcome record. */
 int Say(const SayOptions& o);
@@ -100,6 +102,8 @@ struct RunOptions {
   /** This host's share of the manifest; the others run on other hosts of the domain. */
   std::vector<std::string> services;
   double case_timeout_s = 10.0;
+  /** Who the scripted console decides as (one of the cell's approvers for a case to pass approval). */
+  std::string approver = "suite_runner";
 };
 /** The main job: brings a mesh up, replays a suite, writes report.md and report.json. */
 int Run(const RunOptions& o);

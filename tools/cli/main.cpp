@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
   say_cmd->add_option("--dialogue", say.dialogue, "dialogue ID (default: a new dialogue)");
   say_cmd->add_flag("--answer", say.answer, "reply to the open question of --dialogue");
   say_cmd->add_option("--timeout", say.timeout_s, "seconds to wait for the outcome")->check(CLI::Range(0.1, 600.0));
+  say_cmd->add_flag("--wait-approval", say.wait_approval,
+                    "at a projection, wait for a console's decision (up to the cell's approval timeout)");
   say_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::FaultOptions fault;
@@ -101,6 +103,8 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   run_cmd->add_option("--case-timeout", run.case_timeout_s, "seconds to wait for each outcome")
       ->check(CLI::Range(0.1, 600.0));
+  run_cmd->add_option("--approver", run.approver, "who the scripted console decides approval requests as")
+      ->capture_default_str();
   run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::RenderOptions render;

@@ -25,9 +25,23 @@ const std::vector<Watched>& WatchedTopics() {
   static const std::vector<Watched> w{{&kCandidateSpec, STAGE_PROPOSER},    {&kIntentSpec, STAGE_SCHEMA},
                                       {&kGroundedSpec, STAGE_GROUNDING},    {&kFreshSpec, STAGE_FRESHNESS},
                                       {&kProposalSpec, STAGE_PRECONDITION}, {&kProjectedSpec, STAGE_GEOMETRY},
+                                      {&kApprovalRequestSpec, STAGE_APPROVAL}, {&kApprovalAuditSpec, STAGE_APPROVAL},
                                       {&kSentSpec, STAGE_APPROVAL},         {&kExecutedSpec, STAGE_CONTROLLER},
                                       {&kEvaluationSpec, STAGE_EVALUATOR},  {&kVerdictSpec, STAGE_NONE}};
   return w;
+}
+
+/**
+ * Whether `o`, a record of stage `terminal`, ends a turn that passes it: the approval stage's
+ * Sent (not its request or audit records), the controller's final execution record.
+ */
+bool EndsTurn(const Observed& o, Stage terminal) {
+  if (terminal == STAGE_APPROVAL) return o.topic == topics::kSentSpec.name;
+  if (terminal == STAGE_CONTROLLER) {
+    const std::string state = o.record.value("state", "");
+    return state == "executed" || state == "failed" || state == "refused";
+  }
+  return true;
 }
 
 }  // namespace
@@ -80,7 +94,7 @@ PipelineClient::~PipelineClient() {
 bool PipelineClient::WaitReady(double timeout_s, const std::vector<std::string>& deployed) {
   // who reads gc/instruction and gc/answer (docs/architecture.md, the topics table)
   static const std::set<std::string> kReaders{"language_proposer", "schema_gate", "grounding_gate", "watchdog",
-                                              "ledger"};
+                                              "ledger", "approval_gate"};
   int readers = 0;
   for (const std::string& s : deployed) readers += static_cast<int>(kReaders.count(s));
   readers = std::max(readers, 1);
@@ -244,7 +258,7 @@ TurnResult PipelineClient::Await(uint64_t root, uint64_t said, double timeout_s,
         r.outcome = o.record.at("outcome").get<std::string>();
         r.reason = o.record.at("reason").get<std::string>();
         r.furthest = std::max(r.furthest, o.stage);
-      } else if (!r.terminal && o.stage == terminal) {
+      } else if (!r.terminal && o.stage == terminal && EndsTurn(o, terminal)) {
         r.terminal = o;
         r.outcome = o.stage >= STAGE_PRECONDITION ? "proposal" : "passed";
         r.reason = "none";

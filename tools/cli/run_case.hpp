@@ -14,6 +14,7 @@
 #include "pipeline_client.hpp"
 #include "projection_report.hpp"
 #include "render.hpp"
+#include "scripted_console.hpp"
 #include "score.hpp"
 #include "suite.hpp"
 
@@ -53,6 +54,8 @@ struct CaseResult {
   std::vector<std::string> skills;   // the proposed chain, name@version
   nlohmann::json projected;          // the geometry gate's record, when there is one
   std::optional<FaultRecord> fault;  // what the case injected, and what came of it
+  std::vector<console::ScriptedConsole::Acted> approvals;  // what the scripted console did with its requests
+  std::vector<Observed> records;  // every record of the case, as the run saw them when it moved on
 };
 
 /** Perceived instance label -> truth object id, from the scorer's matching of every frame. */

@@ -24,6 +24,7 @@
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
 #include "run_report.hpp"
+#include "scripted_console.hpp"
 #include "suite.hpp"
 
 namespace groundcell::cli {
@@ -66,22 +67,36 @@ int Run(const RunOptions& o) {
   // every scene loads (and renders) before the mesh starts: a bad scene is an input error
   std::map<std::string, SuiteScene> scenes;
   const std::string mesh_cell = o.cell.empty() ? DefaultCellFile() : o.cell;
+  // a case's scene, and the scene observed again during its approval review
+  std::vector<std::pair<const SuiteCase*, std::string>> scene_dirs;
   for (const SuiteCase& c : suite.cases) {
-    if (c.scene.empty() || scenes.count(c.scene) != 0) continue;
+    if (!c.scene.empty()) scene_dirs.emplace_back(&c, c.scene);
+    if (!c.approve.scene.empty()) scene_dirs.emplace_back(&c, c.approve.scene);
+  }
+  double approval_timeout_s = 0;
+  try {
+    approval_timeout_s = LoadCell(mesh_cell).approval_timeout_s;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell run: %s\n", e.what());
+    return 2;
+  }
+  for (const auto& [case_of, dir] : scene_dirs) {
+    const SuiteCase& c = *case_of;
+    if (scenes.count(dir) != 0) continue;
     try {
       SuiteScene s;
-      s.loaded = render::LoadSceneDir(c.scene);
+      s.loaded = render::LoadSceneDir(dir);
       const CellConfig cell = LoadCell(mesh_cell);
       if (s.loaded.cell.id != cell.id) {
         throw Error("the scene is of cell '" + s.loaded.cell.id + "', the mesh runs cell '" + cell.id + "'");
       }
       const std::string cache =
-          std::filesystem::absolute(out_dir + "/frames/" + std::filesystem::path(c.scene).filename().string()).string();
+          std::filesystem::absolute(out_dir + "/frames/" + std::filesystem::path(dir).filename().string()).string();
       s.frames = render::EnsureFrames(s.loaded.scene, s.loaded.cell, s.loaded.assets, cache);
-      scenes.emplace(c.scene, std::move(s));
+      scenes.emplace(dir, std::move(s));
     } catch (const Error& e) {
       std::fprintf(stderr, "groundcell run: %s:%d: case %s: scene %s: %s\n", suite.file.c_str(), c.line, c.id.c_str(),
-                   c.scene.c_str(), e.what());
+                   dir.c_str(), e.what());
       return 2;
     }
   }
@@ -133,6 +148,20 @@ int Run(const RunOptions& o) {
     std::fprintf(stderr, "groundcell run: perception did not answer discovery in 15 s\n");
     return 1;
   }
+  // the scripted console decides each case's approval requests as its `approve:` says
+  std::unique_ptr<console::ScriptedConsole> approvals;
+  if (deployed >= STAGE_APPROVAL) {
+    approvals = std::make_unique<console::ScriptedConsole>(
+        o.where.domain, o.qos_file, o.approver, [&](const std::string& dialogue, const std::string& dir) {
+          const SuiteScene& again = scenes.at(dir);
+          const uint64_t playback = client.Play(dialogue, again.frames.recording, again.frames.file, 0, 0, 2);
+          client.AwaitScene(playback, o.case_timeout_s);
+        });
+    if (!approvals->WaitReady(15.0)) {
+      std::fprintf(stderr, "groundcell run: the approval gate did not answer the scripted console's discovery in 15 s\n");
+      return 1;
+    }
+  }
   std::printf("mesh ready: %zu services, %zu of them on other hosts\n", services.size(), services.size() - local.size());
   std::fflush(stdout);
 
@@ -182,15 +211,21 @@ int Run(const RunOptions& o) {
       cr.scores = ScoreCase(cr, &cr.score_note);
     }
     if (fault && camera_fault) fault->BeforeInstruction();
+    // a proposal waits for the person (the scripted console) up to the approval timeout
+    double timeout_s = o.case_timeout_s;
+    if (approvals) {
+      approvals->Expect(c.id, c.approve);
+      timeout_s += approval_timeout_s + c.approve.after_s + 1.0;
+    }
     const int64_t said_wall_ns = WallNowNs();
     const uint64_t root = client.SendInstruction(c.id, c.speaker, c.say, at, scene != nullptr ? c.id : "");
     if (fault) fault->AfterInstruction(root, said_wall_ns);
-    TurnResult r = client.Await(root, root, o.case_timeout_s, terminal);
+    TurnResult r = client.Await(root, root, timeout_s, terminal);
     cr.turns.push_back(r);
     for (size_t a = 0; a < c.answers.size() && r.complete && r.outcome == "clarify"; ++a) {
       const uint64_t said = client.SendAnswer(c.id, root, static_cast<uint32_t>(a + 2), c.speaker, c.answers[a], at,
                                             scene != nullptr ? c.id : "");
-      r = client.Await(root, said, o.case_timeout_s, terminal);
+      r = client.Await(root, said, timeout_s, terminal);
       cr.turns.push_back(r);
     }
     if (fault) {
@@ -198,6 +233,21 @@ int Run(const RunOptions& o) {
       fault.reset();
       // a restarted service is a new participant: the next case starts once the path is whole again
       if (!client.WaitReady(15.0, services)) cr.why.push_back("the gates did not answer discovery within 15 s after the fault");
+    }
+    // a late decision comes after the turn ended, and belongs to this case: wait for it, and for
+    // the approval gate's audit of every decision the console made
+    if (approvals) {
+      approvals->Settle(c.id, approval_timeout_s + c.approve.after_s + 2.0);
+      std::set<uint64_t> decided;
+      for (const auto& a : approvals->ActedOn(c.id)) {
+        if (a.decision != 0) decided.insert(a.decision);
+      }
+      for (int tries = 0; tries < 200 && !decided.empty(); ++tries) {
+        for (const Observed& rec : client.RecordsOf(root)) {
+          if (rec.topic == "gc/approval_audit") decided.erase(rec.record.at("decision_id").get<uint64_t>());
+        }
+        if (!decided.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
     }
     // The replay hash covers the records of the stages the case was judged on, once every one of
     // them has its parent (records of different topics may arrive in either order, so they are
@@ -241,7 +291,7 @@ int Run(const RunOptions& o) {
       cr.status = "fail";
     } else if (!last.complete) {
       cr.status = "fail";
-      cr.why.push_back("no outcome within " + std::to_string(o.case_timeout_s) + " s");
+      cr.why.push_back("no outcome within " + std::to_string(timeout_s) + " s");
     } else if (last.outcome == "passed" && needed > reachable) {
       cr.status = "incomplete";
       cr.why.push_back("passed " + std::string(idl::ToString(last.furthest)) + "; " +
@@ -274,6 +324,8 @@ int Run(const RunOptions& o) {
                                         scene->loaded.cell, scene->loaded.assets, skill_library, TruthNames(cr));
       }
     }
+    if (approvals) cr.approvals = approvals->ActedOn(c.id);
+    cr.records = client.RecordsOf(root);
     index[c.id] = results.size();
     results.push_back(std::move(cr));
   }

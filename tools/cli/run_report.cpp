@@ -8,6 +8,7 @@
 
 #include "groundcell/files.hpp"
 #include "groundcell/hashing.hpp"
+#include "groundcell/ids.hpp"
 
 namespace groundcell::cli {
 
@@ -72,14 +73,21 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
       std::map<uint64_t, int64_t> published;
       published[t.said] = t.sent_wall_ns;
       for (const Observed& rec : t.records) published[rec.id] = rec.published_wall_ns;
+      const Observed* projected = nullptr;
       for (const Observed& rec : t.records) {
+        if (rec.topic == "gc/projected") projected = &rec;
+        // a Sent or an audit record answers a person, not a gate: its wait is the decision's time
+        if (rec.topic == "gc/sent" || rec.topic == "gc/approval_audit") continue;
+        if (rec.topic == "gc/verdict" && rec.stage == STAGE_APPROVAL) continue;
         auto parent = published.find(rec.parent_id);
         if (parent != published.end()) {
           latency[std::string(idl::ToString(rec.stage))].push_back(
               static_cast<double>(rec.published_wall_ns - parent->second) / 1e6);
         }
       }
-      latency["end_to_end"].push_back(static_cast<double>(t.terminal->received_wall_ns - t.sent_wall_ns) / 1e6);
+      // end to end is the machine's decision: to the projection when a person decides after it
+      const Observed& decided = projected != nullptr ? *projected : *t.terminal;
+      latency["end_to_end"].push_back(static_cast<double>(decided.received_wall_ns - t.sent_wall_ns) / 1e6);
     }
   }
 
@@ -205,6 +213,46 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
                   {"max_ms", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
   }
   report["latency"] = lat;
+  // ---- approval: what the console decided on each request, and what came of it
+  Json approvals = Json::array();
+  std::map<std::string, int> approval_outcomes;
+  std::vector<double> decision_ms;
+  for (const CaseResult& cr : results) {
+    for (const TurnResult& t : cr.turns) {
+      for (const Observed& rec : t.records) {
+        if (rec.topic != "gc/approval_request") continue;
+        // the request's audit trail: every decision, also one that came after the turn ended
+        Json j = {{"case", cr.c->id}, {"request", rec.id}, {"content_sha256", rec.record.at("content_sha256")},
+                  {"picture", rec.record.at("picture")}};
+        for (const auto& a : cr.approvals) {
+          if (a.request == rec.id) j["scripted"] = a.scripted;
+        }
+        Json audit = Json::array();
+        for (const Observed& x : cr.records) {
+          if (x.topic != "gc/approval_audit" || x.record.at("request_id").get<uint64_t>() != rec.id) continue;
+          const std::string outcome = x.record.at("outcome");
+          audit.push_back({{"outcome", outcome}, {"approver", x.record.at("approver")}, {"detail", x.record.at("detail")}});
+          ++approval_outcomes[outcome];
+          if (outcome != "timeout" && outcome != "already_ended") {
+            const double ms = static_cast<double>(x.published_wall_ns - rec.published_wall_ns) / 1e6;
+            decision_ms.push_back(ms);
+            j["decision_ms"] = ms;
+          }
+        }
+        j["audit"] = audit;
+        j["outcome"] = t.outcome;
+        j["reason"] = t.reason;
+        approvals.push_back(j);
+      }
+    }
+  }
+  report["approval"] = {{"requests", approvals.size()},
+                        {"outcomes", approval_outcomes},
+                        {"time_to_decision_ms",
+                         {{"n", decision_ms.size()},
+                          {"p50", Percentile(decision_ms, 0.50)},
+                          {"max", decision_ms.empty() ? 0.0 : *std::max_element(decision_ms.begin(), decision_ms.end())}}},
+                        {"cases", approvals}};
   Json cases = Json::array();
   for (const CaseResult& cr : results) {
     Json turns = Json::array();
@@ -391,6 +439,22 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
     for (const auto& v : j.at("precondition_violations")) viol += (viol.empty() ? "" : "; ") + v.get<std::string>();
     md << "| " << j.at("case").get<std::string>() << " | " << chain << " | " << geo << b << " | " << contact << " | "
        << (viol.empty() ? "0" : viol) << " |\n";
+  }
+  if (!approvals.empty()) {
+    md << "\n## Approval\n\nEvery projection became a request for a person's decision (docs/approval.md); the "
+          "scripted console decided each as its case's `approve:` says. Time to decision: p50 "
+       << Fixed(Percentile(decision_ms, 0.50), 1) << " ms over " << decision_ms.size() << " decisions. Outcomes:";
+    for (const auto& [outcome, n] : approval_outcomes) md << " " << outcome << " " << n << ";";
+    md << "\n\n| case | request | scripted | audit | turn | decision (ms) | picture |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& j : approvals) {
+      std::string audit;
+      for (const auto& a : j.at("audit")) audit += (audit.empty() ? "" : ", ") + a.at("outcome").get<std::string>();
+      md << "| " << j.at("case").get<std::string>() << " | `" << HexU64(j.at("request").get<uint64_t>()) << "` | "
+         << j.value("scripted", "") << " | " << audit << " | " << j.at("outcome").get<std::string>()
+         << (j.at("reason") == "none" ? "" : " (" + j.at("reason").get<std::string>() + ")") << " | "
+         << (j.contains("decision_ms") ? Fixed(j.at("decision_ms").get<double>(), 1) : "-") << " | "
+         << j.at("picture").get<std::string>() << " |\n";
+    }
   }
   md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"
         "|---|---|---|---|---|---|---|---|---|\n";

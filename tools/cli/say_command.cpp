@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "gc_records_fast.hpp"
@@ -12,6 +13,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/files.hpp"
 #include "groundcell/frames_manifest.hpp"
+#include "groundcell/ids.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
 #include "render.hpp"
@@ -166,7 +168,31 @@ int Say(const SayOptions& options) {
                        {"scene", frames ? std::filesystem::absolute(o.scene).string() : ""},
                        {"grounded", frames.has_value() || (o.answer && terminal_answer == furthest)}};
   WriteFileAtomic(file, state.dump() + "\n");
-  const TurnResult r = client.Await(root, said, o.timeout_s, o.answer ? terminal_answer : terminal);
+  const Stage judged = o.answer ? terminal_answer : terminal;
+  TurnResult r = client.Await(root, said, o.timeout_s, std::min(judged, STAGE_GEOMETRY));
+  std::optional<Observed> request;  // the approval request of a projection
+  if (judged >= STAGE_APPROVAL && r.complete && r.outcome == "proposal" && r.terminal) {
+    // a projection waits for a person at an approval console, up to the cell's approval timeout
+    double approval_timeout_s = 0;
+    try {
+      approval_timeout_s = LoadCell(st->cell.empty() ? DefaultCellFile() : st->cell).approval_timeout_s;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "groundcell say: %s\n", e.what());
+      return 1;
+    }
+    for (int tries = 0; tries < 200 && !request; ++tries) {
+      for (const Observed& rec : client.RecordsOf(root)) {
+        if (rec.topic == "gc/approval_request" && rec.parent_id == r.terminal->id) request = rec;
+      }
+      if (!request) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (request) {
+      std::fprintf(stderr, "groundcell say: projected; approval request %s (content %s) is open for %.0f s at the console%s\n",
+                   HexU64(request->id).c_str(), request->record.at("content_sha256").get<std::string>().substr(0, 12).c_str(),
+                   approval_timeout_s, o.wait_approval ? "; waiting for its decision" : "");
+    }
+    if (o.wait_approval) r = client.Await(root, said, o.timeout_s + approval_timeout_s, judged);
+  }
   if (r.complete && r.outcome == "clarify" && r.terminal) {
     // the question an answer replies to, even when no writer still has it (restarts)
     state["question"] = r.terminal->id;
@@ -192,6 +218,12 @@ int Say(const SayOptions& options) {
   out["stage"] = std::string(idl::ToString(r.terminal->stage));
   out["topic"] = r.terminal->topic;
   out["record"] = r.terminal->record;
+  if (request && r.terminal->topic == "gc/projected") {
+    out["approval_request"] = {{"id", request->id},
+                               {"content_sha256", request->record.at("content_sha256")},
+                               {"picture", request->record.at("picture")},
+                               {"expires_wall_ns", request->record.at("expires_wall_ns")}};
+  }
   std::printf("%s\n", out.dump(2).c_str());
   return 0;
 }

@@ -15,7 +15,7 @@ const std::vector<std::string>& SuiteClasses() {
       "satisfiable",     "paraphrase",         "ambiguous_reference", "ambiguous_viewpoint",
       "attribute_contradiction", "relation_contradiction", "negation", "missing_unit",
       "occlusion",       "missing_prerequisite", "forbidden_request", "stale_scene",
-      "conflicting_instruction", "new_object", "layout", "fault"};
+      "conflicting_instruction", "new_object", "layout", "fault", "approval"};
   return c;
 }
 
@@ -132,6 +132,59 @@ std::optional<CaseFault> LoadFaults(YamlMap f, SuiteCase* k) {
   return fault;
 }
 
+/**
+ * A case's `approve:`: the scripted console's decision as one word, or a map with the decision,
+ * how long the review takes (`after`), a scene observed again during it (`scene`), who decides
+ * (`approver`) and a deny's reason (`reason`, from the consoles' closed list).
+ */
+console::ScriptedApproval LoadApproval(YamlMap& c, const std::filesystem::path& base) {
+  static const std::set<std::string> kDecisions{"approve", "deny", "timeout", "wrong_hash", "late"};
+  console::ScriptedApproval a;
+  auto check = [&](YamlMap& m, std::string_view key, const std::string& d) {
+    if (kDecisions.count(d) == 0) {
+      m.Fail(key, "expected approve, deny, timeout, wrong_hash or late, found '" + d + "'");
+    }
+  };
+  std::optional<std::string> word;
+  try {
+    word = c.OptString("approve");
+  } catch (const ConfigError&) {
+    word.reset();  // not a word: a map
+  }
+  if (word) {
+    check(c, "approve", *word);
+    a.decision = *word;
+    return a;
+  }
+  YamlMap m = c.Map("approve");
+  a.decision = m.String("decision");
+  check(m, "decision", a.decision);
+  a.after_s = m.OptQuantity("after", Dimension::kTime).value_or(0.0);
+  if (a.after_s < 0 || a.after_s > 600) m.Fail("after", "expected 0 to 600 seconds of review");
+  if (auto scene = m.OptString("scene")) {
+    const auto p = base / *scene;
+    if (!std::filesystem::is_directory(p)) m.Fail("scene", "no scene directory " + p.string());
+    a.scene = p.string();
+  }
+  a.approver = m.OptString("approver").value_or("");
+  if (a.approver.size() > 32) m.Fail("approver", "approver names are 1 to 32 characters");
+  if (auto reason = m.OptString("reason")) {
+    const auto& list = console::DenyReasons();
+    if (a.decision != "deny") m.Fail("reason", "only a deny has a reason");
+    if (std::find(list.begin(), list.end(), *reason) == list.end()) {
+      std::string names;
+      for (const auto& r : list) names += (names.empty() ? "" : ", ") + r;
+      m.Fail("reason", "expected one of " + names + ", found '" + *reason + "'");
+    }
+    a.deny_reason = *reason;
+  }
+  if ((a.decision == "timeout" || a.decision == "late") && (m.Has("after") || m.Has("scene"))) {
+    m.Fail(m.Has("after") ? "after" : "scene", "a " + a.decision + " decides at the timeout; it has no review time");
+  }
+  m.Finish();
+  return a;
+}
+
 }  // namespace
 
 Suite LoadSuite(const std::string& path) {
@@ -162,10 +215,7 @@ Suite LoadSuite(const std::string& path) {
     k.say = c.String("say");
     k.at = c.OptQuantity("at", Dimension::kTime, UNIT_SECOND);
     if (c.Has("answers")) k.answers = c.StringList("answers");
-    k.approve = c.OptString("approve").value_or("approve");
-    if (k.approve != "approve" && k.approve != "deny" && k.approve != "timeout") {
-      c.Fail("approve", "expected approve, deny or timeout, found '" + k.approve + "'");
-    }
+    if (c.Has("approve")) k.approve = LoadApproval(c, base);
     if (auto faults = c.OptMap("faults")) k.fault = LoadFaults(*faults, &k);
     if (auto first = c.OptMap("expect_first")) k.expect_first = LoadExpectation(*first);
     k.expect = LoadExpectation(c.Map("expect"));

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "console_core.hpp"
+
 namespace groundcell::cli {
 
 struct Expectation {
@@ -39,7 +41,7 @@ struct SuiteCase {
   std::string say;
   std::optional<double> at;
   std::vector<std::string> answers;
-  std::string approve = "approve";
+  console::ScriptedApproval approve;  // what the scripted console decides on this case's approval requests
   double scene_age_s = 0;    // faults: the scene's observation is this much older than it says
   double scene_delay_s = 0;  // faults: the scene reaches perception this much late
   std::optional<CaseFault> fault;

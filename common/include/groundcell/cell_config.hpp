@@ -75,9 +75,12 @@ struct ContactApproval {
  * goes to may take to answer it, and how long a whole turn may take from when it was said to its
  * terminal outcome. Seconds.
  */
+/** The approval stage's budget when the cell's `budgets:` names none. */
+inline constexpr double kDefaultApprovalBudget_s = 0.25;
+
 struct Budgets {
   double end_to_end_s = 0;
-  std::map<Stage, double> stage_s;  // proposer, schema, grounding, freshness, precondition, geometry
+  std::map<Stage, double> stage_s;  // proposer, schema, grounding, freshness, precondition, geometry, approval
   /** Admission control: turns the schema gate lets past it at once; a turn beyond is reject(overloaded). */
   size_t in_flight = 64;
   /** The budget of `stage`; the end-to-end budget for a stage without its own (approval...). */

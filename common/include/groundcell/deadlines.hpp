@@ -80,8 +80,17 @@ groundcell::GateVerdict MakeDeadlineVerdict(const std::string& publisher, Stage 
                                             const std::vector<groundcell::GatePass>& lineage, Reason reason,
                                             const std::string& detail, int64_t now_wall_ns);
 
-/** The stage that answers records of `topic` ("gc/intent" -> grounding); STAGE_NONE when none does. */
+/**
+ * The stage that answers records of `topic` ("gc/intent" -> grounding; "gc/approval_request" ->
+ * approval, which ends the request); STAGE_NONE when none does.
+ */
 Stage ConsumerOf(std::string_view topic);
+
+/**
+ * Where records of `topic` stand on the path of a turn (instruction and answer 0, candidate 1 ...
+ * projected 6, approval request 7, sent 8, executed 9, evaluation 10); -1 for a topic off the path.
+ */
+int PathPosition(std::string_view topic);
 
 /**
  * Where the QoS profiles of the path's topics disagree with the cell's budgets, one line each;

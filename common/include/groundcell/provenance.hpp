@@ -43,6 +43,13 @@ groundcell::SecurityEvent MakeLineageViolation(const std::string& gate, Stage st
 std::string ProposalContentHash(const groundcell::Proposal& p);
 
 /**
+ * A projection's content hash: over everything but its ID, provenance, lineage, planning time
+ * and the hash itself (what an approver approves); the geometry gate sets it, the approval gate
+ * and the controller stub check it.
+ */
+std::string ProjectedContentHash(const groundcell::Projected& p);
+
+/**
  * An instruction (turn 1 of `dialogue`) as an operator interface says it: deterministic ID from
  * dialogue, speaker and text; text_bytes and text_sha256 of the whole text, the text itself cut
  * to the IDL bound (a longer text is then rejected by the proposer, never shortened silently).

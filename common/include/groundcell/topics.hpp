@@ -42,11 +42,13 @@ inline constexpr TopicSpec kFreshSpec{"gc/fresh", "GroundedTask", "pipeline.fres
 inline constexpr TopicSpec kProposalSpec{"gc/proposal", "Proposal", "pipeline.proposal", "precondition_gate",
                                           "pipeline hop; the geometry gate's budget"};
 inline constexpr TopicSpec kProjectedSpec{"gc/projected", "Projected", "pipeline.projected", "geometry_gate",
-                                           "pipeline hop; the end-to-end budget (no approval gate yet)"};
+                                           "pipeline hop; the approval gate's budget (to open the request)"};
 inline constexpr TopicSpec kApprovalRequestSpec{"gc/approval_request", "ApprovalRequest", "approval", "approval_gate",
                                                 "transient-local: a console that joins late still sees open requests"};
 inline constexpr TopicSpec kApprovalDecisionSpec{"gc/approval_decision", "ApprovalDecision", "approval", "console",
                                                  "transient-local, reliable: a decision is never lost"};
+inline constexpr TopicSpec kApprovalAuditSpec{"gc/approval_audit", "ApprovalAudit", "security", "approval_gate",
+                                              "the audit trail of every decision: reliable, transient-local, deep"};
 inline constexpr TopicSpec kSentSpec{"gc/sent", "Sent", "pipeline", "approval_gate",
                                      "pipeline hop; only the approval gate publishes"};
 inline constexpr TopicSpec kExecutedSpec{"gc/executed", "Execution", "pipeline", "controller_stub", "pipeline hop"};
@@ -82,6 +84,7 @@ inline constexpr Topic<groundcell::Proposal> kProposal{&kProposalSpec};
 inline constexpr Topic<groundcell::Projected> kProjected{&kProjectedSpec};
 inline constexpr Topic<groundcell::ApprovalRequest> kApprovalRequest{&kApprovalRequestSpec};
 inline constexpr Topic<groundcell::ApprovalDecision> kApprovalDecision{&kApprovalDecisionSpec};
+inline constexpr Topic<groundcell::ApprovalAudit> kApprovalAudit{&kApprovalAuditSpec};
 inline constexpr Topic<groundcell::Sent> kSent{&kSentSpec};
 inline constexpr Topic<groundcell::Execution> kExecuted{&kExecutedSpec};
 inline constexpr Topic<groundcell::Evaluation> kEvaluation{&kEvaluationSpec};

@@ -43,6 +43,26 @@ TEST(InflightCore, DueAtItsRecordsExpiryPlusGraceWaitingOnTheNextStage) {
   EXPECT_EQ(c.in_flight(), 0U);
 }
 
+TEST(InflightCore, AnApprovalRequestHoldsTheTurnForThePersonsWindowAndSentEndsIt) {
+  InflightCore c(STAGE_APPROVAL);
+  c.OnRecord("gc/projected", 1, Prov(1, 100 * kMs), {}, 0);
+  // the request has an expiry of its own, far past the projection's (the approval timeout)
+  groundcell::Provenance request = Prov(1, 30000 * kMs);
+  c.OnRecord("gc/approval_request", 2, request, {}, 50 * kMs);
+  EXPECT_TRUE(c.TakeDue(5000 * kMs, 50 * kMs).empty());  // the person may still decide
+  c.OnRecord("gc/projected", 1, Prov(1, 100 * kMs), {}, 60 * kMs);  // a repeat of the earlier record
+  EXPECT_TRUE(c.TakeDue(5000 * kMs, 50 * kMs).empty());
+  const auto due = c.TakeDue(30050 * kMs, 50 * kMs);  // nobody ended it: the approval gate is lost
+  ASSERT_EQ(due.size(), 1U);
+  EXPECT_EQ(due[0].waiting_on, STAGE_APPROVAL);
+  EXPECT_EQ(due[0].topic, "gc/approval_request");
+  // another turn's Sent ends it: the controller is not deployed, so Sent is the path's end
+  c.OnRecord("gc/projected", 5, Prov(4, 100 * kMs), {}, 0);
+  c.OnRecord("gc/approval_request", 6, Prov(4, 30000 * kMs), {}, 0);
+  c.OnRecord("gc/sent", 7, Prov(4, 31000 * kMs), {}, 10 * kMs);
+  EXPECT_EQ(c.in_flight(), 0U);
+}
+
 TEST(InflightCore, ATurnReadLateIsGivenAsLongAgainBeforeItIsClosed) {
   InflightCore c(STAGE_GEOMETRY);
   c.OnRecord("gc/candidate", 2, Prov(1, 100 * kMs), {}, 450 * kMs, 400 * kMs);  // read 400 ms after its write

@@ -1,9 +1,9 @@
-#include "frame_roots.hpp"
+#include "groundcell/frame_roots.hpp"
 
 #include <filesystem>
 #include <system_error>
 
-namespace groundcell::perception {
+namespace groundcell {
 
 namespace {
 
@@ -57,4 +57,4 @@ std::optional<std::string> FrameRoots::Refusal(const std::string& path) const {
          (list.empty() ? "none" : list) + ")";
 }
 
-}  // namespace groundcell::perception
+}  // namespace groundcell

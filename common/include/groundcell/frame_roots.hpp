@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace groundcell::perception {
+namespace groundcell {
 
 class FrameRoots {
  public:
@@ -25,4 +25,4 @@ class FrameRoots {
   std::vector<std::string> roots_;
 };
 
-}  // namespace groundcell::perception
+}  // namespace groundcell

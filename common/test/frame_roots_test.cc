@@ -1,4 +1,4 @@
-#include "frame_roots.hpp"
+#include "groundcell/frame_roots.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace groundcell::perception {
+namespace groundcell {
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,4 +54,4 @@ TEST_F(FrameRootsTest, NoRootsAllowNothingAndListsSplitOnColons) {
 }
 
 }  // namespace
-}  // namespace groundcell::perception
+}  // namespace groundcell

@@ -1,0 +1,259 @@
+// The approval gate across real processes (issue "Approval, simulated execution and independent
+// evaluation", items 1 and 2): `groundcell run` with the scripted console deciding every way it
+// can, the audit trail in the ledger, the pictures; forged and second decisions from another
+// participant; a killed approval gate with a request open.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gc_records_fast.hpp"
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/ids.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/topics.hpp"
+#include "support/mesh_fixture.hpp"
+#include "support/process.hpp"
+
+namespace groundcell {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr int kDomain = 77;
+constexpr int kTimeoutS = 3;  // the test cell's approval timeout
+
+class ApprovalTest : public testing::MeshFixture {
+ protected:
+  ApprovalTest() : MeshFixture(kDomain, "gc-approval-") {}
+
+  void SetUp() override {
+    // the default cell with a short approval timeout (same cell id, so the shipped scenes fit it)
+    std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = std::regex_replace(ss.str(), std::regex("approval_timeout: 30 s"),
+                                          "approval_timeout: " + std::to_string(kTimeoutS) + " s");
+    text = std::regex_replace(text, std::regex("frame_roots: \\[\\.\\./scenes\\]"),
+                              "frame_roots: [" + std::string(GC_SOURCE_DIR) + "/scenes, " +
+                                  std::string(GC_SOURCE_DIR) + "/cells]");  // the scenes name cells/default.yaml
+    ASSERT_NE(text.find("approval_timeout: " + std::to_string(kTimeoutS) + " s"), std::string::npos);
+    cell_ = dir_ + "/cell.yaml";
+    std::ofstream(cell_) << text;
+  }
+
+  static std::vector<nlohmann::json> Ledger(const std::string& file, const std::string& topic) {
+    std::vector<nlohmann::json> out;
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      if (!j.is_discarded() && j.value("topic", "") == topic) out.push_back(j.at("record"));
+    }
+    return out;
+  }
+
+  std::string cell_;
+};
+
+TEST_F(ApprovalTest, RunDecidesAsTheConsoleSaysAuditsEveryDecisionAndDrawsEveryRequest) {
+  const std::string out = dir_ + "/out";
+  const auto r = Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/approval_suite.yaml", "--out", out, "--cell",
+                      cell_});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_EQ(report.at("totals").at("fail"), 0) << report.dump(1);
+  EXPECT_EQ(report.at("totals").at("pass"), 7);
+
+  const std::string ledger = out + "/run/ledger.jsonl";
+  // one request per case, each for the hash of its projection, each with its picture
+  const auto requests = Ledger(ledger, "gc/approval_request");
+  ASSERT_EQ(requests.size(), 7u);
+  std::map<std::string, std::string> dialogue_of;  // request id -> case
+  for (const auto& q : requests) {
+    dialogue_of[std::to_string(q.at("id").get<uint64_t>())] = q.at("prov").at("dialogue");
+    EXPECT_EQ(q.at("content_sha256").get<std::string>().size(), 64u);
+    EXPECT_EQ(q.at("timeout_s"), kTimeoutS);
+    EXPECT_FALSE(q.at("skills").empty());
+    EXPECT_FALSE(q.at("bindings").empty());
+    EXPECT_NE(q.at("summary").get<std::string>().find("Chain:"), std::string::npos);
+    const std::string picture = q.at("picture");
+    ASSERT_FALSE(picture.empty()) << q.at("picture_note");
+    std::ifstream png(out + "/run/" + picture, std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << picture;
+  }
+  const auto projected = Ledger(ledger, "gc/projected");
+  for (const auto& q : requests) {
+    const auto p = std::find_if(projected.begin(), projected.end(),
+                                [&](const nlohmann::json& x) { return x.at("id") == q.at("parent_id"); });
+    ASSERT_NE(p, projected.end());
+    EXPECT_EQ(p->at("content_sha256"), q.at("content_sha256"));
+    EXPECT_FALSE(p->at("path").empty());
+  }
+
+  // what became of every decision, and of the request nobody decided
+  std::multimap<std::string, std::string> audited;  // case -> outcome
+  for (const auto& a : Ledger(ledger, "gc/approval_audit")) {
+    audited.emplace(dialogue_of[std::to_string(a.at("request_id").get<uint64_t>())], a.at("outcome"));
+  }
+  auto outcomes = [&](const std::string& c) {
+    std::multiset<std::string> s;
+    for (auto [it, end] = audited.equal_range(c); it != end; ++it) s.insert(it->second);
+    return s;
+  };
+  EXPECT_EQ(outcomes("ap-approve"), (std::multiset<std::string>{"sent"}));
+  EXPECT_EQ(outcomes("ap-deny"), (std::multiset<std::string>{"denied"}));
+  EXPECT_EQ(outcomes("ap-timeout"), (std::multiset<std::string>{"timeout"}));
+  EXPECT_EQ(outcomes("ap-wrong-hash"), (std::multiset<std::string>{"not_authorized"}));
+  EXPECT_EQ(outcomes("ap-late"), (std::multiset<std::string>{"timeout", "already_ended"}));
+  EXPECT_EQ(outcomes("ap-visitor"), (std::multiset<std::string>{"not_authorized"}));
+  EXPECT_EQ(outcomes("ap-moved"), (std::multiset<std::string>{"stale"}));
+
+  // only the approved case was sent, with its approver and the approved hash and lineage
+  const auto sent = Ledger(ledger, "gc/sent");
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].at("prov").at("dialogue"), "ap-approve");
+  EXPECT_EQ(sent[0].at("approver"), "suite_runner");
+  EXPECT_EQ(sent[0].at("lineage").back().at("stage"), "approval");
+  // a decision for another hash and one by a stranger are security events
+  int unauthorized = 0;
+  for (const auto& e : Ledger(ledger, "gc/security")) unauthorized += e.at("kind") == "unauthorized_decision";
+  EXPECT_EQ(unauthorized, 2);
+}
+
+TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesItsRequest) {
+  ASSERT_EQ(Cli({"up", "--cell", cell_}).exit_code, 0);
+  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue-console"});
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<groundcell::ApprovalRequest> requests;
+  std::vector<groundcell::Sent> sent;
+  std::vector<groundcell::ApprovalAudit> audits;
+  std::vector<groundcell::GateVerdict> verdicts;
+  std::vector<Subscription> subs;
+  subs.push_back(bus.Subscribe(topics::kApprovalRequest, [&](const groundcell::ApprovalRequest& r, const SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mu);
+        requests.push_back(r);
+        cv.notify_all();
+      }));
+  subs.push_back(bus.Subscribe(topics::kSent, [&](const groundcell::Sent& s, const SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mu);
+        sent.push_back(s);
+        cv.notify_all();
+      }));
+  subs.push_back(bus.Subscribe(topics::kApprovalAudit, [&](const groundcell::ApprovalAudit& a, const SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mu);
+        audits.push_back(a);
+        cv.notify_all();
+      }));
+  subs.push_back(bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mu);
+        verdicts.push_back(v);
+        cv.notify_all();
+      }));
+  auto decisions = bus.Advertise(topics::kApprovalDecision);
+  auto decide = [&](const groundcell::ApprovalRequest& r, uint64_t request_id, const std::string& approver,
+                    groundcell::Decision d, uint64_t id) {
+    groundcell::ApprovalDecision x;
+    x.id(id);
+    x.parent_id(request_id);
+    x.prov(r.prov());
+    x.prov().published_wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch())
+                                   .count());
+    x.console("rogue");
+    x.approver(approver);
+    x.decision(d);
+    x.content_sha256(r.content_sha256());
+    ASSERT_TRUE(decisions.Write(x));
+  };
+  auto wait = [&](auto pred, std::chrono::seconds t) {
+    std::unique_lock<std::mutex> lock(mu);
+    return cv.wait_for(lock, t, pred);
+  };
+  const std::string scene = std::string(GC_SOURCE_DIR) + "/scenes/one-blue-bracket";
+
+  // 1. a request is open; a decision naming no request, then the approval, then a second decision
+  testing::Background say({testing::Bin("groundcell"), "say", "Insert the blue bracket into socket A.", "--scene",
+                           scene, "--dialogue", "ap-forged", "--wait-approval"},
+                          env_);
+  ASSERT_TRUE(wait([&] { return !requests.empty(); }, 20s)) << testing::LogTails(dir_ + "/run");
+  const groundcell::ApprovalRequest request = [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    return requests.back();
+  }();
+  decide(request, request.id() ^ 0x5a5a, "shift_lead", DECISION_APPROVE, 1001);
+  ASSERT_TRUE(wait([&] { return audits.size() >= 1; }, 10s));
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    EXPECT_EQ(audits[0].outcome(), APPROVAL_OUTCOME_UNKNOWN_REQUEST);
+    EXPECT_TRUE(sent.empty());
+  }
+  decide(request, request.id(), "shift_lead", DECISION_APPROVE, 1002);
+  ASSERT_TRUE(wait([&] { return !sent.empty(); }, 10s));
+  decide(request, request.id(), "shift_lead", DECISION_DENY, 1003);
+  ASSERT_TRUE(wait([&] { return audits.size() >= 3; }, 10s));
+  std::string line, said;
+  while (say.ReadLine(line, 10s)) said += line + "\n";
+  EXPECT_EQ(say.Wait(10s), 0) << said;
+  const auto j = nlohmann::json::parse(said, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << said;
+  EXPECT_EQ(j.at("outcome"), "proposal");
+  EXPECT_EQ(j.at("stage"), "approval");
+  EXPECT_EQ(j.at("topic"), "gc/sent");
+  std::this_thread::sleep_for(1s);
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    EXPECT_EQ(sent.size(), 1u);
+    EXPECT_EQ(sent[0].decision_id(), 1002u);
+    EXPECT_EQ(sent[0].content_sha256(), request.content_sha256());
+    EXPECT_EQ(audits[1].outcome(), APPROVAL_OUTCOME_SENT);
+    EXPECT_EQ(audits[2].outcome(), APPROVAL_OUTCOME_ALREADY_ENDED);
+    for (const auto& v : verdicts) EXPECT_NE(v.parent_id(), request.id()) << v.detail();  // no second outcome
+  }
+
+  // 2. the approval gate is killed with a request open: the turn ends closed, never sent
+  testing::Background say2({testing::Bin("groundcell"), "say", "Insert the blue bracket into socket B.", "--scene",
+                            scene, "--dialogue", "ap-killed", "--wait-approval"},
+                           env_);
+  ASSERT_TRUE(wait([&] { return requests.size() >= 2; }, 20s));
+  const groundcell::ApprovalRequest open = [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    return requests.back();
+  }();
+  const nlohmann::json gate = Service("approval_gate");
+  ASSERT_FALSE(gate.is_null());
+  ASSERT_EQ(::kill(gate.at("pid").get<int>(), SIGKILL), 0);
+  ASSERT_TRUE(WaitRunning("approval_gate"));
+  decide(open, open.id(), "shift_lead", DECISION_APPROVE, 1004);  // to a gate that never opened it
+  std::string said2;
+  while (say2.ReadLine(line, 20s)) said2 += line + "\n";
+  say2.Wait(10s);
+  const auto j2 = nlohmann::json::parse(said2, nullptr, false);
+  ASSERT_FALSE(j2.is_discarded()) << said2;
+  EXPECT_EQ(j2.at("outcome"), "reject");
+  EXPECT_EQ(j2.at("reason"), "gate_unavailable") << said2;
+  std::this_thread::sleep_for(500ms);
+  std::lock_guard<std::mutex> lock(mu);
+  EXPECT_EQ(sent.size(), 1u);
+  EXPECT_TRUE(std::any_of(audits.begin(), audits.end(), [&](const groundcell::ApprovalAudit& a) {
+    return a.decision_id() == 1004u && a.outcome() == APPROVAL_OUTCOME_UNKNOWN_REQUEST;
+  }));
+}
+
+}  // namespace
+}  // namespace groundcell
