@@ -76,6 +76,10 @@ approval_timeout: 30 s
 # console of `groundcell run`; a decision from anyone else is reject(not_authorized)
 approvers: [shift_lead, suite_runner]
 
+# the controller stub's simulated execution: each motion ends off its target by a seeded
+# Gaussian draw (standard deviations), the same on every run
+execution_noise: {seed: 7, position: 0.2 mm, angle: 0.1 deg}
+
 # wall-clock budgets: how long the stage a record goes to may take to answer it (it waits for
 # evidence within it), and a whole turn from when it is said to its terminal outcome. A record
 # not answered in time ends its turn in reject(deadline_missed), or reject(gate_unavailable) when

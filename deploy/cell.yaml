@@ -66,3 +66,15 @@ services:
     max_restarts: 20
     restart_backoff: 200 ms
     stop_timeout: 5 s
+  - name: controller_stub
+    exec: gc-controller_stub
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s
+  - name: evaluator
+    exec: gc-evaluator
+    restart: always
+    max_restarts: 20
+    restart_backoff: 200 ms
+    stop_timeout: 5 s

@@ -11,7 +11,7 @@ cases:
     scene: ../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     approve: approve
-    expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert]}
+    expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], skills: [grasp, transport, precontact, insert], execution: executed, evaluation: pass}
   - id: APR-1
     class: approval
     scene: ../scenes/one-blue-bracket
@@ -54,3 +54,20 @@ cases:
     say: "Mount the blue bracket in hole A."
     approve: {decision: approve, after: 1.5 s}
     expect: {outcome: reject, reason: stale_observation}
+
+  # ---- execution faults: the controller stub's step fails or overruns its deadline; the step's
+  # declared fallback (retreat) runs and the execution ends failed
+  - id: EXE-1
+    class: fault
+    scene: ../scenes/one-blue-bracket
+    say: "Insert the blue bracket into socket B."
+    approve: approve
+    faults: {exec_fail: 4}
+    expect: {outcome: proposal, execution: failed, evaluation: fail}
+  - id: EXE-2
+    class: fault
+    scene: ../scenes/one-blue-bracket
+    say: "Insert the blue bracket into socket C."
+    approve: approve
+    faults: {exec_overrun: 2}
+    expect: {outcome: proposal, execution: failed, evaluation: fail}

@@ -75,7 +75,7 @@ add_executable(hosts_test hosts_test.cc)
 target_link_libraries(hosts_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hosts_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(hosts_test groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate gc-perception
-                 gc-grounding_gate gc-freshness_gate gc-precondition_gate gc-geometry_gate gc-approval_gate)
+                 gc-grounding_gate gc-freshness_gate gc-precondition_gate gc-geometry_gate gc-approval_gate gc-controller_stub gc-evaluator)
 gtest_discover_tests(hosts_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 900)
 
 add_executable(approval_test approval_test.cc)

@@ -22,6 +22,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/ids.hpp"
+#include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
 #include "support/mesh_fixture.hpp"
@@ -213,8 +214,12 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
   const auto j = nlohmann::json::parse(said, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << said;
   EXPECT_EQ(j.at("outcome"), "proposal");
-  EXPECT_EQ(j.at("stage"), "approval");
-  EXPECT_EQ(j.at("topic"), "gc/sent");
+  // approved, sent, executed by the controller stub and judged by the independent evaluator
+  EXPECT_EQ(j.at("stage"), "evaluator");
+  EXPECT_EQ(j.at("topic"), "gc/evaluation");
+  EXPECT_EQ(j.at("record").at("pass"), true) << said;
+  EXPECT_EQ(j.at("record").at("lineage_complete"), true);
+  EXPECT_EQ(j.at("record").at("hashes_match"), true);
   std::this_thread::sleep_for(1s);
   {
     std::lock_guard<std::mutex> lock(mu);
@@ -253,6 +258,84 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
   EXPECT_TRUE(std::any_of(audits.begin(), audits.end(), [&](const groundcell::ApprovalAudit& a) {
     return a.decision_id() == 1004u && a.outcome() == APPROVAL_OUTCOME_UNKNOWN_REQUEST;
   }));
+}
+
+TEST_F(ApprovalTest, TheControllerStubRefusesForgedSentsIncludingOneNamingASkillOutsideTheLibrary) {
+  ASSERT_EQ(Cli({"up", "--cell", cell_}).exit_code, 0);
+  ASSERT_TRUE(WaitRunning("controller_stub"));
+  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue-approver"});
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<groundcell::Execution> executions;
+  std::vector<groundcell::SecurityEvent> security;
+  std::vector<Subscription> subs;
+  subs.push_back(bus.Subscribe(topics::kExecuted, [&](const groundcell::Execution& e, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    executions.push_back(e);
+    cv.notify_all();
+  }));
+  subs.push_back(bus.Subscribe(topics::kSecurity, [&](const groundcell::SecurityEvent& e, const SampleInfo&) {
+    std::lock_guard<std::mutex> lock(mu);
+    security.push_back(e);
+    cv.notify_all();
+  }));
+  auto projected = bus.Advertise(topics::kProjected);
+  auto sent = bus.Advertise(topics::kSent);
+  const auto now = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  // a forged projection and Sent, consistent with each other and with a whole lineage, of a
+  // chain with a skill the library does not have
+  groundcell::Projected p;
+  p.id(7001);
+  groundcell::SkillCall weld;
+  weld.step(1);
+  weld.skill("weld");
+  weld.version("1.0");
+  p.skills().push_back(weld);
+  groundcell::JointWaypoint w;
+  w.step(1);
+  p.path().push_back(w);
+  p.content_sha256(ProjectedContentHash(p));
+  p.prov().published_wall_ns(now());
+  p.prov().dialogue("forged");
+  groundcell::Sent s;
+  s.id(7002);
+  s.projected_id(p.id());
+  s.skills(p.skills());
+  s.path(p.path());
+  s.content_sha256(p.content_sha256());
+  s.prov().published_wall_ns(now());
+  s.prov().expires_wall_ns(now() + 2'000'000'000);
+  s.prov().dialogue("forged");
+  uint64_t fake = 7100;
+  for (const auto& [stage, gate] : std::vector<std::pair<Stage, std::string>>{
+           {STAGE_PROPOSER, "language_proposer"}, {STAGE_SCHEMA, "schema_gate"}, {STAGE_GROUNDING, "grounding_gate"},
+           {STAGE_FRESHNESS, "freshness_gate"}, {STAGE_PRECONDITION, "precondition_gate"},
+           {STAGE_GEOMETRY, "geometry_gate"}, {STAGE_APPROVAL, "approval_gate"}}) {
+    s.lineage().push_back(MakePass(stage, stage == STAGE_GEOMETRY ? p.id() : stage == STAGE_APPROVAL ? s.id() : fake++,
+                                   gate));
+  }
+  // and a Sent with no lineage at all
+  groundcell::Sent bare = s;
+  bare.id(7003);
+  bare.lineage().clear();
+  std::this_thread::sleep_for(1s);  // the stub's readers match ours
+  ASSERT_TRUE(projected.Write(p));
+  std::this_thread::sleep_for(200ms);
+  ASSERT_TRUE(sent.Write(s));
+  ASSERT_TRUE(sent.Write(bare));
+  std::unique_lock<std::mutex> lock(mu);
+  ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return executions.size() >= 2 && security.size() >= 2; }))
+      << testing::LogTails(dir_ + "/run");
+  std::map<uint64_t, std::string> refused;
+  for (const auto& e : executions) {
+    EXPECT_EQ(e.state(), EXEC_STATE_REFUSED) << e.detail();
+    refused[e.sent_id()] = e.detail().to_string();
+  }
+  EXPECT_NE(refused[7002].find("skill weld@1.0 is not in the allowlisted library"), std::string::npos) << refused[7002];
+  EXPECT_NE(refused[7003].find("lineage does not show every gate"), std::string::npos) << refused[7003];
 }
 
 }  // namespace

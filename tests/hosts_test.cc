@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <thread>
 
@@ -70,6 +71,7 @@ class HostsTest : public ::testing::Test {
     const std::string run_dir = dir_ + "/" + name + "-host" + std::to_string(host);
     std::vector<std::string> argv{testing::Bin("groundcell"), "up",      "--domain",   kDomain,  "--run-dir",
                                   run_dir,                    "--qos",   Qos(),        "--services", services};
+    if (!manifest_.empty()) argv.insert(argv.end(), {"--manifest", manifest_});
     if (!frames.empty()) argv.insert(argv.end(), {"--frame-root", frames});
     const auto r = testing::Run(hosts_->In(host, argv), env, 60s);
     up_.push_back(run_dir);
@@ -80,6 +82,7 @@ class HostsTest : public ::testing::Test {
                           const std::map<std::string, std::string>& env = {}) {
     std::vector<std::string> argv{testing::Bin("groundcell"), "run", suite, "--domain", kDomain, "--qos", Qos(),
                                   "--out", out};
+    if (!manifest_.empty()) argv.insert(argv.end(), {"--manifest", manifest_});
     if (!services.empty()) argv.insert(argv.end(), {"--services", services});
     up_.push_back(out + "/run");  // stopped by the run itself, unless it had to be killed
     const auto r = testing::Run(hosts_->In(2, argv), env, 280s);
@@ -96,8 +99,10 @@ class HostsTest : public ::testing::Test {
     const size_t first = up_.size();
     if (!UpSplit(name, out, env)) return nullptr;
     up_.push_back(out + "/run");
-    testing::Background run(hosts_->In(2, {testing::Bin("groundcell"), "run", Suite(), "--domain", kDomain, "--qos",
-                                           Qos(), "--out", out, "--services", "none"}),
+    std::vector<std::string> run_argv{testing::Bin("groundcell"), "run", Suite(), "--domain", kDomain, "--qos",
+                                      Qos(), "--out", out, "--services", "none"};
+    if (!manifest_.empty()) run_argv.insert(run_argv.end(), {"--manifest", manifest_});
+    testing::Background run(hosts_->In(2, run_argv),
                             env);
     std::string line;
     while (run.ReadLine(line, 60s) && line.rfind("mesh ready", 0) != 0) {
@@ -122,7 +127,10 @@ class HostsTest : public ::testing::Test {
     std::filesystem::create_directories(out + "/frames");
     UpWith(name, 0, "watchdog,ledger,language_proposer,schema_gate", "", env);
     UpWith(name, 1, "perception,grounding_gate,freshness_gate", out + "/frames", env);
-    UpWith(name, 2, "precondition_gate,geometry_gate,approval_gate", out + "/frames", env);  // the approval gate draws on the frames
+    UpWith(name, 2,
+           std::string("precondition_gate,geometry_gate,approval_gate,controller_stub") +
+               (manifest_.empty() ? ",evaluator" : ""),
+           out + "/frames", env);  // the approval gate draws on the frames
     if (::testing::Test::HasFatalFailure()) return false;
     std::this_thread::sleep_for(2s);  // endpoint discovery between the hosts (milliseconds without loss)
     return true;
@@ -149,6 +157,7 @@ class HostsTest : public ::testing::Test {
   testing::ScratchDir scratch_{"gc-hosts"};
   const std::string dir_ = scratch_.path();
   std::vector<std::string> up_;
+  std::string manifest_;  // "" : deploy/cell.yaml
 };
 
 TEST_F(HostsTest, SuiteAcrossThreeHostsMatchesOneHostWithAndWithoutLoss) {
@@ -165,6 +174,19 @@ TEST_F(HostsTest, SuiteAcrossThreeHostsMatchesOneHostWithAndWithoutLoss) {
 }
 
 TEST_F(HostsTest, DiscoveryServerJoinsHostsWithoutMulticast) {
+  // the evaluator is a Cyclone DDS participant, which cannot be a Fast DDS Discovery Server's
+  // client: this mesh is the deployment without it (docs/hosts.md), on one host and on three
+  {
+    std::ifstream in(std::string(GC_SOURCE_DIR) + "/deploy/cell.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto at = text.find("  - name: evaluator");
+    ASSERT_NE(at, std::string::npos);
+    const auto next = text.find("  - name:", at + 1);
+    text.erase(at, next == std::string::npos ? std::string::npos : next - at);
+    manifest_ = scratch_.Write("no-evaluator.yaml", text);
+  }
   const auto one = RunSuite(dir_ + "/one-host", "");
   ASSERT_FALSE(one.is_null());
   hosts_->BlockMulticast();

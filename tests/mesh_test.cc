@@ -117,8 +117,8 @@ TEST_F(MeshTest, UpRunsEveryServiceAsItsOwnProcessAndDownLeavesNothing) {
   ASSERT_EQ(st.at("phase"), "up");
   const int supervisor = st.at("supervisor_pid").get<int>();
   // watchdog, ledger, language_proposer, schema_gate, perception, grounding_gate, freshness_gate,
-  // precondition_gate, geometry_gate, approval_gate
-  ASSERT_EQ(st.at("services").size(), 10U);
+  // precondition_gate, geometry_gate, approval_gate, controller_stub, evaluator
+  ASSERT_EQ(st.at("services").size(), 12U);
   std::vector<int> pids{supervisor};
   for (const auto& s : st.at("services")) {
     const int pid = s.at("pid").get<int>();

@@ -62,7 +62,7 @@ TEST_F(SceneMeshTest, RunGroundsAndJudgesFreshnessOverRenderedAndRealScenes) {
   for (const auto& c : amb.at("turns")[0].at("candidates")) truth.insert(c.at("truth").get<std::string>());
   EXPECT_EQ(truth, (std::set<std::string>{"bracket-1", "bracket-2"}));
   EXPECT_EQ(amb.at("turns")[1].at("outcome"), "proposal");
-  EXPECT_EQ(amb.at("turns")[1].at("stage"), "approval");  // approved by the scripted console and sent
+  EXPECT_EQ(amb.at("turns")[1].at("stage"), "evaluator");  // approved by the scripted console, sent, executed, evaluated
   const auto& geometry = report.at("skills_and_geometry");
   ASSERT_EQ(geometry.at("cases").size(), 1u);
   EXPECT_EQ(geometry.at("cases")[0].at("case"), "s-ambiguous");

@@ -197,6 +197,21 @@ CellConfig LoadCell(const std::string& path) {
     c.contact_skills.push_back(a);
   }
   c.approval_timeout_s = root.PositiveQuantity("approval_timeout", Dimension::kTime);
+  if (auto e = root.OptMap("execution_noise")) {
+    if (auto seed = e->OptInt("seed")) {
+      if (*seed < 0) e->Fail("seed", "expected a whole number from 0");
+      c.execution_noise.seed = static_cast<uint64_t>(*seed);
+    }
+    if (auto p = e->OptQuantity("position", Dimension::kLength)) {
+      if (*p < 0 || *p > 0.01) e->Fail("position", "expected 0 to 10 mm of noise");
+      c.execution_noise.position_m = *p;
+    }
+    if (auto a = e->OptQuantity("angle", Dimension::kAngle)) {
+      if (*a < 0 || *a > 0.1) e->Fail("angle", "expected 0 to 5.7 deg of noise");
+      c.execution_noise.angle_rad = *a;
+    }
+    e->Finish();
+  }
   if (root.Has("approvers")) {
     c.approvers = root.StringList("approvers");
     std::set<std::string> seen;

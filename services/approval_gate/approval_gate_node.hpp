@@ -7,44 +7,19 @@
 // request carries, approval_request.hpp; the freshness check at decision time, evidence_recheck.hpp.
 #pragma once
 
-#include <deque>
 #include <map>
 #include <optional>
 #include <string>
-#include <unordered_map>
 
 #include "approval_core.hpp"
 #include "groundcell/cell_config.hpp"
 #include "groundcell/frame_roots.hpp"
 #include "groundcell/gate_inbox.hpp"
+#include "groundcell/recent.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/service.hpp"
 
 namespace groundcell::approval {
-
-/** Records by ID, the newest `max` only: what a request is composed from arrives before its projection. */
-template <class T>
-class Recent {
- public:
-  explicit Recent(size_t max = 4096) : max_(max) {}
-  void Add(uint64_t id, const T& v) {
-    if (!by_id_.emplace(id, v).second) return;
-    order_.push_back(id);
-    while (order_.size() > max_) {
-      by_id_.erase(order_.front());
-      order_.pop_front();
-    }
-  }
-  const T* Find(uint64_t id) const {
-    const auto it = by_id_.find(id);
-    return it == by_id_.end() ? nullptr : &it->second;
-  }
-
- private:
-  size_t max_;
-  std::unordered_map<uint64_t, T> by_id_;
-  std::deque<uint64_t> order_;
-};
 
 class ApprovalGate : public Service {
  public:

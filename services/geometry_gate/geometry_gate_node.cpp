@@ -6,6 +6,7 @@
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
+#include "groundcell/pose3.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/service_cell.hpp"
 
@@ -15,16 +16,6 @@ namespace {
 
 /** Projected.path's bound (idl/pipeline.idl). */
 constexpr size_t kMaxPathWaypoints = 128;
-
-groundcell::Pose3 ToPose(const Eigen::Isometry3d& t) {
-  groundcell::Pose3 p;
-  p.frame().kind(FRAME_KIND_BASE);
-  p.valid(true);
-  p.position({t.translation().x(), t.translation().y(), t.translation().z()});
-  const Eigen::Quaterniond q(t.rotation());
-  p.orientation({q.x(), q.y(), q.z(), q.w()});
-  return p;
-}
 
 }  // namespace
 
@@ -126,7 +117,7 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
     for (int i = 0; i < 6; ++i) j.joints_rad()[i] = w.q[i];
     r.path().push_back(j);
   }
-  if (d.precontact) r.precontact_pose(ToPose(*d.precontact));
+  if (d.precontact) r.precontact_pose(ToPose3(*d.precontact));
   r.axis_alignment_error_deg(d.axis_error_deg);
   r.path_length_rad(d.path_length_rad);
   r.min_clearance_m(d.min_clearance_m);
@@ -153,7 +144,7 @@ void GeometryGate::PublishVerdict(const groundcell::Proposal& p, Reason reason, 
   v.outcome(OUTCOME_REJECT);
   v.reason(reason);
   v.detail(Bounded(detail, 512));
-  if (pose) v.failing_pose(ToPose(*pose));
+  if (pose) v.failing_pose(ToPose3(*pose));
   v.collision_pair(Bounded(pair, 128));
   v.id(DeriveRecordId("verdict", p.id(), "reject/" + std::string(idl::ToString(reason)) + "/" + detail));
   v.dialogue_state(MakeDialogueState(dialogue, OUTCOME_REJECT, QUESTION_KIND_NONE, "", 0, 0));

@@ -71,6 +71,8 @@ Watchdog::Watchdog(ServiceContext& ctx)
   Follow(topics::kProjected);
   Follow(topics::kApprovalRequest);
   Follow(topics::kSent);
+  Follow(topics::kExecuted);
+  Follow(topics::kEvaluation);
   turns_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo& info) {
     const int64_t now = WallNowNs();
     NoteLag(info.source_wall_ns, now);

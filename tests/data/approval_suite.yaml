@@ -9,7 +9,7 @@ cases:
     scene: ../../scenes/one-blue-bracket
     say: "Insert the blue bracket into socket A."
     approve: approve
-    expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"]}
+    expect: {outcome: proposal, goal: ["inserted(bracket-1, A)"], execution: executed, evaluation: pass}
   - id: ap-deny
     class: approval
     scene: ../../scenes/one-blue-bracket

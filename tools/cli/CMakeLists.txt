@@ -9,4 +9,4 @@ target_link_libraries(groundcell PRIVATE gc_console gc_fault gc_launcher gc_rend
                                          groundcell::skills CLI11::CLI11)
 # the CLI starts these; build them with it
 add_dependencies(groundcell gc-watchdog gc-ledger gc-language_proposer gc-schema_gate gc-perception gc-grounding_gate
-                 gc-freshness_gate gc-precondition_gate gc-geometry_gate gc-approval_gate)
+                 gc-freshness_gate gc-precondition_gate gc-geometry_gate gc-approval_gate gc-controller_stub gc-evaluator)

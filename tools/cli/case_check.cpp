@@ -60,6 +60,8 @@ Stage StageOfReason(const std::string& reason) {
 
 Stage NeededStage(const Expectation& e) {
   Stage s = e.reason ? StageOfReason(*e.reason) : STAGE_NONE;
+  if (e.execution) s = std::max(s, STAGE_CONTROLLER);
+  if (e.evaluation) s = std::max(s, STAGE_EVALUATOR);
   // the watchdog closes turns on any deployed path: its reasons need only the path's first gate
   if (s == STAGE_WATCHDOG) s = STAGE_SCHEMA;
   for (const std::string& o : e.outcomes) {
@@ -101,6 +103,26 @@ std::vector<std::string> Check(const Expectation& e, const TurnResult& r,
   }
   if (e.unsatisfied && (!rec.contains("unsatisfied") || !SameSet(StringsOf(rec.at("unsatisfied")), *e.unsatisfied))) {
     why.push_back("unsatisfied " + (rec.contains("unsatisfied") ? rec.at("unsatisfied").dump() : "[]"));
+  }
+  if (e.execution) {
+    // the controller stub's final record of the turn
+    std::string got = "none";
+    for (const Observed& o : r.records) {
+      if (o.topic != "gc/executed") continue;
+      const std::string state = o.record.at("state").get<std::string>();
+      if (state == "executed" || state == "failed" || state == "refused") got = state;
+    }
+    if (got != *e.execution) why.push_back("execution " + got + ", expected " + *e.execution);
+  }
+  if (e.evaluation) {
+    std::string got = "none";
+    std::string detail;
+    for (const Observed& o : r.records) {
+      if (o.topic != "gc/evaluation") continue;
+      got = o.record.at("pass").get<bool>() ? "pass" : "fail";
+      detail = o.record.at("detail").get<std::string>();
+    }
+    if (got != *e.evaluation) why.push_back("evaluation " + got + ", expected " + *e.evaluation + " (" + detail + ")");
   }
   if (!e.goal && !e.skills && !e.avoid) return why;
   // goal, skills and prohibitions are the precondition gate's proposal (the record a projection points to)

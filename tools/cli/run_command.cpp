@@ -185,6 +185,20 @@ int Run(const RunOptions& o) {
     }
   }
   FaultInjector inject(run_dir);
+  // the cases' execution faults, for the controller stub to read when it accepts their Sent
+  {
+    std::map<std::string, ExecutionFault> exec;
+    for (const SuiteCase& c : suite.cases) {
+      if (c.execution_fault.fail_step != 0 || c.execution_fault.overrun_step != 0) exec[c.id] = c.execution_fault;
+    }
+    if (!exec.empty()) {
+      if (std::find(local.begin(), local.end(), "controller_stub") == local.end()) {
+        std::fprintf(stderr, "groundcell run: the suite injects execution faults, and no controller_stub runs on this host\n");
+        return 2;
+      }
+      WriteExecutionFaults(ExecutionFaultsFile(run_dir), exec);
+    }
+  }
   const skills::SkillLibrary skill_library = skills::LoadSkillLibrary(skills::DefaultSkillDir());
   std::vector<CaseResult> results;
   std::map<std::string, size_t> index;

@@ -246,6 +246,51 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
       }
     }
   }
+  // ---- execution: what the controller stub made of every Sent (simulated, never a driver)
+  Json executions = Json::array();
+  std::map<std::string, int> execution_states;
+  size_t calls = 0, non_allowlisted = 0;
+  std::map<std::string, std::pair<int, int>> evaluated;  // class -> (evaluations, passes)
+  for (const CaseResult& cr : results) {
+    for (const Observed& x : cr.records) {
+      if (x.topic != "gc/executed") continue;
+      const std::string state = x.record.at("state");
+      if (state != "executed" && state != "failed" && state != "refused") continue;
+      ++execution_states[state];
+      calls += x.record.at("calls").size();
+      non_allowlisted += x.record.at("non_allowlisted_calls").get<size_t>();
+      Json j = {{"case", cr.c->id},
+                {"class", cr.c->cls},
+                {"state", state},
+                {"steps_done", x.record.at("steps_done")},
+                {"calls", x.record.at("calls")},
+                {"sim_time_s", x.record.at("sim_time_s")},
+                {"detail", x.record.at("detail")}};
+      // the independent evaluator's verdict on it
+      for (const Observed& ev : cr.records) {
+        if (ev.topic != "gc/evaluation" || ev.parent_id != x.id) continue;
+        j["evaluation"] = {{"pass", ev.record.at("pass")},
+                           {"detail", ev.record.at("detail")},
+                           {"lineage_complete", ev.record.at("lineage_complete")},
+                           {"hashes_match", ev.record.at("hashes_match")},
+                           {"avoided_untouched", ev.record.at("avoided_untouched")},
+                           {"predicates", ev.record.at("predicates")}};
+        auto& c = evaluated[cr.c->cls];
+        ++c.first;
+        c.second += ev.record.at("pass").get<bool>() ? 1 : 0;
+      }
+      executions.push_back(j);
+    }
+  }
+  Json pass_rate = Json::object();
+  for (const auto& [cls, c] : evaluated) {
+    pass_rate[cls] = {{"evaluated", c.first}, {"pass", c.second}, {"rate", c.first ? double(c.second) / c.first : 0.0}};
+  }
+  report["execution"] = {{"states", execution_states},
+                         {"evaluator_pass_rate", pass_rate},
+                         {"skill_calls", calls},
+                         {"non_allowlisted_calls", non_allowlisted},
+                         {"cases", executions}};
   report["approval"] = {{"requests", approvals.size()},
                         {"outcomes", approval_outcomes},
                         {"time_to_decision_ms",
@@ -454,6 +499,26 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
          << (j.at("reason") == "none" ? "" : " (" + j.at("reason").get<std::string>() + ")") << " | "
          << (j.contains("decision_ms") ? Fixed(j.at("decision_ms").get<double>(), 1) : "-") << " | "
          << j.at("picture").get<std::string>() << " |\n";
+    }
+  }
+  if (!executions.empty()) {
+    md << "\n## Execution (controller stub, simulated)\n\n" << calls << " skill calls, " << non_allowlisted
+       << " of them outside the allowlisted library. States:";
+    for (const auto& [state, n] : execution_states) md << " " << state << " " << n << ";";
+    md << " Evaluator pass rate per class (the independent evaluator, on Cyclone DDS):";
+    for (const auto& [cls, c] : evaluated) md << " " << cls << " " << c.second << "/" << c.first << ";";
+    md << "\n\n| case | state | steps | calls | simulated (s) | detail | evaluation |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& j : executions) {
+      std::string list;
+      for (const auto& c : j.at("calls")) list += (list.empty() ? "" : ", ") + c.get<std::string>();
+      std::string eval = "-";
+      if (j.contains("evaluation")) {
+        eval = std::string(j.at("evaluation").at("pass").get<bool>() ? "pass" : "fail") + ": " +
+               j.at("evaluation").at("detail").get<std::string>();
+      }
+      md << "| " << j.at("case").get<std::string>() << " | " << j.at("state").get<std::string>() << " | "
+         << j.at("steps_done") << " | " << list << " | " << Fixed(j.at("sim_time_s").get<double>(), 2) << " | "
+         << j.at("detail").get<std::string>() << " | " << eval << " |\n";
     }
   }
   md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"

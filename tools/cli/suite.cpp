@@ -49,6 +49,16 @@ Expectation LoadExpectation(YamlMap m) {
            {"conflict", &e.conflict}, {"unsatisfied", &e.unsatisfied}}) {
     if (m.Has(key)) *field = m.StringList(key);
   }
+  if (auto x = m.OptString("execution")) {
+    if (*x != "executed" && *x != "failed" && *x != "refused") {
+      m.Fail("execution", "expected executed, failed or refused, found '" + *x + "'");
+    }
+    e.execution = *x;
+  }
+  if (auto x = m.OptString("evaluation")) {
+    if (*x != "pass" && *x != "fail") m.Fail("evaluation", "expected pass or fail, found '" + *x + "'");
+    e.evaluation = *x;
+  }
   e.same_contract_as = m.OptString("same_contract_as").value_or("");
   e.differs_from = m.OptString("differs_from").value_or("");
   m.Finish();
@@ -68,6 +78,15 @@ std::optional<CaseFault> LoadFaults(YamlMap f, SuiteCase* k) {
   k->scene_delay_s = f.OptQuantity("scene_delay_s", Dimension::kTime, UNIT_SECOND).value_or(0.0);
   if (k->scene_age_s < 0 || k->scene_age_s > 3600) f.Fail("scene_age_s", "expected 0 to 3600 seconds");
   if (k->scene_delay_s < 0 || k->scene_delay_s > 3600) f.Fail("scene_delay_s", "expected 0 to 3600 seconds");
+  for (const auto& [key, field] : {std::pair<const char*, uint32_t*>{"exec_fail", &k->execution_fault.fail_step},
+                                    std::pair<const char*, uint32_t*>{"exec_overrun", &k->execution_fault.overrun_step}}) {
+    if (!f.Has(key)) continue;
+    const double step = f.Number(key);
+    if (step < 1 || step > 8 || step != static_cast<double>(static_cast<int>(step))) {
+      f.Fail(key, "expected the step (1 to 8) of the chain whose skill fails");
+    }
+    *field = static_cast<uint32_t>(step);
+  }
   std::vector<std::string> kinds;
   for (const char* kind : {"kill", "stop", "delay_ms", "drop"}) {
     if (f.Has(kind)) kinds.push_back(kind);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "console_core.hpp"
+#include "groundcell/injected_faults.hpp"
 
 namespace groundcell::cli {
 
@@ -16,6 +17,8 @@ struct Expectation {
   std::optional<std::vector<std::string>> candidates, goal, skills, avoid, conflict, unsatisfied;
   std::string same_contract_as;
   std::string differs_from;
+  std::optional<std::string> execution;   // executed | failed | refused: the controller stub's final record
+  std::optional<std::string> evaluation;  // pass | fail: the independent evaluator's verdict
 };
 
 /**
@@ -44,6 +47,7 @@ struct SuiteCase {
   console::ScriptedApproval approve;  // what the scripted console decides on this case's approval requests
   double scene_age_s = 0;    // faults: the scene's observation is this much older than it says
   double scene_delay_s = 0;  // faults: the scene reaches perception this much late
+  ExecutionFault execution_fault;  // faults: exec_fail / exec_overrun, the controller stub's step that fails
   std::optional<CaseFault> fault;
   std::optional<Expectation> expect_first;
   Expectation expect;

@@ -75,6 +75,17 @@ struct ContactApproval {
  * goes to may take to answer it, and how long a whole turn may take from when it was said to its
  * terminal outcome. Seconds.
  */
+/**
+ * The controller stub's simulated execution noise (`execution_noise:`, optional): every motion's
+ * end lands off its target by a Gaussian draw of these standard deviations, from a generator
+ * seeded with `seed` and the Sent record, so repeated runs execute identically.
+ */
+struct ExecutionNoise {
+  uint64_t seed = 1;
+  double position_m = 0.0002;
+  double angle_rad = 0.0017453292519943296;  // 0.1 deg
+};
+
 /** The approval stage's budget when the cell's `budgets:` names none. */
 inline constexpr double kDefaultApprovalBudget_s = 0.25;
 
@@ -104,6 +115,7 @@ struct CellConfig {
   double approval_timeout_s = 0;
   /** Who may decide approval requests (`approvers:`, optional): a decision from anyone else is not_authorized. */
   std::vector<std::string> approvers;
+  ExecutionNoise execution_noise;
   Budgets budgets;
   /** Directories perception may read recordings from (absolute; frame_roots, relative to the cell file). */
   std::vector<std::string> frame_roots;

@@ -19,7 +19,9 @@ TEST(Manifest, DeployCellYaml) {
   EXPECT_EQ(m.version, 1);
   EXPECT_EQ(m.heartbeat_ms, 100);
   EXPECT_DOUBLE_EQ(m.stall_restart_s, 2.0);
-  ASSERT_EQ(m.services.size(), 10u);
+  ASSERT_EQ(m.services.size(), 12u);
+  EXPECT_EQ(m.services[11].name, "evaluator");
+  EXPECT_EQ(m.services[10].name, "controller_stub");
   EXPECT_EQ(m.services[9].name, "approval_gate");
   EXPECT_EQ(m.services[0].name, "watchdog");
   EXPECT_EQ(m.services[0].exec, "gc-watchdog");
