@@ -78,6 +78,22 @@ TEST_F(ApprovalTest, RunDecidesAsTheConsoleSaysAuditsEveryDecisionAndDrawsEveryR
   EXPECT_EQ(report.at("totals").at("fail"), 0) << report.dump(1);
   EXPECT_EQ(report.at("totals").at("pass"), 7);
 
+  // the proposal_execution_lineage table: every stage's own ID for the approved case, distinct;
+  // a denied case stops at its request
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : report.at("proposal_execution_lineage")) rows[row.at("case")] = row;
+  ASSERT_EQ(rows.count("ap-approve"), 1u);
+  std::set<uint64_t> ids;
+  for (const char* k : {"instruction", "candidate", "intent", "grounded", "fresh", "proposal", "projected", "request",
+                        "decision", "sent", "accepted", "executed", "evaluation"}) {
+    ASSERT_FALSE(rows["ap-approve"].at(k).is_null()) << k;
+    ids.insert(rows["ap-approve"].at(k).get<uint64_t>());
+  }
+  EXPECT_EQ(ids.size(), 13u);
+  ASSERT_EQ(rows.count("ap-deny"), 1u);
+  EXPECT_FALSE(rows["ap-deny"].at("request").is_null());
+  EXPECT_TRUE(rows["ap-deny"].at("sent").is_null());
+
   const std::string ledger = out + "/run/ledger.jsonl";
   // one request per case, each for the hash of its projection, each with its picture
   const auto requests = Ledger(ledger, "gc/approval_request");

@@ -291,6 +291,36 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
                          {"skill_calls", calls},
                          {"non_allowlisted_calls", non_allowlisted},
                          {"cases", executions}};
+  // ---- proposal_execution_lineage: each stage's own record ID, per case that reached a projection
+  Json lineage_rows = Json::array();
+  for (const CaseResult& cr : results) {
+    const TurnResult& last = cr.turns.back();
+    std::map<std::string, uint64_t> id;  // stage name -> its record on the last turn
+    uint64_t accepted = 0, executed = 0;
+    for (const Observed& rec : last.records) {
+      static const std::map<std::string, std::string> kStage{
+          {"gc/candidate", "candidate"}, {"gc/intent", "intent"},       {"gc/grounded", "grounded"},
+          {"gc/fresh", "fresh"},         {"gc/proposal", "proposal"},   {"gc/projected", "projected"},
+          {"gc/approval_request", "request"}, {"gc/sent", "sent"},      {"gc/evaluation", "evaluation"}};
+      if (const auto k = kStage.find(rec.topic); k != kStage.end()) id[k->second] = rec.id;
+      if (rec.topic == "gc/sent") id["decision"] = rec.record.at("decision_id").get<uint64_t>();
+      if (rec.topic == "gc/executed") {
+        const std::string state = rec.record.at("state");
+        if (state == "accepted") accepted = rec.id;
+        if (state == "executed" || state == "failed" || state == "refused") executed = rec.id;
+      }
+    }
+    if (id.count("projected") == 0) continue;
+    if (accepted != 0) id["accepted"] = accepted;
+    if (executed != 0) id["executed"] = executed;
+    Json row = {{"case", cr.c->id}, {"instruction", last.said}};
+    for (const char* k : {"candidate", "intent", "grounded", "fresh", "proposal", "projected", "request", "decision",
+                          "sent", "accepted", "executed", "evaluation"}) {
+      row[k] = id.count(k) != 0 ? Json(id.at(k)) : Json(nullptr);
+    }
+    lineage_rows.push_back(row);
+  }
+  report["proposal_execution_lineage"] = lineage_rows;
   report["approval"] = {{"requests", approvals.size()},
                         {"outcomes", approval_outcomes},
                         {"time_to_decision_ms",
@@ -519,6 +549,20 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
       md << "| " << j.at("case").get<std::string>() << " | " << j.at("state").get<std::string>() << " | "
          << j.at("steps_done") << " | " << list << " | " << Fixed(j.at("sim_time_s").get<double>(), 2) << " | "
          << j.at("detail").get<std::string>() << " | " << eval << " |\n";
+    }
+  }
+  if (!lineage_rows.empty()) {
+    md << "\n## Proposal to execution lineage\n\nEach stage's own record (first 8 hex digits of its ID; the "
+          "instruction is the one, or the answer, that started the case's last turn); `-`: the case ended before "
+          "it.\n\n| case | instruction | candidate | intent | grounded | fresh | proposal | projected | request | "
+          "decision | sent | accepted | executed | evaluation |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& row : lineage_rows) {
+      md << "| " << row.at("case").get<std::string>();
+      for (const char* k : {"instruction", "candidate", "intent", "grounded", "fresh", "proposal", "projected", "request",
+                            "decision", "sent", "accepted", "executed", "evaluation"}) {
+        md << " | " << (row.at(k).is_null() ? std::string("-") : "`" + HexU64(row.at(k).get<uint64_t>()).substr(0, 8) + "`");
+      }
+      md << " |\n";
     }
   }
   md << "\n## Cases\n\n| case | class | expected | actual | stage | status | contract | replay | notes |\n"
