@@ -24,13 +24,6 @@ namespace {
 
 int64_t Ns(double s) { return static_cast<int64_t>(s * 1e9); }
 
-/** The cell's frame_roots, the mesh's (--param frame_roots=a:b) and the run directory: where frames may be read. */
-std::vector<std::string> AllowedRoots(const ServiceContext& ctx, const CellConfig& cell) {
-  std::vector<std::string> roots = cell.frame_roots;
-  for (const std::string& r : FrameRoots::Split(ctx.Param("frame_roots", ""))) roots.push_back(r);
-  if (!ctx.options().run_dir.empty()) roots.push_back(ctx.options().run_dir);
-  return roots;
-}
 
 /** The record ID that `stage` passed in `lineage`; 0 if none. */
 uint64_t PassOf(const std::vector<groundcell::GatePass>& lineage, Stage stage) {
@@ -59,7 +52,7 @@ ApprovalGate::ApprovalGate(ServiceContext& ctx)
     : ctx_(ctx),
       cell_(ServiceCell(ctx)),
       book_(std::set<std::string>(cell_.approvers.begin(), cell_.approvers.end()), cell_.approval_timeout_s),
-      roots_(AllowedRoots(ctx, cell_)),
+      roots_(ServiceFrameRoots(ctx, cell_)),
       run_dir_(ctx.options().run_dir.empty() ? std::filesystem::temp_directory_path().string()
                                              : ctx.options().run_dir),
       requests_(ctx.AdvertiseAnswers(topics::kApprovalRequest)),

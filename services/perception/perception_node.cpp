@@ -28,14 +28,6 @@ std::string MaskDir(const ServiceContext& ctx, const std::string& session) {
   return root + "/masks/" + safe;
 }
 
-/** The cell's frame_roots, the mesh's (--param frame_roots=a:b) and the run directory. */
-std::vector<std::string> AllowedRoots(const ServiceContext& ctx, const CellConfig& cell) {
-  std::vector<std::string> roots = cell.frame_roots;
-  for (const std::string& r : FrameRoots::Split(ctx.Param("frame_roots", ""))) roots.push_back(r);
-  if (!ctx.options().run_dir.empty()) roots.push_back(ctx.options().run_dir);
-  return roots;
-}
-
 }  // namespace
 
 PerceptionService::PerceptionService(ServiceContext& ctx)
@@ -44,7 +36,7 @@ PerceptionService::PerceptionService(ServiceContext& ctx)
       assets_(LoadAssetLibrary(ctx.Param("assets", DefaultAssetDir()))),
       scenes_(ctx.Advertise(topics::kScene)),
       security_(ctx.Advertise(topics::kSecurity)),
-      roots_(AllowedRoots(ctx, cell_)) {
+      roots_(ServiceFrameRoots(ctx, cell_)) {
   worker_ = std::thread([this] { Work(); });
   subs_.push_back(ctx.Subscribe(topics::kPlayback, [this](const groundcell::PlaybackRequest& r, const SampleInfo&) {
     if (!seen_.Insert(r.id())) return;
