@@ -83,3 +83,10 @@ target_link_libraries(approval_test PRIVATE groundcell::bus gc_test_support GTes
 target_compile_definitions(approval_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(approval_test groundcell)
 gtest_discover_tests(approval_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)
+
+# The web approval console in Debian's headless chromium, driven by playwright-core from npm
+# (tests/browser; tools/setup installs both). Screenshots land in build/test-output/browser.
+find_program(GC_NODE node REQUIRED)
+add_test(NAME browser_console_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/console_test.mjs)
+set_tests_properties(browser_console_test PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
+                     ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/browser;GC_BROWSER_DOMAIN=78")

@@ -130,6 +130,44 @@ TEST_F(CliInputTest, BadCellFileNamesLineAndKey) {
   ExpectNothingStarted();
 }
 
+TEST_F(CliInputTest, ConsoleAndTokenRefuseWhatTheyCannotTrust) {
+  std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string cell = Write("cell.yaml", text.str());
+  // no token file yet: the console says how to make one, and serves nothing
+  auto r = Cli({"console", "--cell", cell, "--port", "0", "--for", "5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(dir_ + "/approver-tokens: no approver token file (make one with `groundcell token NAME`)"),
+            std::string::npos) << r.err;
+  // a token only for a listed approver
+  r = Cli({"token", "intruder", "--cell", cell});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'intruder' is not one of the approvers of " + cell + " (shift_lead, suite_runner)"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/approver-tokens"));
+  r = Cli({"token", "shift_lead", "--cell", cell});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.size(), 33u) << "32 hex digits and a newline: " << r.out;
+  EXPECT_EQ(std::filesystem::status(dir_ + "/approver-tokens").permissions() & std::filesystem::perms::all,
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  // a token file others may write to, or with a line nobody can read, is refused naming it
+  std::filesystem::permissions(dir_ + "/approver-tokens", std::filesystem::perms::group_write,
+                               std::filesystem::perm_options::add);
+  r = Cli({"console", "--cell", cell, "--port", "0", "--for", "5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("may be written by others"), std::string::npos) << r.err;
+  std::filesystem::permissions(dir_ + "/approver-tokens", std::filesystem::perms::owner_read | std::filesystem::perms::owner_write,
+                               std::filesystem::perm_options::replace);
+  std::ofstream(dir_ + "/approver-tokens", std::ios::app) << "suite_runner hunter2\n";
+  r = Cli({"console", "--cell", cell, "--port", "0", "--for", "5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("approver-tokens:3: expected `NAME sha256:"), std::string::npos) << r.err;
+  // a port that is taken
+  r = Cli({"console", "--cell", cell, "--port", "99999"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST_F(CliInputTest, CellBudgetsTheQosProfilesDoNotCarryAreRefused) {
   std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
   std::stringstream text;

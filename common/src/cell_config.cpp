@@ -221,6 +221,12 @@ CellConfig LoadCell(const std::string& path) {
     }
   }
   {
+    const std::string t = root.Has("approver_tokens") ? root.String("approver_tokens") : "approver-tokens";
+    if (t.empty()) root.Fail("approver_tokens", "an empty file name");
+    const std::filesystem::path p(t);
+    c.approver_tokens = (p.is_absolute() ? p : std::filesystem::absolute(path).parent_path() / p).lexically_normal().string();
+  }
+  {
     YamlMap b = root.Map("budgets");
     c.budgets.end_to_end_s = b.PositiveQuantity("end_to_end", Dimension::kTime);
     for (const Stage s : {STAGE_PROPOSER, STAGE_SCHEMA, STAGE_GROUNDING, STAGE_FRESHNESS, STAGE_PRECONDITION,

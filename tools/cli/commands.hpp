@@ -78,6 +78,8 @@ struct SayOptions {
   double timeout_s = 10.0;
   /** At a projection, wait for the approval console's decision (Sent or a reject) instead of printing the proposal. */
   bool wait_approval = false;
+  /** While waiting for the decision, observe the scene again every 0.3 s, as a live camera does. */
+  bool live = false;
 };
 /** Says one instruction (or, with answer, one reply in a dialogue) and prints the outcome record. */
 int Say(const SayOptions& o);
@@ -121,6 +123,26 @@ struct PerceiveOptions {
 };
 /** Runs perception on every frame of a scene; writes snapshots, overlays and, with truth, scores. */
 int Perceive(const PerceiveOptions& o);
+
+struct ConsoleOptions {
+  MeshLocation where;
+  std::string qos_file;
+  std::string cell;             // "": the running mesh's cell, else the default cell
+  std::string bind = "127.0.0.1";
+  int port = 8470;
+  std::string name;             // the console's name in its decisions ("": web-<port>)
+  double run_for_s = 0;         // 0: until interrupted
+};
+/** Serves the web approval console (docs/approval.md) until interrupted. */
+int Console(const ConsoleOptions& o);
+
+struct TokenOptions {
+  MeshLocation where;
+  std::string cell;
+  std::string name;  // one of the cell's approvers
+};
+/** Makes a new sign-in token for approver `name`: its hash goes to the cell's approver_tokens file, the token to stdout. */
+int Token(const TokenOptions& o);
 
 /** Prints every topic with its record type and QoS (Markdown with `markdown`). */
 int Topics(const std::string& qos_file, bool markdown);

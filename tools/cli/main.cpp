@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
   say_cmd->add_option("--timeout", say.timeout_s, "seconds to wait for the outcome")->check(CLI::Range(0.1, 600.0));
   say_cmd->add_flag("--wait-approval", say.wait_approval,
                     "at a projection, wait for a console's decision (up to the cell's approval timeout)");
+  say_cmd->add_flag("--live", say.live,
+                    "with --wait-approval: observe the scene again every 0.3 s while the person decides, as a live camera");
   say_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::FaultOptions fault;
@@ -118,6 +120,23 @@ int main(int argc, char** argv) {
       app.add_subcommand("perceive", "run perception on a scene's frames; write snapshots, overlays and scores");
   perceive_cmd->add_option("scene", perceive.scene_dir, "scene directory (with scene.yaml)")->required();
   perceive_cmd->add_option("--out", perceive.out_dir, "output directory (default: SCENE/perceive)");
+
+  groundcell::cli::ConsoleOptions console;
+  CLI::App* console_cmd = app.add_subcommand("console", "serve the web approval console (localhost by default)");
+  AddLocation(console_cmd, console.where, domain, run_dir);
+  console_cmd->add_option("--port", console.port, "TCP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
+  console_cmd->add_option("--bind", console.bind, "address to listen on")->capture_default_str();
+  console_cmd->add_option("--cell", console.cell, "cell file (default: the running mesh's)");
+  console_cmd->add_option("--name", console.name, "this console's name in its decisions (default web-PORT)")
+      ->check([](const std::string& s) { return s.empty() || s.size() > 32 ? "1 to 32 characters" : ""; });
+  console_cmd->add_option("--for", console.run_for_s, "stop after S seconds")->check(CLI::Range(0.1, 86400.0));
+  console_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
+  groundcell::cli::TokenOptions token;
+  CLI::App* token_cmd = app.add_subcommand("token", "make a new web-console sign-in token for an approver");
+  token_cmd->add_option("name", token.name, "one of the cell's approvers")->required();
+  AddLocation(token_cmd, token.where, domain, run_dir);
+  token_cmd->add_option("--cell", token.cell, "cell file (default: the running mesh's)");
 
   bool markdown = false;
   CLI::App* topics_cmd = app.add_subcommand("topics", "list every topic with its record type and QoS");
@@ -192,6 +211,15 @@ int main(int argc, char** argv) {
   }
   if (*render_cmd) return groundcell::cli::Render(render);
   if (*perceive_cmd) return groundcell::cli::Perceive(perceive);
+  if (*console_cmd) {
+    console.where = where;
+    console.qos_file = qos;
+    return groundcell::cli::Console(console);
+  }
+  if (*token_cmd) {
+    token.where = where;
+    return groundcell::cli::Token(token);
+  }
   if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
   return 2;
 }

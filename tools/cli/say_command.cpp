@@ -28,6 +28,11 @@ std::string DialogueFile(const std::string& run_dir, const std::string& dialogue
   return run_dir + "/dialogues/" + safe + ".json";
 }
 
+/** A live camera's observations of a scene get takes from here on (answers use take = turn + 1). */
+constexpr uint32_t kLiveTakes = 100000;
+/** How often a live camera observes the scene again, well inside any instance freshness limit. */
+constexpr double kLivePeriodS = 0.3;
+
 }  // namespace
 
 int Say(const SayOptions& options) {
@@ -191,7 +196,19 @@ int Say(const SayOptions& options) {
                    HexU64(request->id).c_str(), request->record.at("content_sha256").get<std::string>().substr(0, 12).c_str(),
                    approval_timeout_s, o.wait_approval ? "; waiting for its decision" : "");
     }
-    if (o.wait_approval) r = client.Await(root, said, o.timeout_s + approval_timeout_s, judged);
+    if (o.wait_approval) {
+      // with a live camera, the scene is observed again while the person decides, as a cell's
+      // camera keeps observing, so that the evidence still holds when they decide
+      const auto end = std::chrono::steady_clock::now() +
+                       std::chrono::duration<double>(o.timeout_s + approval_timeout_s);
+      uint32_t take = kLiveTakes;
+      for (;;) {
+        const double left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
+        r = client.Await(root, said, std::max(0.0, o.live && frames ? std::min(left, kLivePeriodS) : left), judged);
+        if (r.complete || left <= kLivePeriodS || !(o.live && frames)) break;
+        client.Play(dialogue, frames->recording, frames->file, 0.0, 0.0, ++take);
+      }
+    }
   }
   if (r.complete && r.outcome == "clarify" && r.terminal) {
     // the question an answer replies to, even when no writer still has it (restarts)

@@ -115,6 +115,12 @@ struct CellConfig {
   double approval_timeout_s = 0;
   /** Who may decide approval requests (`approvers:`, optional): a decision from anyone else is not_authorized. */
   std::vector<std::string> approvers;
+  /**
+   * The web console's approver tokens (`approver_tokens:`, relative to the cell file; absolute
+   * here): `NAME sha256:HEX` lines that `groundcell token NAME` writes. Default: approver-tokens
+   * beside the cell file.
+   */
+  std::string approver_tokens;
   ExecutionNoise execution_noise;
   Budgets budgets;
   /** Directories perception may read recordings from (absolute; frame_roots, relative to the cell file). */

@@ -6,7 +6,10 @@
 
 namespace groundcell {
 
-/** Writes `content` to `path` through a temporary file in the same directory and a rename. */
-void WriteFileAtomic(const std::string& path, std::string_view content);
+/**
+ * Writes `content` to `path` through a temporary file in the same directory and a rename; with
+ * `mode` (e.g. 0600), the file has exactly that mode before it appears under its name.
+ */
+void WriteFileAtomic(const std::string& path, std::string_view content, unsigned mode = 0);
 
 }  // namespace groundcell
