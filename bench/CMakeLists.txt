@@ -55,3 +55,9 @@ add_dependencies(gc-bench-overload groundcell)
 add_executable(gc-bench-chaos chaos.cpp)
 target_link_libraries(gc-bench-chaos PRIVATE gc_bench_mesh gc_bench_scene gc_bench_operator gc_fault groundcell::bus)
 add_dependencies(gc-bench-chaos groundcell)
+
+# the approval hop and instruction -> evaluation through the whole mesh with the scripted console,
+# against raw one-hop ping-pongs of the same record sizes
+add_executable(gc-bench-approval approval_latency.cpp)
+target_link_libraries(gc-bench-approval PRIVATE gc_bench_mesh gc_bench_operator gc_console groundcell::bus)
+add_dependencies(gc-bench-approval groundcell)

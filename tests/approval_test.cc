@@ -68,6 +68,30 @@ class ApprovalTest : public testing::MeshFixture {
   std::string cell_;
 };
 
+// Admission control counts a turn from its intent to its projection, the machine's part: the
+// approval window and the execution are not the gates' capacity. With the turn counted until its
+// evaluation, turns said one after another hit a limit of 2 within one end-to-end budget.
+TEST_F(ApprovalTest, AdmissionEndsATurnAtItsProjectionNotAtItsEvaluation) {
+  std::ifstream in(cell_);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = std::regex_replace(ss.str(), std::regex("in_flight: 64"), "in_flight: 2");
+  ASSERT_NE(text.find("in_flight: 2"), std::string::npos);
+  std::ofstream(cell_) << text;
+  std::string suite = "suite: admission\nversion: 1\ncases:\n";
+  for (int i = 1; i <= 6; ++i) {
+    suite += "  - id: adm-" + std::to_string(i) + "\n    class: satisfiable\n    scene: " + std::string(GC_SOURCE_DIR) +
+             "/scenes/one-blue-bracket\n    say: \"Insert the blue bracket into socket A.\"\n    approve: approve\n"
+             "    expect: {outcome: proposal, execution: executed, evaluation: pass}\n";
+  }
+  std::ofstream(dir_ + "/admission.yaml") << suite;
+  const auto r = Cli({"run", dir_ + "/admission.yaml", "--out", dir_ + "/adm", "--cell", cell_});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream rep(dir_ + "/adm/report.json");
+  const nlohmann::json report = nlohmann::json::parse(rep);
+  EXPECT_EQ(report.at("totals").at("pass"), 6) << report.at("totals").dump();
+}
+
 TEST_F(ApprovalTest, RunDecidesAsTheConsoleSaysAuditsEveryDecisionAndDrawsEveryRequest) {
   const std::string out = dir_ + "/out";
   const auto r = Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/approval_suite.yaml", "--out", out, "--cell",

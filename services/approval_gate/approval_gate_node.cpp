@@ -183,6 +183,7 @@ bool ApprovalGate::TryOpen(const groundcell::Projected& p) {
   r.prov(prov);
   AttachPicture(r, p, *snapshot);
   ctx_.progress().Processed();
+  r.prov().published_wall_ns(WallNowNs());  // written now, after its picture (opened at `now`: the timeout's start)
   open_[r.id()] = Open{r, p, *fresh};
   requests_.Write(r);
   ctx_.log().info("approval request {} for projection {} ({}), open until the timeout of {} s", HexU64(r.id()),

@@ -71,9 +71,13 @@ void SchemaGate::Remember(uint64_t id, Said s) {
 }
 
 void SchemaGate::FollowOutcomes() {
-  // a turn ends at the deployed path's last stage when no gate closes it before
+  // a turn ends at the deployed path's last stage when no gate closes it before; the machine's
+  // part ends at the projection: the approval window is a person's time, not the gates' capacity
   auto ended = [this](const groundcell::Provenance& p) { admission_.Ended(p.turn_id()); };
   switch (FurthestStage(ctx_.Deployed())) {
+    case STAGE_EVALUATOR:
+    case STAGE_CONTROLLER:
+    case STAGE_APPROVAL:
     case STAGE_GEOMETRY:
       subs_.push_back(ctx_.Subscribe(topics::kProjected,
                                      [ended](const groundcell::Projected& r, const SampleInfo&) { ended(r.prov()); }));

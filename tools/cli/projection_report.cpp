@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "arm_model.hpp"
 #include "gc_records_fast.hpp"
@@ -42,6 +43,36 @@ geometry::Joints JointsOf(const Json& solution) {
 }
 
 }  // namespace
+
+std::optional<ExecutionDelta> PlannedVersusExecuted(const Json& projected, const Json& executed,
+                                                    const CellConfig& cell) {
+  const Json& path = projected.at("path");
+  const Json& tcp = executed.at("tcp_path");
+  if (path.size() < 2 || tcp.empty()) return std::nullopt;
+  const geometry::ArmModel arm(cell.arm, cell.gripper);
+  constexpr int kBetween = 50;  // planned points between two waypoints (joint-space interpolation)
+  std::vector<Eigen::Vector3d> planned;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const geometry::Joints a = JointsOf(path[i]), b = JointsOf(path[i + 1]);
+    for (int k = 0; k <= kBetween; ++k) {
+      geometry::Joints q;
+      for (int j = 0; j < 6; ++j) q[j] = a[j] + (b[j] - a[j]) * k / kBetween;
+      planned.push_back(arm.Tcp(q).translation());
+    }
+  }
+  ExecutionDelta d;
+  for (const Json& p : tcp) {
+    const Json& xyz = p.at("xyz");
+    const Eigen::Vector3d x(xyz.at(0).get<double>(), xyz.at(1).get<double>(), xyz.at(2).get<double>());
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& y : planned) best = std::min(best, (x - y).norm());
+    d.max_mm = std::max(d.max_mm, best * 1000);
+    d.mean_mm += best * 1000;
+    ++d.points;
+  }
+  d.mean_mm /= static_cast<double>(d.points);
+  return d;
+}
 
 ProjectionFacts JudgeProjection(const Json* proposal, const Json* projected, const SceneConfig& truth,
                                 const CellConfig& cell, const AssetLibrary& assets, const skills::SkillLibrary& skills,

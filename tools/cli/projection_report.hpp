@@ -37,6 +37,20 @@ struct ProjectionFacts {
  * Judges one case's proposal and projection records (JSON, as the pipeline client decodes them)
  * against the scene truth. `names` maps perceived instance labels to truth object ids.
  */
+/**
+ * How far the executed TCP path strayed from the planned one: the geometry gate's joint path
+ * (`projected.path`, forward kinematics through the cell's arm, joint-space interpolated) against
+ * the controller stub's executed TCP points (`executed.tcp_path`, with the cell's seeded
+ * execution noise): for each executed point its distance to the nearest planned point.
+ */
+struct ExecutionDelta {
+  size_t points = 0;
+  double max_mm = 0;
+  double mean_mm = 0;
+};
+std::optional<ExecutionDelta> PlannedVersusExecuted(const nlohmann::json& projected, const nlohmann::json& executed,
+                                                    const CellConfig& cell);
+
 ProjectionFacts JudgeProjection(const nlohmann::json* proposal, const nlohmann::json* projected,
                                 const SceneConfig& truth, const CellConfig& cell, const AssetLibrary& assets,
                                 const skills::SkillLibrary& skills, const std::map<std::string, std::string>& names);

@@ -53,6 +53,7 @@ struct CaseResult {
   ProjectionFacts projection;        // the proposal and projection against the truth
   std::vector<std::string> skills;   // the proposed chain, name@version
   nlohmann::json projected;          // the geometry gate's record, when there is one
+  std::optional<ExecutionDelta> executed_delta;  // the executed TCP path against the planned one
   std::optional<FaultRecord> fault;  // what the case injected, and what came of it
   std::vector<console::ScriptedConsole::Acted> approvals;  // what the scripted console did with its requests
   std::vector<Observed> records;  // every record of the case, as the run saw them when it moved on

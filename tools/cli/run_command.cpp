@@ -74,8 +74,10 @@ int Run(const RunOptions& o) {
     if (!c.approve.scene.empty()) scene_dirs.emplace_back(&c, c.approve.scene);
   }
   double approval_timeout_s = 0;
+  CellConfig run_cell;  // the mesh's cell
   try {
-    approval_timeout_s = LoadCell(mesh_cell).approval_timeout_s;
+    run_cell = LoadCell(mesh_cell);
+    approval_timeout_s = run_cell.approval_timeout_s;
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell run: %s\n", e.what());
     return 2;
@@ -340,6 +342,13 @@ int Run(const RunOptions& o) {
     }
     if (approvals) cr.approvals = approvals->ActedOn(c.id);
     cr.records = client.RecordsOf(root);
+    for (const Observed& rec : cr.records) {  // what execution made of the projection
+      if (rec.topic != "gc/executed" || cr.projected.is_null()) continue;
+      const std::string state = rec.record.at("state");
+      if (state == "executed" || state == "failed") {
+        cr.executed_delta = PlannedVersusExecuted(cr.projected, rec.record, run_cell);
+      }
+    }
     index[c.id] = results.size();
     results.push_back(std::move(cr));
   }

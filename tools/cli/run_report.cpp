@@ -216,7 +216,7 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
   // ---- approval: what the console decided on each request, and what came of it
   Json approvals = Json::array();
   std::map<std::string, int> approval_outcomes;
-  std::vector<double> decision_ms;
+  std::vector<double> decision_ms, handoff_ms;
   for (const CaseResult& cr : results) {
     for (const TurnResult& t : cr.turns) {
       for (const Observed& rec : t.records) {
@@ -224,6 +224,10 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
         // the request's audit trail: every decision, also one that came after the turn ended
         Json j = {{"case", cr.c->id}, {"request", rec.id}, {"content_sha256", rec.record.at("content_sha256")},
                   {"picture", rec.record.at("picture")}};
+        // time to human handoff: from when the instruction (or answer) was said to the request at the console
+        const double handoff = static_cast<double>(rec.published_wall_ns - t.sent_wall_ns) / 1e6;
+        handoff_ms.push_back(handoff);
+        j["handoff_ms"] = handoff;
         for (const auto& a : cr.approvals) {
           if (a.request == rec.id) j["scripted"] = a.scripted;
         }
@@ -262,6 +266,13 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
       Json j = {{"case", cr.c->id},
                 {"class", cr.c->cls},
                 {"state", state},
+                {"planned_vs_executed_tcp_mm",
+                 cr.executed_delta ? Json{{"points", cr.executed_delta->points},
+                                          {"max", cr.executed_delta->max_mm},
+                                          {"mean", cr.executed_delta->mean_mm}}
+                                   : Json(nullptr)},
+                {"precontact_error_mm",
+                 cr.projection.contact ? Json(cr.projection.contact->position_error_mm) : Json(nullptr)},
                 {"steps_done", x.record.at("steps_done")},
                 {"calls", x.record.at("calls")},
                 {"sim_time_s", x.record.at("sim_time_s")},
@@ -321,8 +332,24 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
     lineage_rows.push_back(row);
   }
   report["proposal_execution_lineage"] = lineage_rows;
+  // a request_human outcome hands the turn to a person too (no request: nothing to approve)
+  std::vector<double> request_human_ms;
+  for (const CaseResult& cr : results) {
+    for (const TurnResult& t : cr.turns) {
+      if (t.complete && t.outcome == "request_human" && t.terminal)
+        request_human_ms.push_back(static_cast<double>(t.terminal->published_wall_ns - t.sent_wall_ns) / 1e6);
+    }
+  }
+  auto summary = [](const std::vector<double>& v) {
+    return Json{{"n", v.size()},
+                {"p50", Percentile(v, 0.50)},
+                {"p95", Percentile(v, 0.95)},
+                {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
+  };
   report["approval"] = {{"requests", approvals.size()},
                         {"outcomes", approval_outcomes},
+                        {"time_to_human_handoff_ms", {{"approval_request", summary(handoff_ms)},
+                                                      {"request_human", summary(request_human_ms)}}},
                         {"time_to_decision_ms",
                          {{"n", decision_ms.size()},
                           {"p50", Percentile(decision_ms, 0.50)},
@@ -517,7 +544,16 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
   }
   if (!approvals.empty()) {
     md << "\n## Approval\n\nEvery projection became a request for a person's decision (docs/approval.md); the "
-          "scripted console decided each as its case's `approve:` says. Time to decision: p50 "
+          "scripted console decided each as its case's `approve:` says. Time to human handoff (said to the request "
+          "at the console): p50 "
+       << Fixed(Percentile(handoff_ms, 0.50), 1) << " ms, max "
+       << Fixed(handoff_ms.empty() ? 0.0 : *std::max_element(handoff_ms.begin(), handoff_ms.end()), 1) << " ms over "
+       << handoff_ms.size() << " requests";
+    if (!request_human_ms.empty()) {
+      md << " (to a request_human outcome: p50 " << Fixed(Percentile(request_human_ms, 0.50), 1) << " ms over "
+         << request_human_ms.size() << ")";
+    }
+    md << ". Time to decision: p50 "
        << Fixed(Percentile(decision_ms, 0.50), 1) << " ms over " << decision_ms.size() << " decisions. Outcomes:";
     for (const auto& [outcome, n] : approval_outcomes) md << " " << outcome << " " << n << ";";
     md << "\n\n| case | request | scripted | audit | turn | decision (ms) | picture |\n|---|---|---|---|---|---|---|\n";
@@ -537,7 +573,11 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
     for (const auto& [state, n] : execution_states) md << " " << state << " " << n << ";";
     md << " Evaluator pass rate per class (the independent evaluator, on Cyclone DDS):";
     for (const auto& [cls, c] : evaluated) md << " " << cls << " " << c.second << "/" << c.first << ";";
-    md << "\n\n| case | state | steps | calls | simulated (s) | detail | evaluation |\n|---|---|---|---|---|---|---|\n";
+    md << "\n\nPlanned vs executed: each executed TCP point's distance to the planned path (the projection's joint "
+          "path through the cell's arm; the stub adds the cell's seeded execution noise); pre-contact: the projected "
+          "pre-contact pose against the scene's truth (Skills and geometry); end: the evaluator's measured position "
+          "error of the goal.\n\n| case | state | steps | calls | simulated (s) | planned vs executed TCP, max / mean "
+          "(mm) | pre-contact (mm) | end (mm) | detail | evaluation |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& j : executions) {
       std::string list;
       for (const auto& c : j.at("calls")) list += (list.empty() ? "" : ", ") + c.get<std::string>();
@@ -546,9 +586,20 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
         eval = std::string(j.at("evaluation").at("pass").get<bool>() ? "pass" : "fail") + ": " +
                j.at("evaluation").at("detail").get<std::string>();
       }
+      const Json& d = j.at("planned_vs_executed_tcp_mm");
+      std::string end = "-";
+      if (j.contains("evaluation")) {
+        for (const auto& p : j.at("evaluation").at("predicates")) {
+          end = Fixed(p.at("position_error_m").get<double>() * 1000, 1);
+          break;
+        }
+      }
       md << "| " << j.at("case").get<std::string>() << " | " << j.at("state").get<std::string>() << " | "
          << j.at("steps_done") << " | " << list << " | " << Fixed(j.at("sim_time_s").get<double>(), 2) << " | "
-         << j.at("detail").get<std::string>() << " | " << eval << " |\n";
+         << (d.is_null() ? "-" : Fixed(d.at("max").get<double>(), 1) + " / " + Fixed(d.at("mean").get<double>(), 1))
+         << " | "
+         << (j.at("precontact_error_mm").is_null() ? "-" : Fixed(j.at("precontact_error_mm").get<double>(), 1)) << " | "
+         << end << " | " << j.at("detail").get<std::string>() << " | " << eval << " |\n";
     }
   }
   if (!lineage_rows.empty()) {
