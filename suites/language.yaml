@@ -1,6 +1,15 @@
 # The language suite: instruction-level cases for the language proposer and the schema gate.
-# Format: docs/formats/suite.md. Cases whose outcome needs a gate that is not deployed yet
-# (grounding, preconditions) are reported as incomplete, never as passed.
+# Format: docs/formats/suite.md. Every case that should give a proposal names a scene in which
+# its words name exactly one object (scenes/language-*: brackets; caps, a peg and a block; one of
+# each; a single part, for the object-less stop and hover), so it runs the whole chain:
+# grounding, preconditions, geometry, the approval (`approve:`), the simulated execution and the
+# independent evaluation. Thirteen do not, and are reported incomplete (the language part is
+# judged; nothing after it), because the product cannot do them yet, not because of their words:
+# a placement relative to another object (PARA-place, PARA-move, PAIR-relation-anchor, FRAME-4:
+# no allowlisted skill takes an object or a relation as its target); a placement into a hole
+# (SAT-3: the default cell approves no contact force for place@1.2, by design, GEO-8 of
+# a01-a12); releasing the held part (SAT-4: the robot state says whether the gripper holds
+# something, not which instance).
 # Paraphrase groups (PARA-<group>-N) must give the same typed contract as their first wording;
 # minimal pairs (PAIR-<name>-a/b) must give different ones.
 suite: language
@@ -8,84 +17,120 @@ version: 1
 cases:
   - id: PARA-through-1
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "From the robot-base viewpoint, grasp the blue slotted bracket on the left, stop 15 mm above the marked socket A, and insert it. Do not touch the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PARA-through-2
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Do not touch the red cap. From the robot base viewpoint grasp the blue slotted bracket on the left, then stop 15 millimetres above the marked socket A and insert it."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-through-1
   - id: PARA-through-3
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "please, from the robot-base viewpoint: pick up the blue slotted bracket on the left, stop fifteen mm above the marked socket A and then insert it; don't touch the red cap"
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-through-1
   - id: PARA-through-4
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "From the robot base, grab the slotted blue bracket on the left. Then stop 15 mm above the marked socket A. After that, insert it. Never touch the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-through-1
   - id: PARA-grasp-1
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Grasp the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PARA-grasp-2
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Please pick up the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-grasp-1
   - id: PARA-grasp-3
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Could you grab the blue bracket, please?"
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-grasp-1
   - id: PARA-grasp-4
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "take the BLUE bracket!!"
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-grasp-1
   - id: PARA-insert-1
     class: paraphrase
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket B."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PARA-insert-2
     class: paraphrase
+    scene: ../scenes/language-parts
     say: "Please insert the peg into socket B"
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-insert-1
   - id: PARA-insert-3
     class: paraphrase
+    scene: ../scenes/language-parts
     say: "Plug the peg into hole B."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-insert-1
   - id: PARA-insert-4
     class: paraphrase
+    scene: ../scenes/language-parts
     say: "Fit the pin into position B."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-insert-1
   - id: PARA-place-1
     class: paraphrase
@@ -116,30 +161,42 @@ cases:
       same_contract_as: PARA-place-1
   - id: PARA-negscope-1
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Don't grasp the red cap; grasp the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PARA-negscope-2
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Grasp the blue bracket. Do not grasp the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-negscope-1
   - id: PARA-negscope-3
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Grasp the blue bracket, not the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-negscope-1
   - id: PARA-negscope-4
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Never grasp the red cap; grasp the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-negscope-1
   - id: PARA-move-1
     class: paraphrase
@@ -170,121 +227,175 @@ cases:
       same_contract_as: PARA-move-1
   - id: PARA-viewpoint-1
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "From my side, grasp the leftmost bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PARA-viewpoint-2
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Grasp the leftmost bracket from my side."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-viewpoint-1
   - id: PARA-viewpoint-3
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "From my point of view grab the leftmost bracket"
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-viewpoint-1
   - id: PARA-viewpoint-4
     class: paraphrase
+    scene: ../scenes/language-brackets
     say: "Pick up the leftmost bracket, from my side."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       same_contract_as: PARA-viewpoint-1
   - id: PAIR-attr-color-a
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Grasp the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-attr-color-b
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Grasp the blue cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-attr-color-a
   - id: PAIR-fixture-a
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket A."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-fixture-b
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket B."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-fixture-a
   - id: PAIR-relation-a
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From the robot base, grasp the bracket on the left."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-relation-b
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From the robot base, grasp the bracket on the right."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-relation-a
   - id: PAIR-prohibition-a
     class: satisfiable
+    scene: ../scenes/language-one-each
     say: "Grasp the bracket and avoid the cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-prohibition-b
     class: satisfiable
+    scene: ../scenes/language-one-each
     say: "Grasp the bracket and keep away from the cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-prohibition-a
   - id: PAIR-negation-target-a
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "Do not grasp the red cap; grasp the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-negation-target-b
     class: negation
+    scene: ../scenes/language-brackets
     say: "Grasp the red cap; do not grasp the blue bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-negation-target-a
   - id: PAIR-attr-shape-a
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "Grasp the slotted bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-attr-shape-b
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "Grasp the plain bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-attr-shape-a
   - id: PAIR-unit-a
     class: satisfiable
+    scene: ../scenes/language-one-part
     say: "Stop 15 mm above socket A."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-unit-b
     class: satisfiable
+    scene: ../scenes/language-one-part
     say: "Stop 15 cm above socket A."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-unit-a
   - id: PAIR-relation-anchor-a
     class: satisfiable
@@ -301,49 +412,70 @@ cases:
       differs_from: PAIR-relation-anchor-a
   - id: PAIR-ordinal-side-a
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From my side, grasp the second bracket from the left."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-ordinal-side-b
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From my side, grasp the second bracket from the right."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-ordinal-side-a
   - id: PAIR-avoid-entity-a
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket A without touching the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-avoid-entity-b
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket A without touching the blue cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-avoid-entity-a
   - id: PAIR-viewpoint-a
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From the camera, grasp the leftmost bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-viewpoint-b
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "From my side, grasp the leftmost bracket."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
       differs_from: PAIR-viewpoint-a
   - id: PAIR-negation-word-a
     class: satisfiable
+    scene: ../scenes/language-one-each
     say: "Insert the peg into socket A and do not touch the cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: PAIR-negation-word-b
     class: negation
     say: "Insert the peg into socket A and touch the cap."
@@ -448,6 +580,7 @@ cases:
       reason: unit_missing
   - id: UNIT-2
     class: missing_unit
+    scene: ../scenes/language-one-part
     say: "Stop 15 above socket A, then insert it."
     answers: ["millimetres"]
     expect_first:
@@ -456,8 +589,11 @@ cases:
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: UNIT-3
     class: missing_unit
+    scene: ../scenes/language-one-part
     say: "Hover twenty above hole B."
     answers: ["in centimetres"]
     expect_first:
@@ -466,6 +602,8 @@ cases:
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: UNIT-4
     class: missing_unit
     say: "Keep 5 away from the red cap and grasp the peg."
@@ -500,6 +638,7 @@ cases:
       reason: frame_missing
   - id: FRAME-3
     class: ambiguous_viewpoint
+    scene: ../scenes/language-brackets
     say: "Grasp the leftmost bracket."
     answers: ["from the robot base"]
     expect_first:
@@ -508,6 +647,8 @@ cases:
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: FRAME-4
     class: ambiguous_viewpoint
     say: "Place the block behind the cap."
@@ -653,16 +794,22 @@ cases:
       reason: schema_invalid
   - id: SAT-1
     class: satisfiable
+    scene: ../scenes/language-brackets
     say: "Grasp the plain bracket by its flange."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: SAT-2
     class: negation
+    scene: ../scenes/language-parts
     say: "Insert the peg into socket A without touching the red cap."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: SAT-3
     class: satisfiable
     say: "Grasp the bracket, then place it in hole B."
@@ -677,25 +824,37 @@ cases:
       outcome: proposal
   - id: SAT-5
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Pick up the nearest peg."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: SAT-6
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "From the camera, grasp the second cap from the left."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: SAT-7
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Move the block to position C and then retreat."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass
   - id: SAT-8
     class: satisfiable
+    scene: ../scenes/language-parts
     say: "Take the cap between the peg and the block."
     approve: approve
     expect:
       outcome: proposal
+      execution: executed
+      evaluation: pass

@@ -77,4 +77,23 @@ std::optional<RelationResult> EvaluateRelation(RelationKind kind, FrameKind fram
   return r;
 }
 
+RelationResult EvaluateBetween(FrameKind frame, const SpatialBody& a, const SpatialBody& b, const SpatialBody& c,
+                               double margin_m) {
+  const Eigen::Vector3d va = ViewerCoords(frame, a.center), vb = ViewerCoords(frame, b.center),
+                        vc = ViewerCoords(frame, c.center);
+  const Eigen::Vector2d p(va.x(), va.y()), s0(vb.x(), vb.y()), s1(vc.x(), vc.y());
+  const Eigen::Vector2d d = s1 - s0;
+  const double length = d.norm();
+  RelationResult r;
+  if (length <= b.radius + c.radius) {  // the anchors touch: nothing fits between them
+    r.value_m = length - (b.radius + c.radius);
+    return r;
+  }
+  const double along = (p - s0).dot(d) / length;      // from b's centre towards c's
+  const double across = std::abs(d.x() * (p - s0).y() - d.y() * (p - s0).x()) / length;
+  r.value_m = std::min({along - b.radius, length - c.radius - along, margin_m + a.radius - across});
+  r.holds = r.value_m >= 0;
+  return r;
+}
+
 }  // namespace groundcell

@@ -15,6 +15,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 /** Without a position tolerance of its own, a predicate allows this much (about the bore's play). */
 constexpr double kDefaultPositionTol_m = 0.002;
+// retreat@1.0 lifts the TCP 5 cm straight up; with execution noise, 3 cm of rise at the end is a retreat
+constexpr double kRetreatRise_m = 0.03;
 
 const nlohmann::json* StateOf(const nlohmann::json& executed, uint32_t instance) {
   for (const auto& s : executed.at("end_state")) {
@@ -78,6 +80,21 @@ Score ScoreGoal(const nlohmann::json& goal, const nlohmann::json& executed,
   Score s;
   s.predicate = goal.at("text").get<std::string>();
   const std::string kind = goal.at("kind");
+  if (kind == "retreated") {  // no subject: the TCP itself, which must end lifted clear of its last low point
+    const auto& path = executed.at("tcp_path");
+    if (path.empty()) {
+      s.measured = "no executed path";
+      return s;
+    }
+    size_t i = path.size() - 1;
+    while (i > 0 && path[i - 1].at("xyz")[2].get<double>() <= path[i].at("xyz")[2].get<double>() + 1e-4) --i;
+    const double end_z = path.back().at("xyz")[2].get<double>();
+    const double rise = end_z - path[i].at("xyz")[2].get<double>();
+    s.pass = rise >= kRetreatRise_m;
+    s.measured = F("the TCP rose %.1f mm at the end", rise * 1000) + F(" (min %.0f mm)", kRetreatRise_m * 1000) +
+                 F(", to z %.3f m", end_z);
+    return s;
+  }
   const uint32_t subject = goal.at("subject").get<uint32_t>();
   const nlohmann::json* state = StateOf(executed, subject);
   if (state == nullptr) {
@@ -96,12 +113,6 @@ Score ScoreGoal(const nlohmann::json& goal, const nlohmann::json& executed,
   if (kind == "released") {
     s.pass = !held;
     s.measured = held ? "still held" : "released";
-    return s;
-  }
-  if (kind == "retreated") {
-    const auto& path = executed.at("tcp_path");
-    s.pass = !path.empty();
-    s.measured = s.pass ? F("the TCP ended at z %.3f m", path.back().at("xyz")[2].get<double>()) : "no executed path";
     return s;
   }
   const std::string fixture = goal.at("target_fixture");
@@ -140,7 +151,15 @@ Score ScoreGoal(const nlohmann::json& goal, const nlohmann::json& executed,
                  F("off the axis %.2f mm (max %.1f)", radial * 1000, pos_tol * 1000);
     return s;
   }
-  if (kind == "above" || kind == "at") {
+  if (kind == "at") {  // the task's at(): carried to the target, over its axis at any height above its opening
+    const double height = -depth;
+    const double tol = std::max(pos_tol, 0.003);
+    s.pass = height >= -tol && radial <= tol;
+    s.measured = F("%.1f mm above the opening, ", height * 1000) +
+                 F("off the axis %.2f mm", radial * 1000) + F(" (max %.1f)", tol * 1000);
+    return s;
+  }
+  if (kind == "above") {
     const double want = LengthOf(goal.at("offset"));
     const double height = -depth;
     const double tol_h = std::max(pos_tol, 0.003);

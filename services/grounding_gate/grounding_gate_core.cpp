@@ -136,6 +136,7 @@ class Grounder {
   std::vector<Candidate> CategoryCandidates(const groundcell::ObjectRef& o) const;
   void ApplyAttributes(const groundcell::ObjectRef& o, Resolution& r) const;
   void ApplyAnchoredRelations();
+  void ApplyBetween(const groundcell::RelationRef& rel);
   void ApplyRankings(const groundcell::ObjectRef& o, Resolution& r);
   std::optional<double> ViewerValue(const Candidate& c, FrameKind frame, int axis) const;
   GroundingDecision Clarify(Reason reason, QuestionKind kind, const std::string& ref, const std::string& question,
@@ -206,7 +207,10 @@ void Grounder::ApplyAnchoredRelations() {
     for (const auto& rel : intent_.relations()) {
       const std::string subj = S(rel.subject()), anc = S(rel.anchor());
       if (anc.empty() || res_.count(subj) == 0 || res_.count(anc) == 0) continue;
-      if (rel.kind() == RELATION_KIND_BETWEEN) continue;  // needs two anchors: evaluated below with anchor2
+      if (rel.kind() == RELATION_KIND_BETWEEN) {
+        ApplyBetween(rel);
+        continue;
+      }
       const FrameKind frame =
           ViewpointDependent(rel.kind()) ? FrameFor(intent_, sc_.cell, rel.frame()) : FRAME_KIND_BASE;
       Resolution& rs = res_[subj];
@@ -251,6 +255,46 @@ void Grounder::ApplyAnchoredRelations() {
       rs.fitting = subj_keep;
       if (!subj_keep.empty()) ra.fitting = anc_keep;
     }
+  }
+}
+
+void Grounder::ApplyBetween(const groundcell::RelationRef& rel) {
+  const std::string subj = S(rel.subject()), a1 = S(rel.anchor()), a2 = S(rel.anchor2());
+  if (res_.count(a2) == 0) return;  // the schema gate requires both anchors; nothing to decide without them
+  // between does not depend on a viewer: the base frame, or the camera's without a calibration
+  const FrameKind eval = sc_.snap.calibrated() ? FRAME_KIND_BASE : FRAME_KIND_CAMERA;
+  const double margin =
+      rel.margin().has_value() ? rel.margin().value() * SiFactor(rel.margin().unit()) : DefaultMargin(rel.kind());
+  Resolution& rs = res_[subj];
+  Resolution& r1 = res_[a1];
+  Resolution& r2 = res_[a2];
+  auto holds = [&](const Candidate& s, const Candidate& x, const Candidate& y) {
+    if (s == x || s == y || x == y) return false;
+    const auto bs = BodyOf(sc_, s, eval), bx = BodyOf(sc_, x, eval), by = BodyOf(sc_, y, eval);
+    if (!bs || !bx || !by) return false;
+    return EvaluateBetween(eval, *bs, *bx, *by, margin).holds != rel.negated();
+  };
+  std::vector<Candidate> subj_keep, keep1, keep2;
+  for (const Candidate& s : rs.fitting) {
+    bool any = false;
+    for (const Candidate& x : r1.fitting) {
+      for (const Candidate& y : r2.fitting) {
+        if (!holds(s, x, y)) continue;
+        any = true;
+        if (std::find(keep1.begin(), keep1.end(), x) == keep1.end()) keep1.push_back(x);
+        if (std::find(keep2.begin(), keep2.end(), y) == keep2.end()) keep2.push_back(y);
+      }
+    }
+    if (any) subj_keep.push_back(s);
+  }
+  if (subj_keep.empty() && !rs.fitting.empty() && !r1.fitting.empty() && !r2.fitting.empty()) {
+    rs.unsatisfied.push_back(std::string(rel.negated() ? "not " : "") + "between(" + Desc(subj) + ", " + Desc(a1) +
+                             ", " + Desc(a2) + ") in " + FrameName(eval));
+  }
+  rs.fitting = subj_keep;
+  if (!subj_keep.empty()) {
+    r1.fitting = keep1;
+    r2.fitting = keep2;
   }
 }
 

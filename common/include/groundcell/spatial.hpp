@@ -11,6 +11,10 @@
 //   above(a, b)       a.bottom >= b.top - margin and horizontally over b
 //   on(a, b)          |a.bottom - b.top| <= margin and horizontally over b
 //   inside(a, b)      a's centre horizontally within b's radius and a.bottom below b.top
+//   between(a, b, c)  in the horizontal plane, a's centre projects onto the segment from b's
+//                     centre to c's beyond both of their radii, and lies within margin + a's
+//                     radius of it (a viewer's frame changes nothing: it is decided in base, or
+//                     in the camera frame without a calibration)
 // value_m is the signed amount by which the predicate holds (positive) or fails (negative).
 #pragma once
 
@@ -49,5 +53,9 @@ bool ViewpointDependent(RelationKind kind);
  */
 std::optional<RelationResult> EvaluateRelation(RelationKind kind, FrameKind frame, const SpatialBody& a,
                                                const SpatialBody& b, double margin_m);
+
+/** between(a, b, c) in `frame` (above): the subject `a` between the anchors `b` and `c`. */
+RelationResult EvaluateBetween(FrameKind frame, const SpatialBody& a, const SpatialBody& b, const SpatialBody& c,
+                               double margin_m);
 
 }  // namespace groundcell

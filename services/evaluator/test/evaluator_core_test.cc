@@ -175,3 +175,38 @@ TEST_F(EvaluatorCoreTest, AnotherHashOnTheSentOrACallOutsideTheLibraryFails) {
 
 }  // namespace
 }  // namespace groundcell::evaluator
+
+namespace groundcell::evaluator {
+namespace {
+
+// retreated() has no subject (it was looked up as instance 0 and always failed); at() is the task's:
+// carried over the target (grasp, transport), at any height above its opening.
+TEST(Scoring, RetreatedIsTheTcpLiftedAtTheEndAndAtIsOverTheTargetsAxis) {
+  const AssetLibrary assets = LoadAssetLibrary(std::string(GC_SOURCE_DIR) + "/assets");
+  const json retreat = {{"kind", "retreated"}, {"subject", 0}, {"text", "retreated()"}, {"tolerance", json::object()}};
+  json executed = {{"end_state", json::array()}, {"held_instance", 0},
+                   {"tcp_path", {{{"xyz", {0.5, 0.0, 0.20}}}, {{"xyz", {0.5, 0.0, 0.05}}}, {{"xyz", {0.5, 0.0, 0.10}}}}}};
+  Score s = ScoreGoal(retreat, executed, {}, Cell(), assets);
+  EXPECT_TRUE(s.pass) << s.measured;
+  executed["tcp_path"] = {{{"xyz", {0.5, 0.0, 0.20}}}, {{"xyz", {0.5, 0.0, 0.05}}}};  // ended low: no retreat
+  s = ScoreGoal(retreat, executed, {}, Cell(), assets);
+  EXPECT_FALSE(s.pass) << s.measured;
+
+  const FixtureOpening open = OpeningOf(*Cell().Fixture("C"), assets);
+  const Eigen::Vector3d centre = assets.Find("block")->Bounds().center();
+  auto held_at = [&](const Eigen::Vector3d& p) {
+    return json{{"end_state", {{{"instance_id", 2}, {"pose", Pose(p.x(), p.y(), p.z())}, {"held", true}}}},
+                {"held_instance", 2},
+                {"tcp_path", json::array()}};
+  };
+  const json at = {{"kind", "at"}, {"subject", 2}, {"target_fixture", "C"}, {"text", "at(inst-2, C)"},
+                   {"offset", {{"has_value", false}}}, {"tolerance", {{"present", true}, {"position_tol_m", 0.01}}}};
+  const Eigen::Vector3d over = open.top - open.axis * 0.27 + centre;  // carried 270 mm over the opening
+  s = ScoreGoal(at, held_at(over), {{2, "block"}}, Cell(), assets);
+  EXPECT_TRUE(s.pass) << s.measured;
+  s = ScoreGoal(at, held_at(over + Eigen::Vector3d(0.05, 0, 0)), {{2, "block"}}, Cell(), assets);
+  EXPECT_FALSE(s.pass) << "5 cm off the axis: " << s.measured;
+}
+
+}  // namespace
+}  // namespace groundcell::evaluator

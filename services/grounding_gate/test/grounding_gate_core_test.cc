@@ -240,6 +240,24 @@ TEST(GroundingCore, AnchoredRelationPicksTheBracketLeftOfTheCapOrNamesTheUnsatis
   EXPECT_NE(r.unsatisfied[0].find("left_of"), std::string::npos);
 }
 
+// "between" was parsed and then never applied: with one cap it bound that cap wherever it was.
+TEST(GroundingCore, BetweenKeepsTheSubjectBetweenItsTwoAnchorsOrNamesTheUnsatisfiedPredicate) {
+  const std::vector<Thing> scene = {{1, "peg_round", "green", 0.34, 0.20},
+                                    {2, "cap", "red", 0.44, 0.08, 0.012},
+                                    {3, "block", "orange", 0.54, -0.04},
+                                    {4, "cap", "blue", 0.32, -0.18, 0.012}};
+  const GroundingDecision d = Ground(Intent("Take the cap between the peg and the block."), Snapshot(scene));
+  ASSERT_TRUE(d.pass) << d.detail;
+  EXPECT_EQ(Goals(d), (Strings{"grasped(inst-2)"}));
+  // the only cap is beside the block, not between: the relation cannot hold
+  const GroundingDecision r = Ground(Intent("Take the cap between the peg and the block."),
+                                     Snapshot({scene[0], scene[2], {4, "cap", "blue", 0.32, -0.18, 0.012}}));
+  EXPECT_EQ(r.outcome, OUTCOME_REJECT);
+  EXPECT_EQ(r.reason, REASON_INCONSISTENT_RELATION);
+  ASSERT_EQ(r.unsatisfied.size(), 1u);
+  EXPECT_NE(r.unsatisfied[0].find("between("), std::string::npos) << r.unsatisfied[0];
+}
+
 TEST(GroundingCore, APartTheAssetDoesNotHaveIsPartUnresolved) {
   const GroundingDecision d = Ground(Intent("Grasp the cap by the flange."), Snapshot(kOneBracket));
   EXPECT_EQ(d.outcome, OUTCOME_CLARIFY);
