@@ -208,11 +208,16 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
       }));
   auto decisions = bus.Advertise(topics::kApprovalDecision);
   auto decide = [&](const groundcell::ApprovalRequest& r, uint64_t request_id, const std::string& approver,
-                    groundcell::Decision d, uint64_t id) {
+                    groundcell::Decision d, uint64_t id, const std::string& forged_dialogue = "") {
     groundcell::ApprovalDecision x;
     x.id(id);
     x.parent_id(request_id);
     x.prov(r.prov());
+    if (!forged_dialogue.empty()) {  // a decision claiming to belong to another dialogue and turn
+      x.prov().dialogue(forged_dialogue);
+      x.prov().root_id(777);
+      x.prov().turn_id(777);
+    }
     x.prov().published_wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                    std::chrono::system_clock::now().time_since_epoch())
                                    .count());
@@ -237,16 +242,18 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
     std::lock_guard<std::mutex> lock(mu);
     return requests.back();
   }();
-  decide(request, request.id() ^ 0x5a5a, "shift_lead", DECISION_APPROVE, 1001);
+  decide(request, request.id() ^ 0x5a5a, "shift_lead", DECISION_APPROVE, 1001, "elsewhere");
   ASSERT_TRUE(wait([&] { return audits.size() >= 1; }, 10s));
   {
     std::lock_guard<std::mutex> lock(mu);
     EXPECT_EQ(audits[0].outcome(), APPROVAL_OUTCOME_UNKNOWN_REQUEST);
+    EXPECT_EQ(audits[0].prov().dialogue().size(), 0u) << "filed under no dialogue, not the decision's word";
+    EXPECT_EQ(audits[0].prov().root_id(), 0u);
     EXPECT_TRUE(sent.empty());
   }
   decide(request, request.id(), "shift_lead", DECISION_APPROVE, 1002);
   ASSERT_TRUE(wait([&] { return !sent.empty(); }, 10s));
-  decide(request, request.id(), "shift_lead", DECISION_DENY, 1003);
+  decide(request, request.id(), "shift_lead", DECISION_DENY, 1003, "elsewhere");
   ASSERT_TRUE(wait([&] { return audits.size() >= 3; }, 10s));
   std::string line, said;
   while (say.ReadLine(line, 10s)) said += line + "\n";
@@ -268,6 +275,9 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
     EXPECT_EQ(sent[0].content_sha256(), request.content_sha256());
     EXPECT_EQ(audits[1].outcome(), APPROVAL_OUTCOME_SENT);
     EXPECT_EQ(audits[2].outcome(), APPROVAL_OUTCOME_ALREADY_ENDED);
+    // audited under the ended request's own provenance, whatever the decision claims
+    EXPECT_EQ(audits[2].prov().dialogue().to_string(), "ap-forged");
+    EXPECT_EQ(audits[2].prov().root_id(), request.prov().root_id());
     for (const auto& v : verdicts) EXPECT_NE(v.parent_id(), request.id()) << v.detail();  // no second outcome
   }
 

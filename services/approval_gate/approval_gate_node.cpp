@@ -116,6 +116,7 @@ void ApprovalGate::Tick() {
     } else {
       PublishReject(it->second, REASON_APPROVAL_TIMEOUT, detail, now);
     }
+    ended_.Add(it->first, it->second.request);
     open_.erase(it);
   }
   ctx_.progress().SetPending(open_.size(), 0);
@@ -274,9 +275,11 @@ void ApprovalGate::OnDecision(const groundcell::ApprovalDecision& d) {
     stale = StaleAtDecision(o.fresh, scenes_.ById(o.fresh.snapshot_id()), Newest(o.fresh), cell_, now);
   }
   const Decided x = book_.Decide(in, stale, now);
-  const groundcell::ApprovalRequest* request = it != open_.end() ? &it->second.request : nullptr;
+  // the request's own record, open or ended: a decision's provenance is the console's word, and
+  // is never what the audit or a security event is filed under
+  const groundcell::ApprovalRequest* request = it != open_.end() ? &it->second.request : ended_.Find(d.parent_id());
   PublishAudit(request, &d, OutcomeOf(x.kind), x.reason, x.detail, now);
-  if (x.security_event) PublishSecurity(d, request != nullptr ? request->prov() : d.prov(), x.detail);
+  if (x.security_event) PublishSecurity(d, request != nullptr ? request->prov() : groundcell::Provenance{}, x.detail);
   ctx_.log().info("decision {} by '{}' ({}) for request {}: {}", HexU64(d.id()), in.approver,
                   d.console().to_string(), HexU64(d.parent_id()), x.detail);
   if (!x.ends_turn || it == open_.end()) return;
@@ -285,6 +288,7 @@ void ApprovalGate::OnDecision(const groundcell::ApprovalDecision& d) {
   } else {
     PublishReject(it->second, x.reason, x.detail, now);
   }
+  ended_.Add(it->first, it->second.request);
   open_.erase(it);
 }
 
@@ -328,7 +332,9 @@ void ApprovalGate::PublishReject(const Open& o, Reason reason, const std::string
 void ApprovalGate::PublishAudit(const groundcell::ApprovalRequest* request, const groundcell::ApprovalDecision* d,
                                 ApprovalOutcome outcome, Reason reason, const std::string& detail, int64_t now) {
   groundcell::ApprovalAudit a;
-  const groundcell::Provenance& from = request != nullptr ? request->prov() : d->prov();
+  // a decision for a request this gate never opened belongs to no dialogue: filed under none
+  const groundcell::Provenance none;
+  const groundcell::Provenance& from = request != nullptr ? request->prov() : none;
   a.prov(MakeProvenance(ctx_.name(), from.root_id(), from.dialogue().to_string(), from.versions(), from.use_time_s()));
   a.prov().turn_id(from.turn_id());
   a.prov().published_wall_ns(now);

@@ -69,6 +69,8 @@ class ApprovalGate : public Service {
   Recent<groundcell::GroundedTask> fresh_;
   Recent<std::string> frames_files_;                // playback ID -> its frames manifest
   std::map<uint64_t, Open> open_;                   // by request ID
+  /** Requests that ended, so a later decision for one is audited under the request's own provenance, never the decision's. */
+  Recent<groundcell::ApprovalRequest> ended_{1024};
   GateInbox<groundcell::Projected> pending_;
   std::vector<Subscription> subs_;
 };
