@@ -280,8 +280,13 @@ void ApprovalGate::OnDecision(const groundcell::ApprovalDecision& d) {
   const groundcell::ApprovalRequest* request = it != open_.end() ? &it->second.request : ended_.Find(d.parent_id());
   PublishAudit(request, &d, OutcomeOf(x.kind), x.reason, x.detail, now);
   if (x.security_event) PublishSecurity(d, request != nullptr ? request->prov() : groundcell::Provenance{}, x.detail);
-  ctx_.log().info("decision {} by '{}' ({}) for request {}: {}", HexU64(d.id()), in.approver,
-                  d.console().to_string(), HexU64(d.parent_id()), x.detail);
+  // the wall-clock age of the newest observation goes to the log, not the hashed records
+  const groundcell::SceneSnapshot* newest = it != open_.end() ? Newest(it->second.fresh) : nullptr;
+  const double age_s = newest != nullptr && newest->observed_wall_ns() > 0
+                           ? static_cast<double>(now - newest->observed_wall_ns()) / 1e9
+                           : -1;
+  ctx_.log().info("decision {} by '{}' ({}) for request {}: {} (newest observation {:.3f} s old)", HexU64(d.id()),
+                  in.approver, d.console().to_string(), HexU64(d.parent_id()), x.detail, age_s);
   if (!x.ends_turn || it == open_.end()) return;
   if (x.kind == Decided::Kind::kSend) {
     PublishSent(it->second, d, now);

@@ -16,10 +16,11 @@ std::string StaleAtDecision(const groundcell::GroundedTask& task, const groundce
   if (limit != cell.freshness_s.end() && newest->observed_wall_ns() > 0) {
     const double age_s = static_cast<double>(now_wall_ns - newest->observed_wall_ns()) / 1e9;
     if (age_s > limit->second) {
+      // no measured wall-clock age in the text: it is hashed with the verdict, and a replay must give the same
       std::snprintf(b, sizeof b,
-                    "the newest observation of scene '%s' was made %.3f s before the decision, past the instance "
-                    "limit of %.3f s: nothing shows the bound objects are still where they were",
-                    newest->scene().c_str(), age_s, limit->second);
+                    "the newest observation of scene '%s' was older at the decision than the instance limit of "
+                    "%.3f s: nothing shows the bound objects are still where they were",
+                    newest->scene().c_str(), limit->second);
       return b;
     }
   }

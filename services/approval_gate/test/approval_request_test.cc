@@ -144,7 +144,8 @@ TEST(EvidenceRecheckTest, HoldsOnlyWhileTheNewestObservationIsFreshAndShowsTheBi
   EXPECT_EQ(StaleAtDecision(task, &bound, &bound, cell, 100 * kS + kS / 2), "");
   // the person took longer than the limit and nothing was observed since
   const std::string aged = StaleAtDecision(task, &bound, &bound, cell, 102 * kS);
-  EXPECT_NE(aged.find("past the instance limit of 1.000 s"), std::string::npos) << aged;
+  EXPECT_NE(aged.find("older at the decision than the instance limit of 1.000 s"), std::string::npos) << aged;
+  EXPECT_EQ(aged, StaleAtDecision(task, &bound, &bound, cell, 103 * kS)) << "no measured age: replays hash alike";
   // a newer observation, the peg where it was: holds
   const groundcell::SceneSnapshot again = Snapshot(11, 101 * kS + kS / 2, 0.405);
   EXPECT_EQ(StaleAtDecision(task, &bound, &again, cell, 102 * kS), "");
