@@ -99,7 +99,7 @@ class Sim {
       nearest_ = std::numeric_limits<double>::infinity();
       grasp_tcp_ = tcp_;
       Move(motion, 1.0, skill->name == "grasp" ? moving : 0);
-      Effect(*skill, call);
+      Effect(*skill, call, motion.size() > 1);
       t_ += duration;
       ++r_.steps_done;
       r_.events.push_back({EXEC_STATE_STEP_COMPLETED, call.step(), id,
@@ -190,7 +190,8 @@ class Sim {
     return n;
   }
 
-  void Effect(const skills::Skill& skill, const groundcell::SkillCall& call) {
+  /** What a completed step does besides its motion; `planned`: the step had approved waypoints (its motion ran). */
+  void Effect(const skills::Skill& skill, const groundcell::SkillCall& call, bool planned) {
     const uint32_t object = EntityArg(call, "object");
     if (skill.name == "grasp") {
       Obj* o = Find(object);
@@ -212,7 +213,7 @@ class Sim {
     } else if (skill.name == "release") {
       if (Obj* o = Held()) o->held = false;
     } else if (skill.name == "retreat") {
-      Lift();
+      if (!planned) Lift();  // an approved retreat is its planned lift: never a second one on top
     }
     // transport and precontact: the motion is the effect
   }

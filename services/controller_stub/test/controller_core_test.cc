@@ -171,6 +171,37 @@ TEST_F(ControllerCoreTest, ExecutesTheChainDeterministicallyAndSeatsTheObjectInT
   EXPECT_NE(c.end_state[0].pose().position()[0], bracket.pose().position()[0]);
 }
 
+// An approved retreat is its planned lift (the geometry gate plans it): the stub once lifted a
+// second 5 cm on top, off the approved path.
+TEST_F(ControllerCoreTest, AnApprovedRetreatFollowsItsPlannedLiftAndNoMore) {
+  groundcell::Projected p = projected_;
+  const auto end = arm_->Tcp([&] {
+    geometry::Joints q;
+    for (int k = 0; k < 6; ++k) q[k] = p.path().back().joints_rad()[k];
+    return q;
+  }());
+  Eigen::Isometry3d up = end;
+  up.translation().z() += 0.10;
+  geometry::Joints last;
+  for (int k = 0; k < 6; ++k) last[k] = p.path().back().joints_rad()[k];
+  const auto ik = arm_->kinematics().Inverse(arm_->FlangeForTcp(up), last);
+  ASSERT_FALSE(ik.empty());
+  groundcell::JointWaypoint w;
+  w.step(5);
+  for (int k = 0; k < 6; ++k) w.joints_rad()[k] = ik.front()[k];
+  p.path().push_back(w);
+  groundcell::SkillCall retreat;
+  retreat.step(5);
+  retreat.skill("retreat");
+  retreat.version("1.0");
+  p.skills().push_back(retreat);
+  p.content_sha256(ProjectedContentHash(p));
+  const SimResult r = Run(MakeSent(p));
+  ASSERT_TRUE(r.executed) << r.detail;
+  ASSERT_FALSE(r.tcp_path.empty());
+  EXPECT_NEAR(r.tcp_path.back().z(), up.translation().z(), 0.005) << "the lift is the planned one, not planned + 5 cm";
+}
+
 TEST_F(ControllerCoreTest, AFailedOrOverrunStepRunsItsFallbackAndEndsFailed) {
   const SimResult failed = Run(sent_, ExecutionFault{3, 0});
   EXPECT_FALSE(failed.executed);
