@@ -168,6 +168,26 @@ TEST_F(CliInputTest, ConsoleAndTokenRefuseWhatTheyCannotTrust) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+TEST_F(CliInputTest, PkiNeverOverwritesACaAndNamesWhatItCannotFind) {
+  const std::string pki = dir_ + "/pki";
+  auto r = Cli({"pki", "list", "--dir", pki});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(pki + "/pki.json: cannot read"), std::string::npos) << r.err;
+  r = Cli({"pki", "init", "--dir", pki});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("a CA and 15 identities"), std::string::npos) << r.out;
+  r = Cli({"pki", "init", "--dir", pki});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("has a CA already"), std::string::npos) << r.err;
+  r = Cli({"pki", "regen", "nobody", "--dir", pki});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no identity 'nobody' in this mesh"), std::string::npos) << r.err;
+  r = Cli({"pki", "revoke", "--dir", pki});
+  EXPECT_EQ(r.exit_code, 2);
+  r = Cli({"pki", "forge", "--dir", pki});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST_F(CliInputTest, CellBudgetsTheQosProfilesDoNotCarryAreRefused) {
   std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
   std::stringstream text;

@@ -1,4 +1,5 @@
 add_subdirectory(render)
 add_subdirectory(launcher)
 add_subdirectory(console)
+add_subdirectory(pki)
 add_subdirectory(cli)

@@ -144,6 +144,18 @@ struct TokenOptions {
 /** Makes a new sign-in token for approver `name`: its hash goes to the cell's approver_tokens file, the token to stdout. */
 int Token(const TokenOptions& o);
 
+struct PkiOptions {
+  std::string action;  // init | regen | revoke | list
+  std::string name;    // regen, revoke: the identity
+  std::string dir;     // "": DefaultPkiDir(cell id)
+  std::string cell;
+  std::string manifest;
+};
+/** The cell's DDS Security PKI (docs/security.md). */
+int Pki(const PkiOptions& o);
+/** <source>/.groundcell/pki/<cell id>. */
+std::string DefaultPkiDir(const std::string& cell_id);
+
 /** Prints every topic with its record type and QoS (Markdown with `markdown`). */
 int Topics(const std::string& qos_file, bool markdown);
 

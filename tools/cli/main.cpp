@@ -138,6 +138,17 @@ int main(int argc, char** argv) {
   AddLocation(token_cmd, token.where, domain, run_dir);
   token_cmd->add_option("--cell", token.cell, "cell file (default: the running mesh's)");
 
+  groundcell::cli::PkiOptions pki;
+  pki.manifest = up.manifest;
+  CLI::App* pki_cmd = app.add_subcommand("pki", "the cell's DDS Security keys: init, regen NAME, revoke NAME, list");
+  pki_cmd->add_option("action", pki.action, "init | regen | revoke | list")
+      ->required()
+      ->check(CLI::IsMember({"init", "regen", "revoke", "list"}));
+  pki_cmd->add_option("name", pki.name, "regen, revoke: the identity (a service, console-APPROVER or cli)");
+  pki_cmd->add_option("--dir", pki.dir, "where the keys are (default .groundcell/pki/CELL in the source tree)");
+  pki_cmd->add_option("--cell", pki.cell, "cell file");
+  pki_cmd->add_option("--manifest", pki.manifest, "deployment manifest (its services get identities)")->capture_default_str();
+
   bool markdown = false;
   CLI::App* topics_cmd = app.add_subcommand("topics", "list every topic with its record type and QoS");
   topics_cmd->add_flag("--markdown", markdown, "print the table of docs/qos.md");
@@ -220,6 +231,7 @@ int main(int argc, char** argv) {
     token.where = where;
     return groundcell::cli::Token(token);
   }
+  if (*pki_cmd) return groundcell::cli::Pki(pki);
   if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
   return 2;
 }
