@@ -34,7 +34,7 @@ struct Identity {
 struct PkiOptions {
   std::string dir;      // where the CA, identities and documents go
   std::string cell_id;  // names the CA and every subject (OU)
-  int domain_min = 0, domain_max = 232;
+  int domain_min = 0, domain_max = 230;  // Cyclone 0.10 parses no domain ID above 230
   int valid_days = 3650;
 };
 
