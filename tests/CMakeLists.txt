@@ -90,3 +90,10 @@ find_program(GC_NODE node REQUIRED)
 add_test(NAME browser_console_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/console_test.mjs)
 set_tests_properties(browser_console_test PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                      ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/browser;GC_BROWSER_DOMAIN=78")
+
+# DDS Security across the two vendors: the Cyclone evaluator and a Fast DDS participant with
+# identities from the cell's PKI; a participant without credentials sees nothing
+add_executable(security_test security_test.cc)
+target_link_libraries(security_test PRIVATE gc_pki groundcell::bus gc_test_support GTest::gtest_main)
+add_dependencies(security_test gc-evaluator)
+gtest_discover_tests(security_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 120 RUN_SERIAL TRUE)

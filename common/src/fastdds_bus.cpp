@@ -180,6 +180,7 @@ FastDdsBus::FastDdsBus(const FastDdsBusOptions& options)
     throw Error(file + ": no participant profile '" + options.participant_profile + "'");
   }
   if (!options.participant_name.empty()) pqos.name(options.participant_name);
+  for (const auto& [name, value] : options.properties) pqos.properties().properties().emplace_back(name, value);
   participant_ = options.discovery_listener == nullptr
                      ? factory->create_participant(options.domain, pqos)
                      : factory->create_participant(options.domain, pqos, options.discovery_listener,

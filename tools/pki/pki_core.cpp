@@ -490,6 +490,38 @@ std::vector<Identity> List(const std::string& dir) {
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> FastDdsProperties(const std::string& dir, const std::string& name) {
+  const Layout l = LayoutOf(dir);
+  if (!fs::exists(l.key(name))) throw Error(l.key(name) + ": no identity '" + name + "' in this PKI");
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
+  return {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
+          {auth + "identity_ca", "file://" + l.ca_pem()},
+          {auth + "identity_certificate", "file://" + l.cert(name)},
+          {auth + "private_key", "file://" + l.key(name)},
+          {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+          {access + "permissions_ca", "file://" + l.ca_pem()},
+          {access + "governance", "file://" + l.governance_p7s()},
+          {access + "permissions", "file://" + l.perm_p7s(name)},
+          {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
+}
+
+std::string CycloneSecurityXml(const std::string& dir, const std::string& name) {
+  const Layout l = LayoutOf(dir);
+  if (!fs::exists(l.key(name))) throw Error(l.key(name) + ": no identity '" + name + "' in this PKI");
+  // the plugin libraries by their plain names: Debian's libddsc finds them in its private directory
+  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\"><Security>"
+         "<Authentication><Library path=\"dds_security_auth\" initFunction=\"init_authentication\" "
+         "finalizeFunction=\"finalize_authentication\"/><IdentityCA>file://" + l.ca_pem() +
+         "</IdentityCA><IdentityCertificate>file://" + l.cert(name) + "</IdentityCertificate><PrivateKey>file://" +
+         l.key(name) + "</PrivateKey></Authentication>"
+         "<Cryptographic><Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" "
+         "finalizeFunction=\"finalize_crypto\"/></Cryptographic>"
+         "<AccessControl><Library path=\"dds_security_ac\" initFunction=\"init_access_control\" "
+         "finalizeFunction=\"finalize_access_control\"/><PermissionsCA>file://" + l.ca_pem() +
+         "</PermissionsCA><Governance>file://" + l.governance_p7s() + "</Governance><Permissions>file://" +
+         l.perm_p7s(name) + "</Permissions></AccessControl></Security></Domain></CycloneDDS>\n";
+}
+
 std::string GuidPrefixHex(const std::string& certificate_pem_file) {
   const Cert c = LoadCert(certificate_pem_file);
   return GuidPrefixOf(c.get());

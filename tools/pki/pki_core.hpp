@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace groundcell::pki {
@@ -61,6 +62,15 @@ void Revoke(const PkiOptions& o, const std::string& name);
 
 /** The identities in `dir` (its index, pki.json). */
 std::vector<Identity> List(const std::string& dir);
+
+/**
+ * Fast DDS participant properties for identity `name` of the PKI in `dir` (the builtin PKI-DH,
+ * Access-Permissions and AES-GCM-GMAC plugins, with file:// URIs), for FastDdsBusOptions::properties.
+ */
+std::vector<std::pair<std::string, std::string>> FastDdsProperties(const std::string& dir, const std::string& name);
+
+/** Cyclone DDS's <Security> configuration for identity `name`, a fragment for CYCLONEDDS_URI. */
+std::string CycloneSecurityXml(const std::string& dir, const std::string& name);
 
 /** The 6 leading octets of the DDS Security participant GUID prefix for `subject_der` (0x80 | SHA-256[0..5]). */
 std::string GuidPrefixHex(const std::string& certificate_pem_file);

@@ -6,6 +6,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "groundcell/bus.hpp"
 
@@ -34,6 +36,8 @@ struct FastDdsBusOptions {
   bool observer = false;
   /** Optional: told each time a reader or writer of this participant matches or unmatches a remote one. */
   std::function<void(const std::string& line)> match_log = nullptr;
+  /** Participant properties on top of the profile's: DDS Security's dds.sec.* (tools/pki, docs/security.md). */
+  std::vector<std::pair<std::string, std::string>> properties = {};
 };
 
 /**
