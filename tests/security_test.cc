@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "gc_records_fast.hpp"
+#include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
@@ -65,6 +66,36 @@ TEST_F(SecurityTest, TheCycloneEvaluatorAndASecureFastDdsParticipantExchangeReco
   // a participant without credentials sees nothing of the secure domain
   FastDdsBus rogue({kDomain, DefaultQosFile(), "groundcell.participant", "rogue"});
   EXPECT_EQ(EvaluatorHeartbeats(rogue, 5s, 1), 0);
+}
+
+// Access control on the writing side: an identity with a valid certificate cannot even create a
+// writer for a topic its permissions do not grant (Fast DDS refuses it locally, and a remote
+// reader's access control would refuse its match).
+TEST_F(SecurityTest, AnIdentityCanWriteOnlyWhatItsPermissionsGrant) {
+  auto bus_as = [&](const std::string& who) {
+    FastDdsBusOptions o{kDomain, DefaultQosFile(), "groundcell.participant", who};
+    o.properties = pki::FastDdsProperties(dir_ + "/pki", who);
+    return std::make_unique<FastDdsBus>(o);
+  };
+  {
+    auto cli = bus_as("cli");
+    EXPECT_NO_THROW(cli->Advertise(topics::kInstruction));
+    EXPECT_THROW(cli->Advertise(topics::kSent), Error);
+    EXPECT_THROW(cli->Advertise(topics::kVerdict), Error);
+    EXPECT_THROW(cli->Advertise(topics::kApprovalDecision), Error);
+    EXPECT_THROW(cli->Advertise(topics::kIntent), Error);
+  }
+  {
+    auto console = bus_as("console-shift_lead");
+    EXPECT_NO_THROW(console->Advertise(topics::kApprovalDecision));
+    EXPECT_THROW(console->Advertise(topics::kSent), Error);
+  }
+  {
+    auto gate = bus_as("schema_gate");
+    EXPECT_NO_THROW(gate->Advertise(topics::kIntent));
+    EXPECT_NO_THROW(gate->Advertise(topics::kVerdict));
+    EXPECT_THROW(gate->Advertise(topics::kProjected), Error);
+  }
 }
 
 }  // namespace

@@ -378,7 +378,7 @@ std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& service
       while (std::getline(ss, n, ',')) names.insert(n);
       const bool service = who != "cli" && who.rfind("console-", 0) != 0;
       if (names.count(who) != 0 || (pubs == "every service" && service) ||
-          (who == "cli" && (names.count("suite_runner") != 0 || names.count("console") != 0 || names.count("bench") != 0)) ||
+          (who == "cli" && names.count("suite_runner") != 0) ||  // run's instructions; its console is a console identity
           (who.rfind("console-", 0) == 0 && names.count("console") != 0)) {
         t.emplace_back(s->name);
       }

@@ -55,6 +55,8 @@ TEST_F(PkiTest, PermissionsFollowThePublishersOfTheTopicTable) {
   EXPECT_FALSE(has(of("console-shift_lead"), "gc/verdict"));
   EXPECT_TRUE(has(of("cli"), "gc/instruction"));
   EXPECT_FALSE(has(of("cli"), "gc/verdict"));
+  EXPECT_FALSE(has(of("cli"), "gc/approval_decision")) << "the CLI writes instructions, answers, playback only";
+  EXPECT_EQ(of("cli"), (std::vector<std::string>{"gc/instruction", "gc/answer", "gc/playback"}));
   EXPECT_TRUE(has(of("watchdog"), "gc/heartbeat"));
   EXPECT_FALSE(has(of("cli"), "gc/heartbeat"));
 }
