@@ -61,3 +61,7 @@ add_dependencies(gc-bench-chaos groundcell)
 add_executable(gc-bench-approval approval_latency.cpp)
 target_link_libraries(gc-bench-approval PRIVATE gc_bench_mesh gc_bench_operator gc_console groundcell::bus)
 add_dependencies(gc-bench-approval groundcell)
+
+# what DDS Security costs one hop and a participant's start-up, plain and secure in the same run
+add_executable(gc-bench-secure secure_latency.cpp)
+target_link_libraries(gc-bench-secure PRIVATE gc_bench_pingpong gc_pki groundcell::bus)

@@ -1,0 +1,129 @@
+// Benchmark (not a test): what DDS Security costs a hop (issue "Authority enforced by the
+// transport", item 6; docs/security.md). The one-hop latency of a ping-pong between this process
+// and an echo process through the groundcell bus, plain and with DDS Security (PKI-DH
+// authentication, access control, AES-GCM-GMAC with every topic's data and metadata encrypted,
+// the cell's governance from `pki::Init`), in alternating rounds of the same run; and the time
+// from creating a participant to its writer matching the echo's reader (the handshake), each way.
+//
+//   gc-bench-secure [--samples N] [--rounds R] [--payload BYTES] [--domain D]
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "groundcell/fastdds_bus.hpp"
+#include "groundcell/qos.hpp"
+#include "groundcell/topics.hpp"
+#include "pingpong.hpp"
+#include "pki_core.hpp"
+
+using groundcell::BenchRecord;
+using groundcell::bench::PingPong;
+
+namespace {
+
+constexpr const char* kPkiEnv = "GC_BENCH_PKI";  // the echo process finds the bench's PKI here
+
+groundcell::FastDdsBusOptions Options(int domain, bool echo, bool secure) {
+  const std::string who = echo ? "bench-pong" : "bench-ping";
+  groundcell::FastDdsBusOptions o{domain, groundcell::DefaultQosFile(), "groundcell.participant", who};
+  if (secure) o.properties = groundcell::pki::FastDdsProperties(std::getenv(kPkiEnv), who);
+  return o;
+}
+
+class BusPingPong : public PingPong {
+ public:
+  BusPingPong(int domain, bool echo, bool secure) : bus_(Options(domain, echo, secure)) {
+    const auto& out = echo ? groundcell::topics::kBenchPong : groundcell::topics::kBenchPing;
+    const auto& in = echo ? groundcell::topics::kBenchPing : groundcell::topics::kBenchPong;
+    writer_ = bus_.Advertise(out);
+    sub_ = bus_.Subscribe(in, [this](const BenchRecord& r, const groundcell::SampleInfo&) { on_receive(r); });
+  }
+  void Send(const BenchRecord& r) override { writer_.Write(r); }
+  int Matched() override { return writer_.MatchedReaders(); }
+
+ private:
+  groundcell::FastDdsBus bus_;
+  groundcell::Writer<BenchRecord> writer_;
+  groundcell::Subscription sub_;
+};
+
+groundcell::bench::PingPongFactory Factory(bool secure) {
+  return [secure](int domain, bool echo) -> std::unique_ptr<PingPong> {
+    return std::make_unique<BusPingPong>(domain, echo, secure);
+  };
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int samples = 2000, rounds = 3, domain = 81;
+  size_t payload = 512;
+  std::string echo;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--echo") echo = v;
+    else if (k == "--samples") samples = std::atoi(v.c_str());
+    else if (k == "--rounds") rounds = std::atoi(v.c_str());
+    else if (k == "--payload") payload = static_cast<size_t>(std::atoll(v.c_str()));
+    else if (k == "--domain") domain = std::atoi(v.c_str());
+    else {
+      std::fprintf(stderr, "gc-bench-secure: unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  if (!echo.empty()) return groundcell::bench::RunEcho(Factory(echo == "secure"), domain);
+  if (samples < 100 || rounds < 1 || domain < 0 || domain > 230 || payload > 60000) {
+    std::fprintf(stderr, "gc-bench-secure: need --samples >= 100, --rounds >= 1, --domain 0..230, --payload <= 60000\n");
+    return 2;
+  }
+  // a PKI of two identities: the ping side publishes pings, the echo pongs
+  const std::string dir = std::filesystem::temp_directory_path() / ("gc-bench-secure-" + std::to_string(::getpid()));
+  groundcell::pki::PkiOptions o;
+  o.dir = dir;
+  o.cell_id = "bench@1";
+  groundcell::pki::Init(o, {{"bench-ping", "service", {"gc/bench/ping"}, {"gc/bench/*"}},
+                            {"bench-pong", "service", {"gc/bench/pong"}, {"gc/bench/*"}}});
+  setenv(kPkiEnv, dir.c_str(), 1);
+
+  std::printf("# DDS Security on one hop: groundcell bus, BenchRecord of %zu payload bytes, domain %d\n\n", payload,
+              domain);
+  std::printf("| round | plain p50 us | secure p50 us | plain p99 us | secure p99 us | secure / plain (p50) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  std::vector<double> plain_all, secure_all;
+  for (int r = 0; r < rounds; ++r) {
+    const auto p = groundcell::bench::Measure("plain", Factory(false), domain, payload, samples);
+    const auto s = groundcell::bench::Measure("secure", Factory(true), domain, payload, samples);
+    plain_all.insert(plain_all.end(), p.begin(), p.end());
+    secure_all.insert(secure_all.end(), s.begin(), s.end());
+    const auto ps = groundcell::bench::Summarize(p), ss = groundcell::bench::Summarize(s);
+    std::printf("| %d | %.1f | %.1f | %.1f | %.1f | %.2fx |\n", r + 1, ps.p50, ss.p50, ps.p99, ss.p99, ss.p50 / ps.p50);
+  }
+  const auto ps = groundcell::bench::Summarize(plain_all), ss = groundcell::bench::Summarize(secure_all);
+  std::printf("| all | %.1f | %.1f | %.1f | %.1f | %.2fx |\n\n", ps.p50, ss.p50, ps.p99, ss.p99, ss.p50 / ps.p50);
+
+  // start-up: a participant created and its writer matched to a remote reader (the secure handshake)
+  std::printf("| start-up (create, match the other side) | plain ms | secure ms | secure / plain |\n|---|---|---|---|\n");
+  for (int r = 0; r < rounds; ++r) {
+    double ms[2];
+    for (int secure = 0; secure < 2; ++secure) {
+      const auto t0 = std::chrono::steady_clock::now();
+      BusPingPong a(domain, false, secure != 0);
+      BusPingPong b(domain, true, secure != 0);
+      while ((a.Matched() == 0 || b.Matched() == 0) &&
+             std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+      ms[secure] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::printf("| %d | %.1f | %.1f | %.1fx |\n", r + 1, ms[0], ms[1], ms[1] / ms[0]);
+  }
+  std::filesystem::remove_all(dir);
+  return 0;
+}
