@@ -24,6 +24,7 @@
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
+#include "bus_pingpong.hpp"
 #include "pingpong.hpp"
 
 using groundcell::BenchRecord;
@@ -31,27 +32,13 @@ using groundcell::bench::PingPong;
 
 namespace {
 
-/** The bus side of the ping-pong (the raw side is pingpong.hpp's baseline). */
-class BusPingPong : public PingPong {
- public:
-  BusPingPong(int domain, bool echo)
-      : bus_({domain, groundcell::DefaultQosFile(), "groundcell.participant", echo ? "bench-echo" : "bench"}) {
-    const auto& out = echo ? groundcell::topics::kBenchPong : groundcell::topics::kBenchPing;
-    const auto& in = echo ? groundcell::topics::kBenchPing : groundcell::topics::kBenchPong;
-    writer_ = bus_.Advertise(out);
-    sub_ = bus_.Subscribe(in, [this](const BenchRecord& r, const groundcell::SampleInfo&) { on_receive(r); });
-  }
-  void Send(const BenchRecord& r) override { writer_.Write(r); }
-  int Matched() override { return writer_.MatchedReaders(); }
-
- private:
-  groundcell::FastDdsBus bus_;
-  groundcell::Writer<BenchRecord> writer_;
-  groundcell::Subscription sub_;
-};
-
 std::unique_ptr<PingPong> Make(const std::string& kind, int domain, bool echo) {
-  if (kind == "bus") return std::make_unique<BusPingPong>(domain, echo);
+  if (kind == "bus") {
+    return std::make_unique<groundcell::bench::BusPingPong>(
+        groundcell::FastDdsBusOptions{domain, groundcell::DefaultQosFile(), "groundcell.participant",
+                                      echo ? "bench-echo" : "bench"},
+        echo);
+  }
   return groundcell::bench::MakeRawPingPong(domain, echo);
 }
 

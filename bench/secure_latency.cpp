@@ -20,6 +20,7 @@
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
+#include "bus_pingpong.hpp"
 #include "pingpong.hpp"
 #include "pki_core.hpp"
 
@@ -37,26 +38,9 @@ groundcell::FastDdsBusOptions Options(int domain, bool echo, bool secure) {
   return o;
 }
 
-class BusPingPong : public PingPong {
- public:
-  BusPingPong(int domain, bool echo, bool secure) : bus_(Options(domain, echo, secure)) {
-    const auto& out = echo ? groundcell::topics::kBenchPong : groundcell::topics::kBenchPing;
-    const auto& in = echo ? groundcell::topics::kBenchPing : groundcell::topics::kBenchPong;
-    writer_ = bus_.Advertise(out);
-    sub_ = bus_.Subscribe(in, [this](const BenchRecord& r, const groundcell::SampleInfo&) { on_receive(r); });
-  }
-  void Send(const BenchRecord& r) override { writer_.Write(r); }
-  int Matched() override { return writer_.MatchedReaders(); }
-
- private:
-  groundcell::FastDdsBus bus_;
-  groundcell::Writer<BenchRecord> writer_;
-  groundcell::Subscription sub_;
-};
-
 groundcell::bench::PingPongFactory Factory(bool secure) {
   return [secure](int domain, bool echo) -> std::unique_ptr<PingPong> {
-    return std::make_unique<BusPingPong>(domain, echo, secure);
+    return std::make_unique<groundcell::bench::BusPingPong>(Options(domain, echo, secure), echo);
   };
 }
 
@@ -114,8 +98,8 @@ int main(int argc, char** argv) {
     double ms[2];
     for (int secure = 0; secure < 2; ++secure) {
       const auto t0 = std::chrono::steady_clock::now();
-      BusPingPong a(domain, false, secure != 0);
-      BusPingPong b(domain, true, secure != 0);
+      groundcell::bench::BusPingPong a(Options(domain, false, secure != 0), false);
+      groundcell::bench::BusPingPong b(Options(domain, true, secure != 0), true);
       while ((a.Matched() == 0 || b.Matched() == 0) &&
              std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
         std::this_thread::sleep_for(std::chrono::microseconds(200));
