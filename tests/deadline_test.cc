@@ -93,14 +93,16 @@ class VerdictClient {
   /** Whether the whole mesh matched (WaitWhole) before the test's first record. */
   bool ready() const { return whole_; }
   /**
-   * Waits until every reader of gc/instruction (proposer, schema and grounding gates, watchdog,
-   * ledger) and every verdict writer (five gates and the watchdog) has matched: a reader that
+   * Waits until every reader of gc/instruction (proposer, schema, grounding and approval gates,
+   * watchdog, ledger, evaluator) and every verdict writer (six gates, the controller stub and the
+   * watchdog) has matched. Fewer is not enough: with the stopped proposer not yet matched, the
+   * writer's history drains through the others and takes more than 100. A reader that
    * matches after a record gets it only from the writer's history, possibly past its stage's
    * budget, and the writer counts as unacknowledged only what its matched readers lack.
    */
   bool WaitWhole(std::chrono::milliseconds timeout) {
     const auto until = Clock::now() + timeout;
-    while (instructions_.MatchedReaders() < 5 || sub_->MatchedWriters() < 6) {
+    while (instructions_.MatchedReaders() < 7 || sub_->MatchedWriters() < 8) {
       if (Clock::now() > until) return false;
       std::this_thread::sleep_for(10ms);
     }
