@@ -444,15 +444,20 @@ Identity Regenerate(const PkiOptions& o, const IdentitySpec& spec) {
   }
   if (old != nullptr) index["revoked"].push_back({{"name", spec.name}, {"serial", old->at("serial")}});
   const std::string cn = spec.name == "evaluator" ? LowestCn(opts, spec.name, lowest) : spec.name;
-  Json j = MakeIdentity(l, opts, spec, cn, ca.get(), ca_key.get());
-  if (spec.name != "evaluator" && j.at("guid_prefix").get<std::string>() < lowest) {
-    // the evaluator must stay the lowest: say so rather than leave a handshake that cannot start
+  if (spec.name != "evaluator") {
+    // a new identity (a re-issued one keeps its subject, so its GUID prefix) must not sort below
+    // the evaluator, whose handshakes would then fail: refused before anything is written
+    Cert probe(X509_new());
+    const Name name = MakeName(opts.cell_id, cn);
+    X509_set_subject_name(probe.get(), name.get());
+    const std::string prefix = GuidPrefixOf(probe.get());
     for (const auto& e : index["identities"]) {
-      if (e.at("name") == "evaluator" && e.at("guid_prefix").get<std::string>() > j.at("guid_prefix").get<std::string>()) {
-        throw Error("the new " + spec.name + " identity sorts below the evaluator's; regenerate the evaluator too");
+      if (e.at("name") == "evaluator" && e.at("guid_prefix").get<std::string>() > prefix) {
+        throw Error("a " + spec.name + " identity would sort below the evaluator's; regenerate the evaluator after it");
       }
     }
   }
+  Json j = MakeIdentity(l, opts, spec, cn, ca.get(), ca_key.get());
   if (old != nullptr) *old = j;
   else index["identities"].push_back(j);
   WriteCrl(l, index, ca.get(), ca_key.get());
