@@ -48,7 +48,7 @@ MeshOperator::MeshOperator(int domain, const CellConfig& cell, const std::string
   subs_.push_back(bus_.Subscribe(topics::kHeartbeat, [this](const groundcell::Heartbeat& hb, const SampleInfo&) {
     std::lock_guard<std::mutex> lock(mu_);
     rss_kb_[hb.service().to_string()] = hb.rss_kb();
-  }));
+  }, {}, "*"));
   subs_.push_back(bus_.Subscribe(topics::kProposal, [this](const groundcell::Proposal& p, const SampleInfo&) {
     // the evidence's age on the wall clock when the proposal was built, against its limit
     std::string stale;
@@ -187,7 +187,9 @@ BenchMesh::BenchMesh(const std::string& name, int domain)
     : run_dir_("/tmp/" + name + "-" + std::to_string(::getpid())) {
   ::setenv("GROUNDCELL_DOMAIN", std::to_string(domain).c_str(), 1);
   ::setenv("GROUNDCELL_RUN_DIR", run_dir_.c_str(), 1);
-  up_ = Groundcell("up") == 0;
+  // plain DDS: the operator plays the command line and a camera at once, which under DDS Security
+  // are two identities; what security costs is gc-bench-secure's (docs/security.md)
+  up_ = Groundcell("up --insecure") == 0;
 }
 
 int BenchMesh::Finish() {

@@ -113,7 +113,7 @@ class LiveCamera {
 std::vector<std::string> IdleOracle(MeshOperator& op, const std::string& session);
 
 /**
- * The mesh of a whole-mesh bench: `groundcell up` on `domain` with its run directory in
+ * The mesh of a whole-mesh bench: `groundcell up --insecure` on `domain` with its run directory in
  * /tmp/<name>-<pid> (GROUNDCELL_DOMAIN and GROUNDCELL_RUN_DIR are set for it). Finish() prints
  * its status (restarts and stall kills belong to the figures), brings it down and removes the run
  * directory unless GC_BENCH_KEEP is set.

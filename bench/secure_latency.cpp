@@ -5,7 +5,11 @@
 // the cell's governance from `pki::Init`), in alternating rounds of the same run; and the time
 // from creating a participant to its writer matching the echo's reader (the handshake), each way.
 //
-//   gc-bench-secure [--samples N] [--rounds R] [--payload BYTES] [--domain D]
+// With --mesh-rounds M, also the whole mesh M times each way, alternating: `groundcell up` until
+// every service beats, and `groundcell say` of one instruction to its proposal (a whole command,
+// as an operator runs it: its participant's start and handshakes are in it), secure and --insecure.
+//
+//   gc-bench-secure [--samples N] [--rounds R] [--payload BYTES] [--domain D] [--mesh-rounds M]
 #include <unistd.h>
 
 #include <chrono>
@@ -31,10 +35,47 @@ namespace {
 
 constexpr const char* kPkiEnv = "GC_BENCH_PKI";  // the echo process finds the bench's PKI here
 
+/** Wall seconds of `groundcell ARGS` (output to /dev/null); negative when it failed. */
+double TimeGroundcell(const std::string& args) {
+  const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = std::system((bin + "/groundcell " + args + " >/dev/null 2>&1").c_str());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rc == 0 ? s : -s;
+}
+
+/** The mesh's start-up and one instruction's `say`, secure and plain, `rounds` times each. */
+int MeshRounds(int rounds, int domain) {
+  const std::string run = std::filesystem::temp_directory_path() / ("gc-bench-secure-mesh-" + std::to_string(::getpid()));
+  const std::string pki = run + "-pki";
+  const std::string where = " --domain " + std::to_string(domain) + " --run-dir " + run;
+  const std::string say = "say \"Pick up the blue bracket.\" --scene " + groundcell::SourceRoot() +
+                          "/scenes/one-blue-bracket --timeout 20" + where;
+  std::printf("| mesh round | plain up s | secure up s | plain say s | secure say s | up secure / plain | say secure / plain |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  TimeGroundcell("up" + where + " --pki " + pki);  // makes the PKI: not part of any figure
+  TimeGroundcell("down" + where);
+  int failed = 0;
+  for (int r = 0; r < rounds; ++r) {
+    double up[2], said[2];
+    for (int secure = 0; secure < 2; ++secure) {
+      up[secure] = TimeGroundcell("up" + where + (secure ? " --pki " + pki : std::string(" --insecure")));
+      said[secure] = TimeGroundcell(say + (secure ? " --pki " + pki : std::string(" --insecure")));
+      TimeGroundcell("down" + where);
+      failed += up[secure] < 0 || said[secure] < 0 ? 1 : 0;
+    }
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %.1fx | %.1fx |\n", r + 1, up[0], up[1], said[0], said[1],
+                up[1] / up[0], said[1] / said[0]);
+  }
+  std::filesystem::remove_all(pki);
+  if (failed > 0) std::printf("\n%d of the runs above failed (negative: the command's exit was not 0)\n", failed);
+  return failed == 0 ? 0 : 1;
+}
+
 groundcell::FastDdsBusOptions Options(int domain, bool echo, bool secure) {
   const std::string who = echo ? "bench-pong" : "bench-ping";
   groundcell::FastDdsBusOptions o{domain, groundcell::DefaultQosFile(), "groundcell.participant", who};
-  if (secure) o.properties = groundcell::pki::FastDdsProperties(std::getenv(kPkiEnv), who);
+  if (secure) o.security = {std::getenv(kPkiEnv), who};
   return o;
 }
 
@@ -47,7 +88,7 @@ groundcell::bench::PingPongFactory Factory(bool secure) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int samples = 2000, rounds = 3, domain = 81;
+  int samples = 2000, rounds = 3, domain = 81, mesh_rounds = 0;
   size_t payload = 512;
   std::string echo;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -57,6 +98,7 @@ int main(int argc, char** argv) {
     else if (k == "--rounds") rounds = std::atoi(v.c_str());
     else if (k == "--payload") payload = static_cast<size_t>(std::atoll(v.c_str()));
     else if (k == "--domain") domain = std::atoi(v.c_str());
+    else if (k == "--mesh-rounds") mesh_rounds = std::atoi(v.c_str());
     else {
       std::fprintf(stderr, "gc-bench-secure: unknown option %s\n", k.c_str());
       return 2;
@@ -109,5 +151,9 @@ int main(int argc, char** argv) {
     std::printf("| %d | %.1f | %.1f | %.1fx |\n", r + 1, ms[0], ms[1], ms[1] / ms[0]);
   }
   std::filesystem::remove_all(dir);
+  if (mesh_rounds > 0) {
+    std::printf("\n");
+    return MeshRounds(mesh_rounds, domain);
+  }
   return 0;
 }

@@ -97,3 +97,12 @@ add_executable(security_test security_test.cc)
 target_link_libraries(security_test PRIVATE gc_pki groundcell::bus gc_test_support GTest::gtest_main)
 add_dependencies(security_test gc-evaluator)
 gtest_discover_tests(security_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 120 RUN_SERIAL TRUE)
+
+# Rogues against a secure mesh, each its own process (gc-rogue), each attack 20 times
+add_executable(gc-rogue rogue/rogue.cpp)
+target_link_libraries(gc-rogue PRIVATE groundcell::service CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(rogue_test rogue_test.cc)
+target_link_libraries(rogue_test PRIVATE gc_pki groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(rogue_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(rogue_test groundcell gc-rogue cyclone_peer gc-watchdog gc-ledger)
+gtest_discover_tests(rogue_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)

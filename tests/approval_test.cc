@@ -26,6 +26,7 @@
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
 #include "support/mesh_fixture.hpp"
+#include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 
 namespace groundcell {
@@ -178,7 +179,9 @@ TEST_F(ApprovalTest, RunDecidesAsTheConsoleSaysAuditsEveryDecisionAndDrawsEveryR
 
 TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesItsRequest) {
   ASSERT_EQ(Cli({"up", "--cell", cell_}).exit_code, 0);
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue-console"});
+  // the test watches as the command line (it reads every topic); the rogue holds a console's key
+  FastDdsBus bus(testing::SecureBus(kDomain, "observer", "cli"));
+  FastDdsBus rogue(testing::SecureBus(kDomain, "rogue-console", "console-shift_lead"));
   std::mutex mu;
   std::condition_variable cv;
   std::vector<groundcell::ApprovalRequest> requests;
@@ -206,7 +209,7 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
         verdicts.push_back(v);
         cv.notify_all();
       }));
-  auto decisions = bus.Advertise(topics::kApprovalDecision);
+  auto decisions = rogue.Advertise(topics::kApprovalDecision);
   auto decide = [&](const groundcell::ApprovalRequest& r, uint64_t request_id, const std::string& approver,
                     groundcell::Decision d, uint64_t id, const std::string& forged_dialogue = "") {
     groundcell::ApprovalDecision x;
@@ -313,7 +316,8 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
 TEST_F(ApprovalTest, TheControllerStubRefusesForgedSentsIncludingOneNamingASkillOutsideTheLibrary) {
   ASSERT_EQ(Cli({"up", "--cell", cell_}).exit_code, 0);
   ASSERT_TRUE(WaitRunning("controller_stub"));
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue-approver"});
+  FastDdsBus bus(testing::SecureBus(kDomain, "observer", "cli"));
+  FastDdsBus rogue(testing::SecureBus(kDomain, "rogue-approver", "approval_gate"));
   std::mutex mu;
   std::condition_variable cv;
   std::vector<groundcell::Execution> executions;
@@ -329,8 +333,10 @@ TEST_F(ApprovalTest, TheControllerStubRefusesForgedSentsIncludingOneNamingASkill
     security.push_back(e);
     cv.notify_all();
   }));
-  auto projected = bus.Advertise(topics::kProjected);
-  auto sent = bus.Advertise(topics::kSent);
+  // the rogue holds the geometry gate's key as well as the approval gate's
+  FastDdsBus geometry(testing::SecureBus(kDomain, "rogue-geometry", "geometry_gate"));
+  auto projected = geometry.Advertise(topics::kProjected);
+  auto sent = rogue.Advertise(topics::kSent);
   const auto now = [] {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
         .count();

@@ -175,7 +175,7 @@ TEST_F(CliInputTest, PkiNeverOverwritesACaAndNamesWhatItCannotFind) {
   EXPECT_NE(r.err.find(pki + "/pki.json: cannot read"), std::string::npos) << r.err;
   r = Cli({"pki", "init", "--dir", pki});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("a CA and 15 identities"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a CA and 17 identities"), std::string::npos) << r.out;
   r = Cli({"pki", "init", "--dir", pki});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("has a CA already"), std::string::npos) << r.err;

@@ -25,6 +25,7 @@
 #include "groundcell/qos.hpp"
 #include "mesh_state.hpp"
 
+#include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -81,7 +82,7 @@ class DeadlineTest : public testing::MeshFixture {
 class VerdictClient {
  public:
   VerdictClient()
-      : bus_({kDomain, DefaultQosFile(), "groundcell.participant", "deadline-test"}),
+      : bus_(testing::SecureBus(kDomain, "deadline-test")),
         instructions_(bus_.Advertise(topics::kInstruction)),
         sub_(bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
           std::lock_guard<std::mutex> lock(mu_);

@@ -15,6 +15,7 @@
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
+#include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -40,7 +41,7 @@ class LanguageMeshTest : public testing::MeshFixture {
 TEST_F(LanguageMeshTest, SayThroughTaskClarifyAnswerAndForbidden) {
   ASSERT_EQ(Cli({"up"}).exit_code, 0);
   // security events are published by the schema gate; listen before saying anything
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "test"});
+  FastDdsBus bus(testing::SecureBus(kDomain, "test"));
   std::mutex mu;
   std::vector<std::string> events;
   auto sub = bus.Subscribe(topics::kSecurity, [&](const groundcell::SecurityEvent& e, const SampleInfo&) {
@@ -95,14 +96,16 @@ TEST_F(LanguageMeshTest, SayThroughTaskClarifyAnswerAndForbidden) {
 
 TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   ASSERT_EQ(Cli({"up"}).exit_code, 0);
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue"});
+  FastDdsBus bus(testing::SecureBus(kDomain, "rogue", "language_proposer"));
   std::mutex mu;
   std::map<uint64_t, std::pair<std::string, std::string>> verdicts;  // parent -> (reason, detail)
   auto sub = bus.Subscribe(topics::kVerdict, [&](const groundcell::GateVerdict& v, const SampleInfo&) {
     std::lock_guard<std::mutex> lock(mu);
     verdicts[v.parent_id()] = {std::string(idl::ToString(v.reason())), v.detail().to_string()};
   });
-  auto instructions = bus.Advertise(topics::kInstruction);
+  // the rogue holds the proposer's key (it writes candidates) and speaks as the command line
+  FastDdsBus speaker(testing::SecureBus(kDomain, "rogue-speaker", "cli"));
+  auto instructions = speaker.Advertise(topics::kInstruction);
   auto candidates = bus.Advertise(topics::kCandidate);
   // every reader that matters must have matched before the first write: a reader matched later
   // than a record's lifespan (250 ms) never gets it. gc/candidate: schema gate, watchdog, ledger;

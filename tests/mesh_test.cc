@@ -19,6 +19,7 @@
 
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/qos.hpp"
+#include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -67,7 +68,7 @@ class MeshTest : public ::testing::Test {
 /** Collects ServiceState records with their local arrival time. */
 class StateLog {
  public:
-  StateLog() : bus_({kDomain, DefaultQosFile(), "groundcell.participant", "mesh-test"}) {
+  StateLog() : bus_(testing::SecureBus(kDomain, "mesh-test")) {
     sub_ = bus_.Subscribe(topics::kServiceState, [this](const groundcell::ServiceState& s, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(mu_);
       entries_.push_back({s.service().to_string(), s.health(), s.detail().to_string(), s.pid(), Clock::now()});

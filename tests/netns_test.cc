@@ -73,7 +73,7 @@ TEST_F(NetnsTest, WatchdogOnHostASeesLedgerOnHostBDie) {
   testing::Background watchdog(In(a_, Service("watchdog")));
   testing::Background ledger(In(b_, Service("ledger")));
   testing::Background states(In(a_, {testing::Bin("groundcell"), "echo", "gc/service_state", "--domain", "71",
-                                     "--qos", Qos(), "--timeout", "30"}));
+                                     "--qos", Qos(), "--timeout", "30", "--insecure"}));  // the services here run plain
   bool alive = false;
   std::string line;
   const auto end = Clock::now() + 20s;

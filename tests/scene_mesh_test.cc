@@ -19,6 +19,7 @@
 #include "groundcell/frames_manifest.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
+#include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -127,7 +128,7 @@ TEST_F(SceneMeshTest, PerceptionOpensNoFileOutsideItsFrameRootsAndSaysWhoAsked) 
   std::filesystem::create_directories(dir_ + "/run/evil");
   WriteFramesManifest(evil, dir_ + "/run/evil/frames.yaml");
 
-  FastDdsBus bus({kDomain, DefaultQosFile(), "groundcell.participant", "rogue"});
+  FastDdsBus bus(testing::SecureBus(kDomain, "rogue", "cli"));
   std::mutex mu;
   std::vector<groundcell::SecurityEvent> events;
   std::map<uint64_t, std::string> errors;  // playback -> snapshot error

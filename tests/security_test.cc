@@ -34,7 +34,7 @@ class SecurityTest : public ::testing::Test {
     o.dir = dir_ + "/pki";
     o.cell_id = "default@1";
     pki::Init(o, pki::MeshIdentities({"schema_gate", "evaluator"}, {"shift_lead"}));
-    std::ofstream(dir_ + "/cyclone-security.xml") << pki::CycloneSecurityXml(o.dir, "evaluator");
+    std::ofstream(dir_ + "/cyclone-security.xml") << CycloneSecurityXml({o.dir, "evaluator"});
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
@@ -43,7 +43,7 @@ class SecurityTest : public ::testing::Test {
     std::atomic<int> n{0};
     auto sub = bus.Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
       if (hb.service() == "evaluator") ++n;
-    });
+    }, {}, "*");
     const auto end = std::chrono::steady_clock::now() + t;
     while (n < enough && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(50ms);
     return n;
@@ -58,7 +58,7 @@ TEST_F(SecurityTest, TheCycloneEvaluatorAndASecureFastDdsParticipantExchangeReco
        dir_ + "/run", "--log-dir", dir_ + "/run"},
       {{"CYCLONEDDS_URI", "file://" + SourceRoot() + "/qos/cyclonedds.xml,file://" + dir_ + "/cyclone-security.xml"}});
   FastDdsBusOptions secure{kDomain, DefaultQosFile(), "groundcell.participant", "cli"};
-  secure.properties = pki::FastDdsProperties(dir_ + "/pki", "cli");
+  secure.security = {dir_ + "/pki", "cli"};
   FastDdsBus cli(secure);
   // authenticated, permitted to read gc/*, the evaluator's heartbeats arrive (Cyclone starts the
   // handshake with ECDH: its identity's GUID sorts lowest)
@@ -74,7 +74,7 @@ TEST_F(SecurityTest, TheCycloneEvaluatorAndASecureFastDdsParticipantExchangeReco
 TEST_F(SecurityTest, AnIdentityCanWriteOnlyWhatItsPermissionsGrant) {
   auto bus_as = [&](const std::string& who) {
     FastDdsBusOptions o{kDomain, DefaultQosFile(), "groundcell.participant", who};
-    o.properties = pki::FastDdsProperties(dir_ + "/pki", who);
+    o.security = {dir_ + "/pki", who};
     return std::make_unique<FastDdsBus>(o);
   };
   {

@@ -181,10 +181,19 @@ FastDdsBus::FastDdsBus(const FastDdsBusOptions& options)
   }
   if (!options.participant_name.empty()) pqos.name(options.participant_name);
   for (const auto& [name, value] : options.properties) pqos.properties().properties().emplace_back(name, value);
+  for (const auto& [name, value] : FastDdsSecurityProperties(options.security)) {
+    pqos.properties().properties().emplace_back(name, value);
+  }
   participant_ = options.discovery_listener == nullptr
                      ? factory->create_participant(options.domain, pqos)
                      : factory->create_participant(options.domain, pqos, options.discovery_listener,
                                                    dds::StatusMask::none());
+  if (participant_ == nullptr && options.security.secure()) {
+    throw Error("cannot create a secure DDS participant on domain " + std::to_string(options.domain) + " as '" +
+                options.security.name + "' of " + options.security.pki_dir +
+                ": its certificate, key or permissions were refused (revoked, expired, not signed by this CA, "
+                "or the domain is outside the governance); `groundcell pki list` tells which");
+  }
   if (participant_ == nullptr) throw Error("cannot create a DDS participant on domain " + std::to_string(options.domain));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -214,14 +223,42 @@ dds::Topic* FastDdsBus::TopicFor(const TopicSpec& topic, const idl::RecordTypeIn
   return t;
 }
 
-std::unique_ptr<RawWriter> FastDdsBus::CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) {
+dds::Publisher* FastDdsBus::PublisherIn(const std::string& partition) {
+  if (partition.empty()) return publisher_;
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = partition_publishers_.find(partition);
+  if (it != partition_publishers_.end()) return it->second;
+  dds::PublisherQos q = dds::PUBLISHER_QOS_DEFAULT;
+  q.partition().push_back(partition.c_str());
+  dds::Publisher* p = participant_->create_publisher(q);
+  if (p == nullptr) throw Error("cannot create a DDS publisher in partition '" + partition + "'");
+  partition_publishers_.emplace(partition, p);
+  return p;
+}
+
+dds::Subscriber* FastDdsBus::SubscriberIn(const std::string& partition) {
+  if (partition.empty()) return subscriber_;
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = partition_subscribers_.find(partition);
+  if (it != partition_subscribers_.end()) return it->second;
+  dds::SubscriberQos q = dds::SUBSCRIBER_QOS_DEFAULT;
+  q.partition().push_back(partition.c_str());
+  dds::Subscriber* s = participant_->create_subscriber(q);
+  if (s == nullptr) throw Error("cannot create a DDS subscriber in partition '" + partition + "'");
+  partition_subscribers_.emplace(partition, s);
+  return s;
+}
+
+std::unique_ptr<RawWriter> FastDdsBus::CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                                    const std::string& partition) {
   dds::Topic* t = TopicFor(topic, type);
-  auto writer = std::make_unique<FastWriter>(publisher_, std::string(topic.name), match_log_);
-  dds::DataWriter* w = publisher_->create_datawriter_with_profile(
+  dds::Publisher* publisher = PublisherIn(partition);
+  auto writer = std::make_unique<FastWriter>(publisher, std::string(topic.name), match_log_);
+  dds::DataWriter* w = publisher->create_datawriter_with_profile(
       t, std::string(topic.profile), match_log_ ? writer.get() : nullptr, dds::StatusMask::publication_matched());
   if (w == nullptr) {
     throw Error("cannot create a writer for " + std::string(topic.name) + " with QoS profile '" +
-                std::string(topic.profile) + "'");
+                std::string(topic.profile) + "'" + (partition.empty() ? "" : " in partition '" + partition + "'"));
   }
   writer->Attach(w);
   return writer;
@@ -230,24 +267,26 @@ std::unique_ptr<RawWriter> FastDdsBus::CreateWriter(const TopicSpec& topic, cons
 std::unique_ptr<RawReader> FastDdsBus::CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                                                     RawHandlers handlers) {
   dds::Topic* t = TopicFor(topic, type);
+  const std::string partition = handlers.partition;
+  dds::Subscriber* subscriber = SubscriberIn(partition);
   auto reader = std::make_unique<FastReader>(type, std::move(handlers), std::string(topic.name), match_log_);
   dds::DataReader* r = nullptr;
   if (observer_) {
     dds::DataReaderQos q;
-    if (subscriber_->get_datareader_qos_from_profile(std::string(topic.profile), q) != ReturnCode_t::RETCODE_OK) {
+    if (subscriber->get_datareader_qos_from_profile(std::string(topic.profile), q) != ReturnCode_t::RETCODE_OK) {
       throw Error("no reader QoS profile '" + std::string(topic.profile) + "' for " + std::string(topic.name));
     }
     q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
-    r = subscriber_->create_datareader(t, q, reader.get(), dds::StatusMask::all());
+    r = subscriber->create_datareader(t, q, reader.get(), dds::StatusMask::all());
   } else {
-    r = subscriber_->create_datareader_with_profile(t, std::string(topic.profile), reader.get(),
+    r = subscriber->create_datareader_with_profile(t, std::string(topic.profile), reader.get(),
                                                     dds::StatusMask::all());
   }
   if (r == nullptr) {
     throw Error("cannot create a reader for " + std::string(topic.name) + " with QoS profile '" +
-                std::string(topic.profile) + "'");
+                std::string(topic.profile) + "'" + (partition.empty() ? "" : " in partition '" + partition + "'"));
   }
-  reader->Attach(subscriber_, r);
+  reader->Attach(subscriber, r);
   return reader;
 }
 

@@ -9,6 +9,13 @@
 
 namespace groundcell {
 
+namespace {
+
+/** Whether a reader in partition `reader` gets what a writer in `writer` writes ("*": every one). */
+bool PartitionsMatch(const std::string& reader, const std::string& writer) { return reader == "*" || reader == writer; }
+
+}  // namespace
+
 struct MemoryBus::Reader {
   TopicState* topic = nullptr;
   RawHandlers handlers;
@@ -24,6 +31,7 @@ struct MemoryBus::TopicState {
   struct Kept {
     std::shared_ptr<void> sample;
     int64_t written_ns;  // monotonic, for the writer's lifespan
+    std::string partition;
   };
   std::map<uint64_t, std::deque<Kept>> history;
   const QosProfile* writer_qos = nullptr;
@@ -33,23 +41,27 @@ struct MemoryBus::TopicState {
 
 class MemoryWriter : public RawWriter {
  public:
-  MemoryWriter(MemoryBus& bus, MemoryBus::TopicState& t) : bus_(bus), t_(t) {}
+  MemoryWriter(MemoryBus& bus, MemoryBus::TopicState& t, std::string partition)
+      : bus_(bus), t_(t), partition_(std::move(partition)) {}
   ~MemoryWriter() override {
     std::lock_guard<std::mutex> lock(bus_.mu_);
     --t_.writers;
   }
   bool Write(const void* sample) override {
-    bus_.Deliver(t_, sample);
+    bus_.Deliver(t_, sample, partition_);
     return true;
   }
   int MatchedReaders() const override {
     std::lock_guard<std::mutex> lock(bus_.mu_);
-    return static_cast<int>(t_.readers.size());
+    int n = 0;
+    for (const auto& r : t_.readers) n += PartitionsMatch(r->handlers.partition, partition_) ? 1 : 0;
+    return n;
   }
 
  private:
   MemoryBus& bus_;
   MemoryBus::TopicState& t_;
+  std::string partition_;
 };
 
 class MemoryReader : public RawReader {
@@ -96,11 +108,12 @@ MemoryBus::TopicState& MemoryBus::State(const TopicSpec& topic, const idl::Recor
   return *it->second;
 }
 
-std::unique_ptr<RawWriter> MemoryBus::CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) {
+std::unique_ptr<RawWriter> MemoryBus::CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                                   const std::string& partition) {
   std::lock_guard<std::mutex> lock(mu_);
   TopicState& t = State(topic, type);
   ++t.writers;
-  return std::make_unique<MemoryWriter>(*this, t);
+  return std::make_unique<MemoryWriter>(*this, t, partition);
 }
 
 std::unique_ptr<RawReader> MemoryBus::CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
@@ -124,6 +137,7 @@ std::unique_ptr<RawReader> MemoryBus::CreateReader(const TopicSpec& topic, const
         // under mu_: Deliver() and CheckDeadlines() (maybe on the deadline thread) use this map too
         if (!q.empty()) r->deadline_start[inst] = now;
         for (auto& k : q) {
+          if (!PartitionsMatch(r->handlers.partition, k.partition)) continue;
           if (now - k.written_ns < lifespan) replay.push_back(k.sample);  // expired samples are never delivered
         }
       }
@@ -135,7 +149,7 @@ std::unique_ptr<RawReader> MemoryBus::CreateReader(const TopicSpec& topic, const
   return std::make_unique<MemoryReader>(*this, r);
 }
 
-void MemoryBus::Deliver(TopicState& t, const void* sample) {
+void MemoryBus::Deliver(TopicState& t, const void* sample, const std::string& partition) {
   const uint64_t inst = t.type->key_hash(sample);
   std::vector<std::shared_ptr<Reader>> readers;
   {
@@ -146,13 +160,14 @@ void MemoryBus::Deliver(TopicState& t, const void* sample) {
       std::shared_ptr<void> copy(type->create(), [type](void* p) { type->destroy(p); });
       type->copy(sample, copy.get());
       auto& q = t.history[inst];
-      q.push_back({std::move(copy), MonotonicNowNs()});
+      q.push_back({std::move(copy), MonotonicNowNs(), partition});
       // keep all: up to the resource limit (nothing in memory is ever unacknowledged, so nothing is refused)
       const int limit = t.writer_qos->max_samples_per_instance > 0 ? t.writer_qos->max_samples_per_instance : 1 << 30;
       const int depth = t.writer_qos->history == QosProfile::History::kKeepLast ? t.writer_qos->depth : limit;
       while (static_cast<int>(q.size()) > depth) q.pop_front();
     }
     for (auto& r : t.readers) {
+      if (!PartitionsMatch(r->handlers.partition, partition)) continue;
       r->deadline_start[inst] = MonotonicNowNs();
       readers.push_back(r);
     }

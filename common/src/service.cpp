@@ -22,6 +22,7 @@
 
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/injected_faults.hpp"
@@ -199,6 +200,8 @@ ServiceOptions ParseServiceOptions(int argc, char** argv, std::string_view defau
   app.add_option("--log-dir", o.log_dir, "directory of the JSON-lines log file");
   app.add_option("--cell", o.cell, "cell file")->check(CLI::ExistingFile);
   app.add_option("--heartbeat-ms", o.heartbeat_ms, "heartbeat period")->check(CLI::Range(10, 10000));
+  app.add_option("--pki", o.pki_dir, "DDS Security: the cell's PKI directory (identity: --name); none: plain DDS")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--param", params, "service parameter key=value (repeatable)");
   try {
     app.parse(argc, argv);
@@ -295,11 +298,12 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     FastDdsBusOptions bus_options{o.domain, o.qos_file, "groundcell.participant", o.name};
     bus_options.discovery_listener = &discovery;
     bus_options.observer = observer;
+    bus_options.security = {o.pki_dir, o.name};
     bus_options.match_log = [log](const std::string& line) { log->info("{}", line); };
     FastDdsBus bus(bus_options);
     ServiceContext ctx(o, bus, log);
     ctx.SetPeerJoins(&joins);
-    Writer<groundcell::Heartbeat> heartbeat = bus.Advertise(topics::kHeartbeat);
+    Writer<groundcell::Heartbeat> heartbeat = AdvertiseHeartbeats(bus, o.name);
     const int64_t started = WallNowNs();
     std::unique_ptr<Service> service = make(ctx);
     ctx.SetTick([&service] { service->Tick(); });

@@ -26,6 +26,8 @@
 #include "evaluator_core.hpp"
 #include "gc_records_cyclone.hpp"
 #include "groundcell/cyclone_qos.hpp"
+#include "groundcell/dds_security.hpp"
+#include "groundcell/files.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
@@ -76,7 +78,7 @@ struct Reader {
 
 int main(int argc, char** argv) {
   CLI::App app{"groundcell evaluator (Cyclone DDS)"};
-  std::string name = "evaluator", qos_file = groundcell::DefaultQosFile(), run_dir, log_dir, cell_file;
+  std::string name = "evaluator", qos_file = groundcell::DefaultQosFile(), run_dir, log_dir, cell_file, pki_dir;
   int domain = 0;
   int heartbeat_ms = 100;
   std::vector<std::string> params;
@@ -88,6 +90,8 @@ int main(int argc, char** argv) {
   app.add_option("--cell", cell_file);
   app.add_option("--heartbeat-ms", heartbeat_ms)->check(CLI::Range(10, 10000));
   app.add_option("--param", params);
+  app.add_option("--pki", pki_dir, "DDS Security: the cell's PKI directory (identity: --name); none: plain DDS")
+      ->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   std::map<std::string, std::string> param;
   for (const std::string& p : params) {
@@ -127,8 +131,21 @@ int main(int argc, char** argv) {
     cyclone = (fast.parent_path().parent_path() / ("cyclonedds" + suffix + ".xml")).string();
     if (!std::filesystem::exists(cyclone)) cyclone = groundcell::SourceRoot() + "/qos/cyclonedds.xml";
   }
-  const std::string uri = "file://" + std::filesystem::absolute(cyclone).string();
-  setenv("CYCLONEDDS_URI", uri.c_str(), 0);
+  std::string uri = std::getenv("CYCLONEDDS_URI") != nullptr ? std::getenv("CYCLONEDDS_URI")
+                                                              : "file://" + std::filesystem::absolute(cyclone).string();
+  if (!pki_dir.empty()) {
+    // DDS Security: Cyclone reads its <Security> from one more configuration document
+    const std::string security = log_dir + "/cyclone-security-" + name + ".xml";
+    try {
+      groundcell::WriteFileAtomic(security, groundcell::CycloneSecurityXml({pki_dir, name}));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gc-evaluator: %s\n", e.what());
+      log.Write("error", e.what());
+      return 2;
+    }
+    uri += ",file://" + std::filesystem::absolute(security).string();
+  }
+  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
   log.Write("info", std::string("Cyclone DDS configuration ") + std::getenv("CYCLONEDDS_URI"));
   const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
   if (pp < 0) {
@@ -162,14 +179,20 @@ int main(int argc, char** argv) {
     dds_waitset_attach(waitset, r.entity, r.entity);
     readers.push_back(r);
   }
-  auto writer = [&](const groundcell::TopicSpec& t) {
+  auto writer = [&](const groundcell::TopicSpec& t, dds_entity_t publisher) {
     dds_qos_t* q = groundcell::ToCycloneQos(*qos.Writer(std::string(t.profile)));
-    const dds_entity_t w = dds_create_writer(pp, topic_of(t), q, nullptr);
+    const dds_entity_t w = dds_create_writer(publisher, topic_of(t), q, nullptr);
     dds_delete_qos(q);
     return w;
   };
-  const dds_entity_t evaluations = writer(groundcell::topics::kEvaluationSpec);
-  const dds_entity_t heartbeats = writer(groundcell::topics::kHeartbeatSpec);
+  // heartbeats in the partition of this service's name, which its permissions grant it alone
+  // (groundcell/heartbeats.hpp)
+  dds_qos_t* own = dds_create_qos();
+  dds_qset_partition1(own, name.c_str());
+  const dds_entity_t beats_publisher = dds_create_publisher(pp, own, nullptr);
+  dds_delete_qos(own);
+  const dds_entity_t evaluations = writer(groundcell::topics::kEvaluationSpec, pp);
+  const dds_entity_t heartbeats = beats_publisher < 0 ? beats_publisher : writer(groundcell::topics::kHeartbeatSpec, beats_publisher);
   if (evaluations < 0 || heartbeats < 0) {
     std::fprintf(stderr, "gc-evaluator: writers: %s\n", dds_strretcode(evaluations < 0 ? evaluations : heartbeats));
     return 1;

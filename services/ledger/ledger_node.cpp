@@ -1,6 +1,7 @@
 #include "ledger_node.hpp"
 
 #include "groundcell/clock.hpp"
+#include "groundcell/heartbeats.hpp"
 
 namespace groundcell::ledger {
 
@@ -12,7 +13,7 @@ Ledger::Ledger(ServiceContext& ctx) : ctx_(ctx), core_(ctx.Param("path", ctx.opt
     const idl::RecordTypeInfo* type = idl::FindRecordType(t->type);
     subs_.push_back(ctx.SubscribeRaw(*t, *type, [this, t, type](const void* sample, const SampleInfo&) {
       core_.Record(t->name, *type, sample, WallNowNs());
-    }));
+    }, ObserverPartition(*t)));
   }
 }
 

@@ -5,6 +5,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
 #include "groundcell/deadlines.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/service_cell.hpp"
 
@@ -49,12 +50,27 @@ Watchdog::Watchdog(ServiceContext& ctx)
       core_(stall_ms_),
       state_(ctx.Advertise(topics::kServiceState)),
       verdicts_(ctx.Advertise(topics::kVerdict)) {
-  heartbeats_ = ctx.Subscribe(
-      topics::kHeartbeat,
-      [this](const groundcell::Heartbeat& hb, const SampleInfo& info) {
-        Publish(core_.OnHeartbeat(hb, info.instance, WallNowNs()));
+  // one reader per deployed service, in its own partition: a heartbeat there naming another
+  // service is a forgery (docs/security.md), dropped and logged
+  HeartbeatHandlers h;
+  h.on_beat = [this](const groundcell::Heartbeat& hb, const SampleInfo& info) {
+    Publish(core_.OnHeartbeat(hb, info.instance, WallNowNs()));
+  };
+  h.on_deadline_missed = [this](uint64_t instance) { Publish(core_.OnDeadlineMissed(instance, WallNowNs())); };
+  h.on_forged = [this](const std::string& partition, const groundcell::Heartbeat& hb) {
+    ctx_.log().warn("a heartbeat for {} in {}'s partition: dropped (only {} may beat there)", hb.service().to_string(),
+                    partition, partition);
+  };
+  std::vector<std::string> services = ctx.Deployed();
+  if (services.empty()) {
+    ctx.log().warn("no deployment named (--param deployed=...): heartbeats are read in every partition");
+  }
+  heartbeats_ = SubscribeHeartbeats(
+      [&ctx](std::function<void(const groundcell::Heartbeat&, const SampleInfo&)> on_data,
+             std::function<void(uint64_t)> on_deadline, const std::string& partition) {
+        return ctx.Subscribe(topics::kHeartbeat, std::move(on_data), std::move(on_deadline), partition);
       },
-      [this](uint64_t instance) { Publish(core_.OnDeadlineMissed(instance, WallNowNs())); });
+      services, std::move(h));
   const Stage terminal = FurthestStage(ctx.Deployed());
   if (terminal == STAGE_NONE) {
     ctx.log().warn("no deployment named (--param deployed=...): turns in flight are not followed");

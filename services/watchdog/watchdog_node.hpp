@@ -37,7 +37,7 @@ class Watchdog : public Service {
   std::optional<InflightCore> inflight_;  // absent when the deployment was not named (--param deployed=)
   Writer<groundcell::ServiceState> state_;
   Writer<groundcell::GateVerdict> verdicts_;
-  Subscription heartbeats_;
+  std::vector<Subscription> heartbeats_;  // one per deployed service (groundcell/heartbeats.hpp)
   std::vector<Subscription> turns_;
   /**
    * How late this watchdog has been reading the records it follows (their publication to its

@@ -6,6 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "groundcell/dds_security.hpp"
+
+namespace groundcell {
+struct CellConfig;
+}
 namespace groundcell::launcher {
 struct Manifest;
 }
@@ -16,7 +21,18 @@ namespace groundcell::cli {
 struct MeshLocation {
   int domain = 0;
   std::string run_dir;
+  /** DDS Security's PKI to join with ("": the running mesh's, from its state file, else the default cell's). */
+  std::string pki_dir;
+  /** Plain DDS, for a mesh started with `up --insecure`. */
+  bool insecure = false;
 };
+
+/**
+ * The identity `who` (cli, console-NAME) takes to join the mesh at `where`: plain DDS with
+ * `insecure` or when the running mesh is plain, `where.pki_dir` when given, else the running
+ * mesh's PKI, else the default cell's when it has one.
+ */
+DdsIdentity ClientIdentity(const MeshLocation& where, const std::string& who);
 
 struct UpOptions {
   MeshLocation where;
@@ -27,6 +43,12 @@ struct UpOptions {
   /** This host's share of the manifest (docs/hosts.md); empty = every service. */
   std::vector<std::string> services;
   double timeout_s = 20.0;
+  /** DDS Security's PKI ("": DefaultPkiDir of the cell, made or completed by EnsurePki). */
+  std::string pki_dir;
+  /** Plain DDS: any participant on the domain can act as any gate. For debugging only; `status` says so. */
+  bool insecure = false;
+  /** Approvers whose console identities the PKI must also hold (run's scripted console). */
+  std::vector<std::string> consoles;
 };
 int Up(const UpOptions& o);
 
@@ -51,6 +73,7 @@ int Status(const StatusOptions& o);
 
 struct EchoOptions {
   int domain = 0;
+  DdsIdentity security;
   std::string topic;
   std::string qos_file;
   int count = 0;          // 0 = until interrupted / timeout
@@ -61,6 +84,7 @@ int Echo(const EchoOptions& o);
 
 struct DiscoveryOptions {
   int domain = 0;
+  DdsIdentity security;
   std::string qos_file;
   double timeout_s = 0;  // 0 = until interrupted
 };
@@ -155,6 +179,14 @@ struct PkiOptions {
 int Pki(const PkiOptions& o);
 /** <source>/.groundcell/pki/<cell id>. */
 std::string DefaultPkiDir(const std::string& cell_id);
+/**
+ * Makes the cell's PKI in `dir`, or completes it: an identity for every one of `services`, for
+ * the web console, for each of the cell's approvers and of `consoles` (console-NAME), for the
+ * supervisor and the command line, each permitted what MeshIdentities grants (re-issued when its
+ * grants changed). A revoked identity is not issued again (Error naming it). What it did, or "".
+ */
+std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
+                      const std::vector<std::string>& consoles);
 
 /** Prints every topic with its record type and QoS (Markdown with `markdown`). */
 int Topics(const std::string& qos_file, bool markdown);

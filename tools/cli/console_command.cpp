@@ -56,6 +56,7 @@ int Console(const ConsoleOptions& o) {
   w.token_file = cell.approver_tokens;
   w.approvers = cell.approvers;
   w.run_for_s = o.run_for_s;
+  w.security = ClientIdentity(o.where, "console-web");
   return console::RunWebConsole(w);
 }
 

@@ -87,6 +87,7 @@ int Discovery(const DiscoveryOptions& o) {
   Printer printer(MonotonicNowNs());
   try {
     FastDdsBusOptions bo{o.domain, o.qos_file, "groundcell.participant", "discovery"};
+    bo.security = o.security;
     bo.discovery_listener = &printer;
     FastDdsBus bus(bo);
     const auto start = std::chrono::steady_clock::now();

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/qos.hpp"
 
@@ -34,7 +35,9 @@ int Echo(const EchoOptions& o) {
   std::condition_variable cv;
   int received = 0;
   try {
-    FastDdsBus bus({o.domain, o.qos_file, "groundcell.participant", "echo"});
+    FastDdsBusOptions bo{o.domain, o.qos_file, "groundcell.participant", "echo"};
+    bo.security = o.security;
+    FastDdsBus bus(bo);
     RawHandlers h;
     h.on_data = [&](const void* sample, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(mu);
@@ -46,6 +49,7 @@ int Echo(const EchoOptions& o) {
       ++received;
       cv.notify_all();
     };
+    h.partition = ObserverPartition(*topic);
     Subscription sub = bus.CreateReader(*topic, *type, std::move(h));
     const auto start = std::chrono::steady_clock::now();
     for (;;) {

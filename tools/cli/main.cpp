@@ -12,6 +12,19 @@ namespace {
 
 using groundcell::cli::MeshLocation;
 
+std::string pki_dir_opt;
+bool insecure_opt = false;
+
+/** `--pki`, `--insecure`; `makes`: the command makes the PKI when it is not there (up, run). */
+void AddSecurity(CLI::App* cmd, bool makes = false) {
+  CLI::Option* pki = cmd->add_option(
+      "--pki", pki_dir_opt,
+      makes ? "DDS Security: the cell's PKI, made or completed here (default .groundcell/pki/CELL)"
+            : "DDS Security: the cell's PKI (default: the mesh's, else .groundcell/pki/CELL)");
+  if (!makes) pki->check(CLI::ExistingDirectory);
+  cmd->add_flag("--insecure", insecure_opt, "plain DDS, no authentication or encryption: for debugging only");
+}
+
 void AddLocation(CLI::App* cmd, MeshLocation& where, int& domain_opt, std::string& run_dir_opt) {
   cmd->add_option("--domain", domain_opt, "DDS domain ID (default GROUNDCELL_DOMAIN or 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--run-dir", run_dir_opt, "run directory (default GROUNDCELL_RUN_DIR or /tmp/groundcell-UID/domain-N)");
@@ -30,6 +43,7 @@ int main(int argc, char** argv) {
   groundcell::cli::UpOptions up;
   up.manifest = groundcell::SourceRoot() + "/deploy/cell.yaml";
   CLI::App* up_cmd = app.add_subcommand("up", "start the mesh: one supervised process per service of the manifest");
+  AddSecurity(up_cmd, true);
   AddLocation(up_cmd, up.where, domain, run_dir);
   up_cmd->add_option("--manifest", up.manifest, "deployment manifest")->capture_default_str();
   up_cmd->add_option("--cell", up.cell, "cell file passed to every service");
@@ -52,6 +66,7 @@ int main(int argc, char** argv) {
 
   groundcell::cli::EchoOptions echo;
   CLI::App* echo_cmd = app.add_subcommand("echo", "print the records of a topic as JSON lines, field by field");
+  AddSecurity(echo_cmd);
   echo_cmd->add_option("topic", echo.topic, "topic name, e.g. gc/heartbeat")->required();
   echo_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
   echo_cmd->add_option("--count", echo.count, "stop after N records")->check(CLI::Range(1, 100000000));
@@ -62,12 +77,14 @@ int main(int argc, char** argv) {
   groundcell::cli::DiscoveryOptions discovery;
   CLI::App* discovery_cmd =
       app.add_subcommand("discovery", "print what DDS discovery sees (participants, readers, writers) as JSON lines");
+  AddSecurity(discovery_cmd);
   discovery_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
   discovery_cmd->add_option("--timeout", discovery.timeout_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
   discovery_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::SayOptions say;
   CLI::App* say_cmd = app.add_subcommand("say", "say an instruction to the running mesh and print the outcome record");
+  AddSecurity(say_cmd);
   say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply); - reads it from stdin")
       ->required();
   AddLocation(say_cmd, say.where, domain, run_dir);
@@ -95,6 +112,7 @@ int main(int argc, char** argv) {
   groundcell::cli::RunOptions run;
   run.manifest = up.manifest;
   CLI::App* run_cmd = app.add_subcommand("run", "start the mesh, replay a suite, write report.md and report.json");
+  AddSecurity(run_cmd, true);
   run_cmd->add_option("suite", run.suite, "suite file")->required();
   AddLocation(run_cmd, run.where, domain, run_dir);
   run_cmd->add_option("--out", run.out_dir, "report directory (default: out/<suite name>)");
@@ -123,6 +141,7 @@ int main(int argc, char** argv) {
 
   groundcell::cli::ConsoleOptions console;
   CLI::App* console_cmd = app.add_subcommand("console", "serve the web approval console (localhost by default)");
+  AddSecurity(console_cmd);
   AddLocation(console_cmd, console.where, domain, run_dir);
   console_cmd->add_option("--port", console.port, "TCP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
   console_cmd->add_option("--bind", console.bind, "address to listen on")->capture_default_str();
@@ -175,6 +194,9 @@ int main(int argc, char** argv) {
   try {
     where.domain = domain >= 0 ? domain : groundcell::DefaultDomain();
     where.run_dir = run_dir.empty() ? groundcell::DefaultRunDir(where.domain) : run_dir;
+    where.pki_dir = pki_dir_opt;
+    where.insecure = insecure_opt;
+    if (where.insecure && !where.pki_dir.empty()) throw groundcell::Error("--insecure and --pki: choose one");
   } catch (const groundcell::Error& e) {
     std::fprintf(stderr, "groundcell: %s\n", e.what());
     return 2;
@@ -182,6 +204,8 @@ int main(int argc, char** argv) {
   if (*up_cmd) {
     up.where = where;
     up.qos_file = qos;
+    up.pki_dir = where.pki_dir;
+    up.insecure = where.insecure;
     return groundcell::cli::Up(up);
   }
   if (*down_cmd) {
@@ -195,11 +219,13 @@ int main(int argc, char** argv) {
   if (*echo_cmd) {
     echo.domain = where.domain;
     echo.qos_file = qos;
+    echo.security = groundcell::cli::ClientIdentity(where, "cli");
     return groundcell::cli::Echo(echo);
   }
   if (*discovery_cmd) {
     discovery.domain = where.domain;
     discovery.qos_file = qos;
+    discovery.security = groundcell::cli::ClientIdentity(where, "cli");
     return groundcell::cli::Discovery(discovery);
   }
   if (*say_cmd) {

@@ -45,6 +45,13 @@ void PrintTable(const MeshState& st) {
   const int64_t now = WallNowNs();
   std::printf("mesh on domain %d, run dir %s, supervisor pid %d: %s\n", st.domain, st.run_dir.c_str(),
               st.supervisor_pid, st.phase.c_str());
+  if (st.pki_dir.empty()) {
+    std::printf("*** SECURITY OFF (up --insecure): plain DDS; any participant on domain %d can read every record and "
+                "act as any gate ***\n",
+                st.domain);
+  } else {
+    std::printf("security: DDS Security on (PKI-DH, access control, AES-GCM-GMAC), PKI %s\n", st.pki_dir.c_str());
+  }
   std::printf("%-20s %8s %10s %12s %9s  %s\n", "SERVICE", "PID", "UPTIME", "HEARTBEAT", "RESTARTS", "STATE");
   for (const auto& r : st.services) {
     const std::string pid = r.pid > 0 ? std::to_string(r.pid) : "-";
@@ -112,6 +119,7 @@ int Up(const UpOptions& o) {
   launcher::Manifest manifest;
   std::vector<std::string> deployed;  // the whole deployment, of which this host runs a share
   std::string cell;
+  std::string pki_dir;
   try {
     manifest = launcher::LoadManifest(o.manifest);
     const std::vector<std::string> share = HostShare(manifest, o.services);
@@ -126,6 +134,11 @@ int Up(const UpOptions& o) {
     if (!std::filesystem::is_regular_file(cell_file)) throw Error(cell_file + ": no such cell file");
     const CellConfig loaded = LoadCell(cell_file);
     cell = std::filesystem::absolute(cell_file).string();
+    if (!o.insecure) {
+      pki_dir = std::filesystem::absolute(o.pki_dir.empty() ? DefaultPkiDir(loaded.id) : o.pki_dir).string();
+      const std::string said = EnsurePki(pki_dir, loaded, deployed, o.consoles);
+      if (!said.empty()) std::fprintf(stderr, "groundcell up: %s\n", said.c_str());
+    }
     if (!std::filesystem::is_regular_file(o.qos_file)) throw Error(o.qos_file + ": no such QoS profile file");
     const QosLibrary qos = QosLibrary::LoadFastDdsXml(o.qos_file);
     // the transport enforces the cell's budgets only if the topics' profiles carry them
@@ -160,7 +173,14 @@ int Up(const UpOptions& o) {
   }
   std::filesystem::create_directories(o.where.run_dir + "/logs");
   launcher::SupervisorOptions so{o.where.domain, std::filesystem::absolute(o.where.run_dir).string(),
-                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir(), {}, deployed};
+                                 std::filesystem::absolute(o.qos_file).string(), cell, BinDir(), {}, deployed,
+                                 pki_dir};
+  if (o.insecure) {
+    std::fprintf(stderr,
+                 "groundcell up: WARNING: --insecure: plain DDS on domain %d; any participant on it can read every "
+                 "record and act as any gate (for debugging only)\n",
+                 o.where.domain);
+  }
   for (const std::string& r : o.frame_roots) {
     if (!std::filesystem::is_directory(r)) {
       std::fprintf(stderr, "groundcell up: --frame-root %s: no such directory\n", r.c_str());
@@ -283,6 +303,8 @@ int Status(const StatusOptions& o) {
     j["domain"] = st->domain;
     j["phase"] = st->phase;
     j["supervisor_pid"] = st->supervisor_pid;
+    j["security"] = st->pki_dir.empty() ? nlohmann::ordered_json{{"on", false}, {"mode", "insecure"}}
+                                        : nlohmann::ordered_json{{"on", true}, {"pki", st->pki_dir}};
     j["services"] = nlohmann::ordered_json::array();
     for (const auto& r : st->services) {
       nlohmann::ordered_json s;

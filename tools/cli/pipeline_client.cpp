@@ -7,6 +7,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
 #include "groundcell/hashing.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
@@ -46,25 +47,18 @@ bool EndsTurn(const Observed& o, Stage terminal) {
 
 }  // namespace
 
-PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage)
+PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage, DdsIdentity security)
     : terminal_stage_(terminal_stage),
       entry_window_([&] {
         const QosProfile* w = QosLibrary::LoadFastDdsXml(qos_file).Writer(std::string(topics::kInstruction.spec->profile));
         return w != nullptr ? w->max_samples_per_instance : -1;
       }()),
       bus_(std::make_unique<FastDdsBus>(
-          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true})) {
+          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true, nullptr, {},
+                            std::move(security)})) {
   instructions_ = bus_->Advertise(topics::kInstruction);
   answers_ = bus_->Advertise(topics::kAnswer);
   playback_ = bus_->Advertise(topics::kPlayback);
-  heartbeat_sub_ = bus_->Subscribe(topics::kHeartbeat, [this](const groundcell::Heartbeat& hb, const SampleInfo&) {
-    if (hb.health() != HEALTH_STATE_RUNNING) return;
-    std::lock_guard<std::mutex> lock(mu_);
-    std::vector<Beat>& b = beats_[hb.service().to_string()];
-    b.push_back({hb.pid(), WallNowNs()});
-    if (b.size() > 64) b.erase(b.begin(), b.begin() + 32);
-    cv_.notify_all();
-  });
   scene_sub_ = bus_->Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     std::lock_guard<std::mutex> lock(mu_);
     scenes_[s.playback_id()].emplace(s.frame_index(), s);
@@ -83,7 +77,10 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
 PipelineClient::~PipelineClient() {
   // endpoints first: they belong to the bus's participant
   subs_.clear();
-  heartbeat_sub_ = {};
+  {
+    std::lock_guard<std::mutex> lock(heartbeat_mu_);
+    heartbeat_subs_.clear();
+  }
   scene_sub_ = {};
   instructions_ = {};
   answers_ = {};
@@ -281,6 +278,22 @@ std::vector<Observed> PipelineClient::RecordsOf(uint64_t root) {
 
 std::optional<int64_t> PipelineClient::AwaitHeartbeat(const std::string& service, int64_t since_wall_ns,
                                                       double timeout_s, uint32_t not_pid) {
+  {
+    // heard only in the service's own partition (groundcell/heartbeats.hpp), from the first wait on
+    std::lock_guard<std::mutex> hb_lock(heartbeat_mu_);
+    if (heartbeat_subs_.count(service) == 0) {
+      HeartbeatHandlers h;
+      h.on_beat = [this](const groundcell::Heartbeat& hb, const SampleInfo&) {
+        if (hb.health() != HEALTH_STATE_RUNNING) return;
+        std::lock_guard<std::mutex> lock(mu_);
+        std::vector<Beat>& b = beats_[hb.service().to_string()];
+        b.push_back({hb.pid(), WallNowNs()});
+        if (b.size() > 64) b.erase(b.begin(), b.begin() + 32);
+        cv_.notify_all();
+      };
+      heartbeat_subs_[service] = std::move(SubscribeHeartbeats(*bus_, {service}, std::move(h)).front());
+    }
+  }
   std::unique_lock<std::mutex> lock(mu_);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {

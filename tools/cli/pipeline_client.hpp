@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "groundcell/dds_security.hpp"
 #include "groundcell/deadlines.hpp"
 #include "groundcell/fastdds_bus.hpp"
 
@@ -51,7 +52,8 @@ struct TurnResult {
 class PipelineClient {
  public:
   /** `terminal_stage`: the furthest deployed gate, whose output ends a turn that passes it. */
-  PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage);
+  /** `security`: the identity it joins the mesh as (`cli` of the mesh's PKI; none: plain DDS). */
+  PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage, DdsIdentity security = {});
   ~PipelineClient();
 
   /**
@@ -110,7 +112,8 @@ class PipelineClient {
   Writer<groundcell::PlaybackRequest> playback_;
   std::vector<Subscription> subs_;  // one per watched topic, in WatchedTopics() order
   Subscription scene_sub_;
-  Subscription heartbeat_sub_;
+  std::mutex heartbeat_mu_;  // before mu_, never while holding it
+  std::map<std::string, Subscription> heartbeat_subs_;  // per service, made by its first AwaitHeartbeat
   struct Beat {
     uint32_t pid = 0;
     int64_t received_wall_ns = 0;

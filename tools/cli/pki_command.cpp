@@ -1,6 +1,14 @@
 // `groundcell pki init | regen NAME | revoke NAME | list`: the cell's DDS Security PKI
 // (tools/pki, docs/security.md).
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "groundcell/cell_config.hpp"
@@ -12,6 +20,47 @@
 namespace groundcell::cli {
 
 std::string DefaultPkiDir(const std::string& cell_id) { return SourceRoot() + "/.groundcell/pki/" + cell_id; }
+
+std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
+                      const std::vector<std::string>& consoles) {
+  pki::PkiOptions p;
+  p.dir = std::filesystem::absolute(dir).lexically_normal().string();
+  p.cell_id = cell.VersionString();
+  std::vector<std::string> approvers = cell.approvers;
+  for (const auto& c : consoles) {
+    if (std::find(approvers.begin(), approvers.end(), c) == approvers.end()) approvers.push_back(c);
+  }
+  const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, approvers);
+  // meshes started at once (parallel tests, two `run`s) make or complete the PKI one at a time
+  std::filesystem::create_directories(std::filesystem::path(p.dir).parent_path());
+  const std::string lock_file = p.dir + ".lock";
+  const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd < 0 || ::flock(fd, LOCK_EX) != 0) throw Error(lock_file + ": cannot lock: " + std::strerror(errno));
+  struct Unlock {
+    int fd;
+    ~Unlock() { ::close(fd); }
+  } unlock{fd};
+  std::string said;
+  if (!std::filesystem::exists(p.dir + "/ca.key")) {
+    const auto ids = pki::Init(p, specs);
+    return "made the cell's PKI in " + p.dir + ": a CA and " + std::to_string(ids.size()) + " identities";
+  }
+  const std::vector<std::string> revoked = pki::Revoked(p.dir);
+  // the evaluator last: a new identity must not sort below it (its subject is re-chosen then)
+  std::vector<const pki::IdentitySpec*> order;
+  for (const auto& s : specs) order.push_back(&s);
+  std::stable_partition(order.begin(), order.end(), [](const pki::IdentitySpec* s) { return s->name != "evaluator"; });
+  for (const pki::IdentitySpec* s : order) {
+    if (pki::Grants(p, *s)) continue;
+    if (std::find(revoked.begin(), revoked.end(), s->name) != revoked.end()) {
+      throw Error(p.dir + ": identity '" + s->name + "' was revoked; issue it a new one with `groundcell pki regen " +
+                  s->name + "`");
+    }
+    pki::Regenerate(p, *s);
+    said += (said.empty() ? "issued in " + p.dir + ": " : ", ") + s->name;
+  }
+  return said;
+}
 
 int Pki(const PkiOptions& o) {
   CellConfig cell;

@@ -105,7 +105,11 @@ int Run(const RunOptions& o) {
   std::filesystem::remove_all(run_dir);
 
   UpOptions up;
-  up.where = {o.where.domain, run_dir};
+  up.where = o.where;
+  up.where.run_dir = run_dir;
+  up.pki_dir = o.where.pki_dir;
+  up.insecure = o.where.insecure;
+  up.consoles = {o.approver};
   up.manifest = o.manifest;
   up.cell = o.cell;
   up.qos_file = o.qos_file;
@@ -131,7 +135,9 @@ int Run(const RunOptions& o) {
     for (const auto& s : st->services) local.push_back(s.name);
   }
   const Stage deployed = FurthestStage(services);
-  PipelineClient client(o.where.domain, o.qos_file, deployed);
+  MeshLocation mesh = o.where;
+  mesh.run_dir = run_dir;
+  PipelineClient client(o.where.domain, o.qos_file, deployed, ClientIdentity(mesh, "cli"));
   // the other hosts' services must be up too: each is heard beating before the first case
   for (const std::string& s : services) {
     if (std::find(local.begin(), local.end(), s) != local.end()) continue;
@@ -158,7 +164,8 @@ int Run(const RunOptions& o) {
           const SuiteScene& again = scenes.at(dir);
           const uint64_t playback = client.Play(dialogue, again.frames.recording, again.frames.file, 0, 0, 2);
           client.AwaitScene(playback, o.case_timeout_s);
-        });
+        },
+        ClientIdentity(mesh, "console-" + o.approver).pki_dir);
     if (!approvals->WaitReady(15.0)) {
       std::fprintf(stderr, "groundcell run: the approval gate did not answer the scripted console's discovery in 15 s\n");
       return 1;

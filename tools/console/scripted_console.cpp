@@ -9,11 +9,12 @@
 namespace groundcell::console {
 
 ScriptedConsole::ScriptedConsole(int domain, const std::string& qos_file, std::string approver,
-                                 ObserveAgain observe_again)
+                                 ObserveAgain observe_again, const std::string& pki_dir)
     : approver_(std::move(approver)),
       observe_again_(std::move(observe_again)),
       bus_(std::make_unique<FastDdsBus>(
-          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "console-scripted", nullptr, false})) {
+          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "console-scripted", nullptr, false, nullptr, {},
+                            DdsIdentity{pki_dir, "console-" + approver_}})) {
   decisions_ = bus_->Advertise(topics::kApprovalDecision);
   requests_ = bus_->Subscribe(topics::kApprovalRequest,
                               [this](const groundcell::ApprovalRequest& r, const SampleInfo&) { OnRequest(r); });

@@ -25,7 +25,9 @@ class ScriptedConsole {
   /** Called (from the console's thread) to observe scene directory `scene` again for dialogue `dialogue`. */
   using ObserveAgain = std::function<void(const std::string& dialogue, const std::string& scene)>;
 
-  ScriptedConsole(int domain, const std::string& qos_file, std::string approver, ObserveAgain observe_again);
+  /** `pki_dir`: DDS Security, as identity console-<approver> of that PKI; "": plain DDS. */
+  ScriptedConsole(int domain, const std::string& qos_file, std::string approver, ObserveAgain observe_again,
+                  const std::string& pki_dir = "");
   ~ScriptedConsole();
   ScriptedConsole(const ScriptedConsole&) = delete;
   ScriptedConsole& operator=(const ScriptedConsole&) = delete;

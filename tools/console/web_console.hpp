@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "groundcell/dds_security.hpp"
+
 namespace groundcell::console {
 
 struct WebConsoleOptions {
@@ -22,6 +24,8 @@ struct WebConsoleOptions {
   std::vector<std::string> approvers;  // the cell's approvers
   /** Stop after this many seconds (0: until SIGINT or SIGTERM). */
   double run_for_s = 0;
+  /** The DDS Security identity it joins as (console-web of the cell's PKI); none: plain DDS. */
+  DdsIdentity security;
 };
 
 /** Serves until interrupted; returns the exit code (2 for bad input, 1 when it cannot serve). */

@@ -16,7 +16,7 @@ std::string StateFile(const std::string& run_dir) { return run_dir + "/mesh.json
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ServiceRuntime, name, exec, pid, started_wall_ns, restarts, state, last_exit,
                                    last_heartbeat_wall_ns, heartbeat_pid, stall_kills, last_stall)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MeshState, supervisor_pid, domain, manifest, cell, run_dir, started_wall_ns,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MeshState, supervisor_pid, domain, manifest, cell, run_dir, pki_dir, started_wall_ns,
                                    updated_wall_ns, phase, message, services)
 
 void WriteMeshState(const MeshState& s) {

@@ -29,6 +29,8 @@ struct MeshState {
   std::string manifest;
   std::string cell;
   std::string run_dir;
+  /** DDS Security: the PKI every participant of the mesh authenticates with; empty: plain DDS (`up --insecure`). */
+  std::string pki_dir;
   int64_t started_wall_ns = 0;
   int64_t updated_wall_ns = 0;
   std::string phase = "starting";    // starting | up | failed | stopping | stopped

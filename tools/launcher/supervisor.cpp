@@ -17,6 +17,7 @@
 #include "groundcell/clock.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/logging.hpp"
 #include "groundcell/run_paths.hpp"
 
@@ -126,6 +127,7 @@ int Supervisor::Run() {
   st.manifest = manifest_.file;
   st.cell = options_.cell;
   st.run_dir = options_.run_dir;
+  st.pki_dir = options_.pki_dir;
   st.started_wall_ns = WallNowNs();
 
   // every service knows the whole deployment (the watchdog: where a turn ends), also the
@@ -152,6 +154,10 @@ int Supervisor::Run() {
       l.args.push_back("--cell");
       l.args.push_back(options_.cell);
     }
+    if (!options_.pki_dir.empty()) {
+      l.args.push_back("--pki");
+      l.args.push_back(options_.pki_dir);
+    }
     l.args.push_back("--param");
     l.args.push_back("deployed=" + deployed);
     if (!options_.frame_roots.empty()) {
@@ -169,15 +175,23 @@ int Supervisor::Run() {
   std::mutex hb_mu;
   std::map<std::string, std::pair<int64_t, int>> last_hb;  // service -> (wall ns, pid)
   std::unique_ptr<FastDdsBus> bus;
-  Subscription hb_sub;
+  std::vector<Subscription> hb_sub;
+  std::vector<std::string> beating;  // this host's services: each heard only in its own partition
+  for (const ServiceSpec& spec : manifest_.services) beating.push_back(spec.name);
   auto join = [&] {
-    hb_sub.reset();
+    hb_sub.clear();
     bus = std::make_unique<FastDdsBus>(
-        FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor"});
-    hb_sub = bus->Subscribe(topics::kHeartbeat, [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
+        FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor", nullptr, false,
+                          nullptr, {}, DdsIdentity{options_.pki_dir, "supervisor"}});
+    HeartbeatHandlers h;
+    h.on_beat = [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(hb_mu);
       last_hb[hb.service().to_string()] = {WallNowNs(), static_cast<int>(hb.pid())};
-    });
+    };
+    h.on_forged = [&](const std::string& partition, const groundcell::Heartbeat& hb) {
+      log->warn("a heartbeat for {} in {}'s partition: dropped", hb.service().to_string(), partition);
+    };
+    hb_sub = SubscribeHeartbeats(*bus, beating, std::move(h));
   };
   join();
   // A stopped service (SIGSTOP) silent this long is killed and restarted before its peers' lease
@@ -355,7 +369,7 @@ int Supervisor::Run() {
     }
   }
   if (running() > 0) reap(0);
-  hb_sub.reset();
+  hb_sub.clear();
   bus.reset();
   CleanSharedMemory();
   st.phase = "stopped";

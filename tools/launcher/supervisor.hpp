@@ -20,6 +20,8 @@ struct SupervisorOptions {
   std::vector<std::string> frame_roots;  // more directories perception may read recordings from
   /** The whole deployment when this supervisor runs one host's share of it; empty: its manifest's services. */
   std::vector<std::string> deployed;
+  /** DDS Security: the cell's PKI, each service's identity its name, the supervisor's `supervisor`; empty: plain DDS (--insecure). */
+  std::string pki_dir;
 };
 
 /** Absolute path of a manifest `exec` entry, or Error when it is not an executable file. */

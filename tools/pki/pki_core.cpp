@@ -10,9 +10,11 @@
 #include <openssl/x509.h>
 #include <openssl/x509v3.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -21,6 +23,7 @@
 
 #include "groundcell/error.hpp"
 #include "groundcell/files.hpp"
+#include "groundcell/lineage_keys.hpp"
 #include "groundcell/topics.hpp"
 
 namespace groundcell::pki {
@@ -246,11 +249,31 @@ std::string TopicList(const std::vector<std::string>& topics) {
   return s + "</topics>";
 }
 
-std::string PermissionsXml(const PkiOptions& o, const IdentitySpec& spec, const std::string& subject) {
+/** What identity `spec` may do, as its permissions document's allow_rule. */
+std::string AllowRule(const PkiOptions& o, const IdentitySpec& spec) {
+  // heartbeats: each identity writes gc/heartbeat only in the partition of its own name
+  // (groundcell/heartbeats.hpp); every other topic in the default partition
+  const std::string hb(topics::kHeartbeatSpec.name);
+  std::vector<std::string> publishes;
+  bool beats = false;
+  for (const auto& t : spec.publishes) {
+    if (t == hb) beats = true;
+    else publishes.push_back(t);
+  }
+  bool reads_beats = false;
+  for (const auto& t : spec.subscribes) reads_beats = reads_beats || t == hb || t == "gc/*";
+  auto partition = [](const std::string& p) { return "<partitions><partition>" + Escape(p) + "</partition></partitions>"; };
   std::string rule = "        <allow_rule>\n          " + Domains(o) + "\n";
-  if (!spec.publishes.empty()) rule += "          <publish>" + TopicList(spec.publishes) + "</publish>\n";
+  if (!publishes.empty()) rule += "          <publish>" + TopicList(publishes) + "</publish>\n";
+  if (beats) rule += "          <publish>" + TopicList({hb}) + partition(spec.name) + "</publish>\n";
   if (!spec.subscribes.empty()) rule += "          <subscribe>" + TopicList(spec.subscribes) + "</subscribe>\n";
+  if (reads_beats) rule += "          <subscribe>" + TopicList({hb}) + partition("*") + "</subscribe>\n";
   rule += "        </allow_rule>\n";
+  return rule;
+}
+
+std::string PermissionsXml(const PkiOptions& o, const IdentitySpec& spec, const std::string& subject) {
+  const std::string rule = AllowRule(o, spec);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
          "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
          "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd\">\n"
@@ -336,9 +359,10 @@ Json MakeIdentity(const Layout& l, const PkiOptions& o, const IdentitySpec& spec
   const std::string xml = PermissionsXml(o, spec, subject);
   WriteFileAtomic(l.perm_xml(spec.name), xml, 0644);
   WriteFileAtomic(l.perm_p7s(spec.name), SignText(xml, ca, ca_key), 0644);
+  MakeLineageKeys(l.dir, spec.name);  // what it signs its work with, above DDS
   Json j{{"name", spec.name},       {"role", spec.role},       {"subject", subject},
          {"serial", SerialHex(c.get())}, {"guid_prefix", GuidPrefixOf(c.get())},
-         {"publishes", spec.publishes}, {"subscribes", spec.subscribes}};
+         {"publishes", spec.publishes}, {"subscribes", spec.subscribes}, {"allow_rule", AllowRule(o, spec)}};
   if (out_cert != nullptr) *out_cert = std::move(c);
   return j;
 }
@@ -366,6 +390,30 @@ std::string LowestCn(const PkiOptions& o, const std::string& base, const std::st
 
 }  // namespace
 
+std::vector<std::string> ReadsOf(const std::string& who) {
+  // what each node subscribes to (services/*/ *_node.cpp, tools/console, tools/launcher); the
+  // observers (watchdog, ledger, evaluator, the command line) account for every record and read all
+  static const std::map<std::string, std::vector<std::string>> kReads = {
+      {"language_proposer", {"gc/instruction", "gc/answer", "gc/verdict"}},
+      {"schema_gate",
+       {"gc/instruction", "gc/answer", "gc/verdict", "gc/candidate", "gc/grounded", "gc/fresh", "gc/proposal",
+        "gc/projected"}},
+      {"perception", {"gc/playback"}},
+      {"grounding_gate", {"gc/instruction", "gc/answer", "gc/intent", "gc/scene", "gc/verdict"}},
+      {"freshness_gate", {"gc/grounded", "gc/scene"}},
+      {"precondition_gate", {"gc/fresh", "gc/scene"}},
+      {"geometry_gate", {"gc/proposal", "gc/scene"}},
+      {"approval_gate",
+       {"gc/instruction", "gc/answer", "gc/intent", "gc/fresh", "gc/projected", "gc/approval_decision", "gc/playback",
+        "gc/scene"}},
+      {"controller_stub", {"gc/fresh", "gc/projected", "gc/sent", "gc/scene"}},
+      {"supervisor", {"gc/heartbeat"}},
+  };
+  if (who.rfind("console-", 0) == 0) return {"gc/approval_request", "gc/approval_audit"};
+  const auto it = kReads.find(who);
+  return it == kReads.end() ? std::vector<std::string>{"gc/*"} : it->second;
+}
+
 std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers) {
   std::vector<IdentitySpec> out;
   auto publishes_of = [](const std::string& who) {
@@ -385,9 +433,12 @@ std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& service
     }
     return t;
   };
-  for (const auto& s : services) out.push_back({s, "service", publishes_of(s), {"gc/*"}});
-  for (const auto& a : approvers) out.push_back({"console-" + a, "console", publishes_of("console-" + a), {"gc/*"}});
-  out.push_back({"cli", "cli", publishes_of("cli"), {"gc/*"}});
+  for (const auto& s : services) out.push_back({s, "service", publishes_of(s), ReadsOf(s)});
+  std::vector<std::string> consoles{"console-web"};  // `groundcell console`: every approver signs in to it
+  for (const auto& a : approvers) consoles.push_back("console-" + a);
+  for (const auto& c : consoles) out.push_back({c, "console", publishes_of(c), ReadsOf(c)});
+  out.push_back({"supervisor", "supervisor", {}, ReadsOf("supervisor")});
+  out.push_back({"cli", "cli", publishes_of("cli"), ReadsOf("cli")});
   return out;
 }
 
@@ -484,7 +535,37 @@ void Revoke(const PkiOptions& o, const std::string& name) {
   const Cert ca = LoadCert(l.ca_pem());
   WriteCrl(l, index, ca.get(), ca_key.get());
   WriteFileAtomic(l.index(), index.dump(2) + "\n", 0644);
-  for (const std::string& f : {l.key(name), l.cert(name), l.perm_xml(name), l.perm_p7s(name)}) fs::remove(f);
+  for (const std::string& f : {l.key(name), l.cert(name), l.perm_xml(name), l.perm_p7s(name),
+                               LineageKeyFile(l.dir, name), LineagePublicFile(l.dir, name)}) {
+    fs::remove(f);
+  }
+}
+
+std::vector<std::string> Revoked(const std::string& dir) {
+  const Layout l = LayoutOf(dir);
+  const Json index = LoadIndex(l);
+  std::set<std::string> current;
+  for (const auto& j : index.at("identities")) current.insert(j.at("name"));
+  std::vector<std::string> out;
+  for (const auto& j : index.at("revoked")) {
+    const std::string n = j.at("name");
+    if (current.count(n) == 0 && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  }
+  return out;
+}
+
+bool Grants(const PkiOptions& o, const IdentitySpec& spec) {
+  const Layout l = LayoutOf(o.dir);
+  const Json index = LoadIndex(l);
+  PkiOptions as_made = o;
+  as_made.domain_min = index.at("domains").at(0);
+  as_made.domain_max = index.at("domains").at(1);
+  for (const auto& j : index.at("identities")) {
+    if (j.at("name") != spec.name) continue;
+    return j.value("allow_rule", "") == AllowRule(as_made, spec) && fs::exists(l.key(spec.name)) &&
+           fs::exists(LineageKeyFile(l.dir, spec.name));
+  }
+  return false;
 }
 
 std::vector<Identity> List(const std::string& dir) {
@@ -493,38 +574,6 @@ std::vector<Identity> List(const std::string& dir) {
   const Json index = LoadIndex(l);
   for (const auto& j : index.at("identities")) out.push_back(IdentityOf(l, j));
   return out;
-}
-
-std::vector<std::pair<std::string, std::string>> FastDdsProperties(const std::string& dir, const std::string& name) {
-  const Layout l = LayoutOf(dir);
-  if (!fs::exists(l.key(name))) throw Error(l.key(name) + ": no identity '" + name + "' in this PKI");
-  const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
-  return {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
-          {auth + "identity_ca", "file://" + l.ca_pem()},
-          {auth + "identity_certificate", "file://" + l.cert(name)},
-          {auth + "private_key", "file://" + l.key(name)},
-          {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-          {access + "permissions_ca", "file://" + l.ca_pem()},
-          {access + "governance", "file://" + l.governance_p7s()},
-          {access + "permissions", "file://" + l.perm_p7s(name)},
-          {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
-}
-
-std::string CycloneSecurityXml(const std::string& dir, const std::string& name) {
-  const Layout l = LayoutOf(dir);
-  if (!fs::exists(l.key(name))) throw Error(l.key(name) + ": no identity '" + name + "' in this PKI");
-  // the plugin libraries by their plain names: Debian's libddsc finds them in its private directory
-  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\"><Security>"
-         "<Authentication><Library path=\"dds_security_auth\" initFunction=\"init_authentication\" "
-         "finalizeFunction=\"finalize_authentication\"/><IdentityCA>file://" + l.ca_pem() +
-         "</IdentityCA><IdentityCertificate>file://" + l.cert(name) + "</IdentityCertificate><PrivateKey>file://" +
-         l.key(name) + "</PrivateKey></Authentication>"
-         "<Cryptographic><Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" "
-         "finalizeFunction=\"finalize_crypto\"/></Cryptographic>"
-         "<AccessControl><Library path=\"dds_security_ac\" initFunction=\"init_access_control\" "
-         "finalizeFunction=\"finalize_access_control\"/><PermissionsCA>file://" + l.ca_pem() +
-         "</PermissionsCA><Governance>file://" + l.governance_p7s() + "</Governance><Permissions>file://" +
-         l.perm_p7s(name) + "</Permissions></AccessControl></Security></Domain></CycloneDDS>\n";
 }
 
 std::string GuidPrefixHex(const std::string& certificate_pem_file) {

@@ -40,10 +40,14 @@ struct PkiOptions {
 };
 
 /**
- * The identities of a mesh: every service of the manifest (`services`), one console per
- * approver of the cell, the command line (`cli`, also `groundcell run`'s own participants), each
- * publishing what the topic table lets it publish.
+ * The identities of a mesh: every service of the manifest (`services`), the web console
+ * (`console-web`) and one console per approver of the cell, the supervisor (it reads
+ * heartbeats only), the command line (`cli`, also `groundcell run`'s own participants), each
+ * publishing what the topic table lets it publish and reading what ReadsOf names.
  */
+/** The topics identity `who` may subscribe to: what its node reads; `gc/*` for the observers (watchdog, ledger, evaluator, cli). */
+std::vector<std::string> ReadsOf(const std::string& who);
+
 std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers);
 
 /**
@@ -60,17 +64,14 @@ Identity Regenerate(const PkiOptions& o, const IdentitySpec& spec);
 /** Revokes identity `name`: its serial goes to the CRL, its key, certificate and permissions are deleted. */
 void Revoke(const PkiOptions& o, const std::string& name);
 
+/** Identities revoked and not issued again (`groundcell pki regen NAME` issues one again). */
+std::vector<std::string> Revoked(const std::string& dir);
+
+/** Whether `o.dir` holds identity `spec.name` with a key, permitted exactly what `spec` says (its allow rule). */
+bool Grants(const PkiOptions& o, const IdentitySpec& spec);
+
 /** The identities in `dir` (its index, pki.json). */
 std::vector<Identity> List(const std::string& dir);
-
-/**
- * Fast DDS participant properties for identity `name` of the PKI in `dir` (the builtin PKI-DH,
- * Access-Permissions and AES-GCM-GMAC plugins, with file:// URIs), for FastDdsBusOptions::properties.
- */
-std::vector<std::pair<std::string, std::string>> FastDdsProperties(const std::string& dir, const std::string& name);
-
-/** Cyclone DDS's <Security> configuration for identity `name`, a fragment for CYCLONEDDS_URI. */
-std::string CycloneSecurityXml(const std::string& dir, const std::string& name);
 
 /** The 6 leading octets of the DDS Security participant GUID prefix for `subject_der` (0x80 | SHA-256[0..5]). */
 std::string GuidPrefixHex(const std::string& certificate_pem_file);

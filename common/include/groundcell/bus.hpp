@@ -27,6 +27,12 @@ struct SampleInfo {
 struct RawHandlers {
   std::function<void(const void* sample, const SampleInfo&)> on_data;
   std::function<void(uint64_t instance)> on_deadline_missed;
+  /**
+   * The DDS partition the reader is in: "" the default one; "*" every one. A reader in one
+   * partition gets only what writers in that partition write, and DDS Security's permissions can
+   * grant a partition to one identity alone (the heartbeats: docs/security.md).
+   */
+  std::string partition;
 };
 
 class RawWriter {
@@ -86,8 +92,9 @@ class Bus {
  public:
   virtual ~Bus() = default;
 
-  /** Type-erased writer for `topic`, whose records are of `type`. Throws Error on failure. */
-  virtual std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) = 0;
+  /** Type-erased writer for `topic`, whose records are of `type`, in `partition` ("" the default). Throws Error on failure. */
+  virtual std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                                  const std::string& partition = "") = 0;
   /** Type-erased reader. Throws Error on failure. */
   virtual std::unique_ptr<RawReader> CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                                                   RawHandlers handlers) = 0;
@@ -95,16 +102,17 @@ class Bus {
   virtual std::string_view Kind() const = 0;
 
   template <class T>
-  Writer<T> Advertise(const Topic<T>& topic) {
-    return Writer<T>(CreateWriter(*topic.spec, CheckedType<T>(*topic.spec)));
+  Writer<T> Advertise(const Topic<T>& topic, const std::string& partition = "") {
+    return Writer<T>(CreateWriter(*topic.spec, CheckedType<T>(*topic.spec), partition));
   }
 
   template <class T>
   Subscription Subscribe(const Topic<T>& topic, std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
-                         std::function<void(uint64_t)> on_deadline_missed = {}) {
+                         std::function<void(uint64_t)> on_deadline_missed = {}, const std::string& partition = "") {
     RawHandlers h;
     h.on_data = [f = std::move(on_data)](const void* p, const SampleInfo& i) { f(*static_cast<const T*>(p), i); };
     h.on_deadline_missed = std::move(on_deadline_missed);
+    h.partition = partition;
     return CreateReader(*topic.spec, CheckedType<T>(*topic.spec), std::move(h));
   }
 

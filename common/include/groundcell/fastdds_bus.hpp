@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "groundcell/bus.hpp"
+#include "groundcell/dds_security.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -36,8 +37,10 @@ struct FastDdsBusOptions {
   bool observer = false;
   /** Optional: told each time a reader or writer of this participant matches or unmatches a remote one. */
   std::function<void(const std::string& line)> match_log = nullptr;
-  /** Participant properties on top of the profile's: DDS Security's dds.sec.* (tools/pki, docs/security.md). */
+  /** Participant properties on top of the profile's. */
   std::vector<std::pair<std::string, std::string>> properties = {};
+  /** The DDS Security identity this participant takes (docs/security.md); none: plain DDS. */
+  DdsIdentity security = {};
 };
 
 /**
@@ -52,7 +55,8 @@ class FastDdsBus : public Bus {
   explicit FastDdsBus(const FastDdsBusOptions& options);
   ~FastDdsBus() override;
 
-  std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) override;
+  std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                          const std::string& partition = "") override;
   std::unique_ptr<RawReader> CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                                           RawHandlers handlers) override;
   std::string_view Kind() const override { return "fastdds"; }
@@ -61,11 +65,16 @@ class FastDdsBus : public Bus {
 
  private:
   eprosima::fastdds::dds::Topic* TopicFor(const TopicSpec& topic, const idl::RecordTypeInfo& type);
+  /** The publisher (subscriber) of a partition, made on first use; "": the default partition's. */
+  eprosima::fastdds::dds::Publisher* PublisherIn(const std::string& partition);
+  eprosima::fastdds::dds::Subscriber* SubscriberIn(const std::string& partition);
 
   std::mutex mu_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;    // the default partition
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
   bool observer_ = false;
   std::function<void(const std::string&)> match_log_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;

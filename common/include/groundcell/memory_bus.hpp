@@ -19,7 +19,8 @@ class MemoryBus : public Bus {
   explicit MemoryBus(QosLibrary qos);
   ~MemoryBus() override;
 
-  std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type) override;
+  std::unique_ptr<RawWriter> CreateWriter(const TopicSpec& topic, const idl::RecordTypeInfo& type,
+                                          const std::string& partition = "") override;
   std::unique_ptr<RawReader> CreateReader(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                                           RawHandlers handlers) override;
   std::string_view Kind() const override { return "memory"; }
@@ -37,7 +38,7 @@ class MemoryBus : public Bus {
  private:
   friend class MemoryWriter;
   friend class MemoryReader;
-  void Deliver(TopicState& topic, const void* sample);
+  void Deliver(TopicState& topic, const void* sample, const std::string& partition);
   void Remove(Reader* reader);
   TopicState& State(const TopicSpec& topic, const idl::RecordTypeInfo& type);
 

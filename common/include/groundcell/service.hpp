@@ -38,6 +38,7 @@ struct ServiceOptions {
   std::string run_dir;
   std::string cell;
   int heartbeat_ms = 100;
+  std::string pki_dir;  // DDS Security: the cell's PKI, the identity is `name` (docs/security.md); empty: plain
   std::map<std::string, std::string> params;  // --param key=value, service-specific
 };
 
@@ -121,11 +122,11 @@ class ServiceContext {
   /** A service-specific parameter, or `fallback` when absent. */
   std::string Param(const std::string& key, const std::string& fallback) const;
 
-  /** Subscribes with the handler run under the service mutex (one callback at a time). */
+  /** Subscribes with the handler run under the service mutex (one callback at a time); in `partition` ("" the default). */
   template <class T>
   Subscription Subscribe(const Topic<T>& topic,
                          std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
-                         std::function<void(uint64_t)> on_deadline_missed = {}) {
+                         std::function<void(uint64_t)> on_deadline_missed = {}, const std::string& partition = "") {
     using Handler = std::function<void(const T&, const SampleInfo&)>;
     auto deliver = [this](const Handler& f, const T& s, const SampleInfo& i) {
       inputs_waiting_.fetch_add(1, std::memory_order_relaxed);
@@ -154,12 +155,14 @@ class ServiceContext {
         if (!stopping_) f(inst);
       };
     }
-    return bus_.Subscribe(topic, std::move(guarded), std::move(guarded_deadline));
+    return bus_.Subscribe(topic, std::move(guarded), std::move(guarded_deadline), partition);
   }
   /** Type-erased subscription (tools and the ledger, which handle every record type). */
   Subscription SubscribeRaw(const TopicSpec& topic, const idl::RecordTypeInfo& type,
-                            std::function<void(const void*, const SampleInfo&)> on_data) {
+                            std::function<void(const void*, const SampleInfo&)> on_data,
+                            const std::string& partition = "") {
     RawHandlers h;
+    h.partition = partition;
     h.on_data = [this, f = std::move(on_data)](const void* s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       if (stopping_) return;

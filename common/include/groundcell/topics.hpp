@@ -55,7 +55,7 @@ inline constexpr TopicSpec kExecutedSpec{"gc/executed", "Execution", "pipeline",
 inline constexpr TopicSpec kEvaluationSpec{"gc/evaluation", "Evaluation", "pipeline", "evaluator", "pipeline hop"};
 inline constexpr TopicSpec kVerdictSpec{"gc/verdict", "GateVerdict", "verdict",
                                         "schema_gate,grounding_gate,freshness_gate,precondition_gate,geometry_gate,"
-                                        "approval_gate,watchdog",
+                                        "approval_gate,controller_stub,watchdog",
                                         "terminal outcomes: reliable, deep, none may be dropped"};
 inline constexpr TopicSpec kPlaybackSpec{"gc/playback", "PlaybackRequest", "playback", "cli,suite_runner",
                                          "a request to play a recording: transient-local so a restarted perception "
@@ -69,7 +69,8 @@ inline constexpr TopicSpec kHeartbeatSpec{"gc/heartbeat", "Heartbeat", "heartbea
 inline constexpr TopicSpec kServiceStateSpec{"gc/service_state", "ServiceState", "service_state", "watchdog",
                                              "keyed per service, last state kept for late joiners"};
 inline constexpr TopicSpec kSecuritySpec{"gc/security", "SecurityEvent", "security",
-                                         "schema_gate,approval_gate,controller_stub",
+                                         "perception,schema_gate,grounding_gate,freshness_gate,precondition_gate,"
+                                         "geometry_gate,approval_gate,controller_stub",
                                          "audit: reliable, transient-local, deep"};
 inline constexpr TopicSpec kBenchPingSpec{"gc/bench/ping", "BenchRecord", "bench", "bench", "benchmark only"};
 inline constexpr TopicSpec kBenchPongSpec{"gc/bench/pong", "BenchRecord", "bench", "bench", "benchmark only"};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "groundcell/clock.hpp"
+#include "groundcell/heartbeats.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/memory_bus.hpp"
 #include "groundcell/provenance.hpp"
@@ -26,7 +27,14 @@ class WatchdogNodeTest : public ::testing::Test {
     states_sub_ = bus_.Subscribe(topics::kServiceState,
                                  [this](const groundcell::ServiceState& s, const SampleInfo&) { states_.push_back(s); });
     watchdog_ = std::make_unique<Watchdog>(ctx_);
-    heartbeats_ = bus_.Advertise(topics::kHeartbeat);
+  }
+  /** Sends `hb` as its service does: in the partition of its name (groundcell/heartbeats.hpp). */
+  void Beat(const groundcell::Heartbeat& hb) { BeatAs(hb.service().to_string(), hb); }
+  /** Sends `hb` in the partition of `service`, as a participant holding that service's key could. */
+  void BeatAs(const std::string& service, const groundcell::Heartbeat& hb) {
+    Writer<groundcell::Heartbeat>& w = beats_[service];
+    if (!w.valid()) w = AdvertiseHeartbeats(bus_, service);
+    w.Write(hb);
   }
 
   static ServiceOptions Options(const std::string& deployed) {
@@ -41,12 +49,12 @@ class WatchdogNodeTest : public ::testing::Test {
   std::vector<groundcell::ServiceState> states_;
   Subscription states_sub_;
   std::unique_ptr<Watchdog> watchdog_;
-  Writer<groundcell::Heartbeat> heartbeats_;
+  std::map<std::string, Writer<groundcell::Heartbeat>> beats_;
 };
 
 TEST_F(WatchdogNodeTest, HeartbeatThenDeadline) {
   EXPECT_EQ(bus_.Published("gc/service_state"), 0u);
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
   ASSERT_EQ(states_.size(), 1u);
   EXPECT_EQ(states_[0].service().to_string(), "ledger");
   EXPECT_EQ(states_[0].service_key(), ServiceKeyOf("ledger").value());
@@ -55,7 +63,7 @@ TEST_F(WatchdogNodeTest, HeartbeatThenDeadline) {
   EXPECT_EQ(states_[0].last_seq(), 1u);
 
   // a second heartbeat in time changes nothing
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 2, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 2, HEALTH_STATE_RUNNING, WallNowNs(), 100));
   EXPECT_EQ(states_.size(), 1u);
 
   const int64_t now = MonotonicNowNs();
@@ -74,15 +82,15 @@ TEST_F(WatchdogNodeTest, HeartbeatThenDeadline) {
   EXPECT_EQ(states_.size(), 2u);
 
   // back
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 3, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 3, HEALTH_STATE_RUNNING, WallNowNs(), 100));
   ASSERT_EQ(states_.size(), 3u);
   EXPECT_EQ(states_[2].previous(), HEALTH_STATE_LOST);
   EXPECT_EQ(states_[2].health(), HEALTH_STATE_ALIVE);
 }
 
 TEST_F(WatchdogNodeTest, CleanStopIsNotLost) {
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 2, HEALTH_STATE_STOPPING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 2, HEALTH_STATE_STOPPING, WallNowNs(), 100));
   ASSERT_EQ(states_.size(), 2u);
   EXPECT_EQ(states_[1].health(), HEALTH_STATE_STOPPED);
   bus_.CheckDeadlines(MonotonicNowNs() + 300 * kMs);
@@ -90,9 +98,9 @@ TEST_F(WatchdogNodeTest, CleanStopIsNotLost) {
 }
 
 TEST_F(WatchdogNodeTest, LateJoinerSeesCurrentStatePerService) {
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
-  heartbeats_.Write(MakeHeartbeat("planner", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
-  heartbeats_.Write(MakeHeartbeat("planner", STAGE_NONE, 2, HEALTH_STATE_STOPPING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("planner", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("planner", STAGE_NONE, 2, HEALTH_STATE_STOPPING, WallNowNs(), 100));
   std::map<std::string, HealthState> late;
   Subscription sub = bus_.Subscribe(topics::kServiceState, [&](const groundcell::ServiceState& s, const SampleInfo&) {
     late[s.service().to_string()] = s.health();
@@ -103,16 +111,16 @@ TEST_F(WatchdogNodeTest, LateJoinerSeesCurrentStatePerService) {
 }
 
 TEST_F(WatchdogNodeTest, WorkWaitingLongerThanAnyBudgetIsStalledThoughHeartbeatsCome) {
-  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
   Progress busy;
   busy.SetPending(3, MonotonicNowNs() - 5000 * kMs);  // the oldest of 3 inputs has waited 5 s
-  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 2, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
+  Beat(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 2, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
   ASSERT_EQ(states_.size(), 2u);
   EXPECT_EQ(states_[1].health(), HEALTH_STATE_STALLED);
   EXPECT_EQ(states_[1].pending(), 3u);
   EXPECT_GE(states_[1].oldest_pending_ms(), 5000u);
   busy.SetPending(0, 0);
-  heartbeats_.Write(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 3, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
+  Beat(MakeHeartbeat("grounding_gate", STAGE_GROUNDING, 3, HEALTH_STATE_RUNNING, WallNowNs(), 100, &busy));
   ASSERT_EQ(states_.size(), 3u);
   EXPECT_EQ(states_[2].health(), HEALTH_STATE_ALIVE);
   EXPECT_EQ(states_[2].detail().to_string(), "progressing again");
@@ -160,7 +168,7 @@ TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALostGateEndsInGateUnavailable
 
 TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALiveGateEndsInDeadlineMissed) {
   // running since before the instruction was said, and never lost
-  heartbeats_.Write(
+  Beat(
       MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 10'000'000'000, 100));
   instructions_.Write(Said("d2", 400));
   instructions_.Write(Said("d3", 0));  // still within its budget: left alone
@@ -174,12 +182,12 @@ TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnALiveGateEndsInDeadlineMissed)
 TEST_F(WatchdogTurnTest, AnUnansweredTurnWaitingOnAGateRestartedMeanwhileEndsInGateUnavailable) {
   // alive now, but a new process that started after the instruction was said: the earlier one,
   // which held it, is gone (kill -9 and a restart faster than the heartbeat deadline)
-  heartbeats_.Write(
+  Beat(
       MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 10'000'000'000, 100));
   groundcell::Heartbeat restarted =
       MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs() - 100'000'000, 100);
   restarted.pid(restarted.pid() + 1);
-  heartbeats_.Write(restarted);
+  Beat(restarted);
   instructions_.Write(Said("d4", 400));
   watchdog_->Tick();
   ASSERT_EQ(verdicts_.size(), 1u);
@@ -204,8 +212,37 @@ TEST_F(WatchdogTurnTest, ATurnThatEndedIsNotClosedAgain) {
 
 TEST_F(WatchdogNodeTest, NoCallbacksAfterBeginStop) {
   ctx_.BeginStop();
-  heartbeats_.Write(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  Beat(MakeHeartbeat("ledger", STAGE_NONE, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
   EXPECT_TRUE(states_.empty());
+}
+
+}  // namespace
+}  // namespace groundcell::watchdog
+
+namespace groundcell::watchdog {
+namespace {
+
+// A participant holding schema_gate's key beats in schema_gate's partition only: a heartbeat
+// there that names language_proposer is dropped, so a stopped proposer stays lost and a second
+// PID never shows for it (docs/security.md).
+TEST_F(WatchdogTurnTest, AHeartbeatNamingAnotherServiceInAServicesPartitionIsDropped) {
+  for (uint64_t seq = 1; seq <= 20; ++seq) {
+    groundcell::Heartbeat forged = MakeHeartbeat("language_proposer", STAGE_PROPOSER, seq, HEALTH_STATE_RUNNING,
+                                                 WallNowNs() - 10'000'000'000, 100);
+    forged.pid(4242);
+    BeatAs("schema_gate", forged);
+  }
+  for (const auto& s : states_) EXPECT_NE(s.service().to_string(), "language_proposer") << s.detail();
+  // the proposer never beat: an unanswered turn waiting on it finds it not running
+  instructions_.Write(Said("d-forged", 400));
+  watchdog_->Tick();
+  ASSERT_EQ(verdicts_.size(), 1u);
+  EXPECT_EQ(verdicts_[0].reason(), REASON_GATE_UNAVAILABLE) << verdicts_[0].detail();
+  // its own heartbeat, in its own partition, counts
+  Beat(MakeHeartbeat("language_proposer", STAGE_PROPOSER, 1, HEALTH_STATE_RUNNING, WallNowNs(), 100));
+  ASSERT_FALSE(states_.empty());
+  EXPECT_EQ(states_.back().service().to_string(), "language_proposer");
+  EXPECT_NE(states_.back().pid(), 4242u);
 }
 
 }  // namespace

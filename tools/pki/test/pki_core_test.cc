@@ -61,14 +61,47 @@ TEST_F(PkiTest, PermissionsFollowThePublishersOfTheTopicTable) {
   EXPECT_FALSE(has(of("cli"), "gc/heartbeat"));
 }
 
+// Each identity beats only in the partition of its own name; perception reads only playback
+// requests; the gates read what their nodes subscribe to; the observers and the supervisor read
+// every service's heartbeats.
+TEST_F(PkiTest, HeartbeatsAreGrantedInTheIdentitysOwnPartitionAndReadersOnlyWhatTheyRead) {
+  const auto ids = Init(o_, MeshIdentities({"perception", "geometry_gate", "watchdog"}, {}));
+  auto perms = [&](const std::string& n) {
+    for (const Identity& id : ids) {
+      if (id.name == n) return VerifySigned(id.permissions_p7s, o_.dir + "/ca.pem");
+    }
+    ADD_FAILURE() << "no identity " << n;
+    return std::string();
+  };
+  const std::string geometry = perms("geometry_gate");
+  EXPECT_NE(geometry.find("<publish><topics><topic>gc/heartbeat</topic></topics><partitions><partition>geometry_gate"
+                          "</partition></partitions></publish>"),
+            std::string::npos)
+      << geometry;
+  EXPECT_EQ(geometry.find("<partition>watchdog</partition>"), std::string::npos);
+  EXPECT_NE(geometry.find("<subscribe><topics><topic>gc/proposal</topic><topic>gc/scene</topic></topics></subscribe>"),
+            std::string::npos)
+      << geometry;
+  EXPECT_EQ(geometry.find("gc/*"), std::string::npos) << "a gate reads only its inputs";
+  EXPECT_EQ(ReadsOf("perception"), std::vector<std::string>{"gc/playback"});
+  const std::string watchdog = perms("watchdog");
+  EXPECT_NE(watchdog.find("<subscribe><topics><topic>gc/heartbeat</topic></topics><partitions><partition>*"), std::string::npos)
+      << watchdog;
+  const std::string cli = perms("cli");
+  EXPECT_EQ(cli.find("<publish><topics><topic>gc/heartbeat"), std::string::npos) << "the CLI never beats";
+  EXPECT_NE(perms("supervisor").find("<subscribe><topics><topic>gc/heartbeat</topic></topics></subscribe>"),
+            std::string::npos);
+}
+
 TEST_F(PkiTest, InitMakesSignedDocumentsAndIdentitiesTheCaVouchesFor) {
   const auto ids = Init(o_, Specs());
-  ASSERT_EQ(ids.size(), 7u);  // five services, one console, the CLI
+  ASSERT_EQ(ids.size(), 9u);  // five services, the web console and one approver's, the supervisor, the CLI
   EXPECT_EQ(Mode(o_.dir + "/ca.key"), 0600u);
   EXPECT_NE(VerifySigned(o_.dir + "/governance.p7s", o_.dir + "/ca.pem").find("<domain_access_rules>"),
             std::string::npos);
   for (const Identity& id : ids) {
     EXPECT_EQ(Mode(id.key), 0600u) << id.key;
+    EXPECT_EQ(Mode(o_.dir + "/identities/" + id.name + ".lineage.key"), 0600u) << id.name << "'s lineage key";
     EXPECT_EQ(CheckIdentity(id.certificate, o_.dir), "") << id.name;
     const std::string perms = VerifySigned(id.permissions_p7s, o_.dir + "/ca.pem");
     EXPECT_NE(perms.find("<subject_name>" + id.subject + "</subject_name>"), std::string::npos) << perms;
@@ -122,7 +155,7 @@ TEST_F(PkiTest, RegenerateAndRevokeTouchOneIdentity) {
   Revoke(o_, "schema_gate");
   EXPECT_FALSE(std::filesystem::exists(o_.dir + "/identities/schema_gate.key"));
   EXPECT_NE(CheckIdentity(o_.dir + "/schema_gate.pem.kept", o_.dir).find("revoked"), std::string::npos);
-  EXPECT_EQ(List(o_.dir).size(), 6u);
+  EXPECT_EQ(List(o_.dir).size(), 8u);
   EXPECT_THROW(Revoke(o_, "schema_gate"), Error);
 }
 
