@@ -188,6 +188,8 @@ TEST_F(RogueTest, AnUnauthenticatedParticipantSeesNothingAndGetsNothingAccepted)
               "for 3 s\n",
               peer.exit_code, reached);
   EXPECT_EQ(reached, 0);
+  // it wrote all along and no reader of the mesh ever matched one of its writers
+  EXPECT_NE(peer.err.find("write completed 0 of"), std::string::npos) << peer.err;
   const auto st = nlohmann::json::parse(Cli({"status", "--json"}).out);
   for (const auto& s : st.at("services")) EXPECT_EQ(s.at("state"), "running") << s.dump();
 }
