@@ -96,17 +96,27 @@ bool PipelineClient::WaitReady(double timeout_s, const std::vector<std::string>&
   for (const std::string& s : deployed) readers += static_cast<int>(kReaders.count(s));
   readers = std::max(readers, 1);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    bool ok = instructions_.MatchedReaders() >= readers && answers_.MatchedReaders() >= readers;
-    // the proposer's and the schema gate's outputs must reach us before we publish
-    for (size_t i = 0; i < subs_.size() && ok; ++i) {
-      const Stage s = WatchedTopics()[i].stage;
-      if (s == STAGE_NONE || (s != STAGE_EVALUATOR && s <= terminal_stage_)) ok = subs_[i]->MatchedWriters() > 0;
+  for (;;) {
+    std::string missing;
+    auto lacks = [&](const std::string& what) { missing += (missing.empty() ? "" : "; ") + what; };
+    if (instructions_.MatchedReaders() < readers) {
+      lacks("gc/instruction: " + std::to_string(instructions_.MatchedReaders()) + " of " + std::to_string(readers) + " readers");
     }
-    if (ok) return true;
+    if (answers_.MatchedReaders() < readers) {
+      lacks("gc/answer: " + std::to_string(answers_.MatchedReaders()) + " of " + std::to_string(readers) + " readers");
+    }
+    // the proposer's and the schema gate's outputs must reach us before we publish
+    for (size_t i = 0; i < subs_.size(); ++i) {
+      const Stage s = WatchedTopics()[i].stage;
+      if ((s == STAGE_NONE || (s != STAGE_EVALUATOR && s <= terminal_stage_)) && subs_[i]->MatchedWriters() == 0) {
+        lacks(std::string(WatchedTopics()[i].topic->name) + ": no writer");
+      }
+    }
+    unmatched_ = missing;
+    if (missing.empty()) return true;
+    if (std::chrono::steady_clock::now() >= end) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return false;
 }
 
 bool PipelineClient::WaitForPerception(double timeout_s) {

@@ -63,6 +63,8 @@ class PipelineClient {
    * its lifespan (250 ms for instructions), so "one reader" is not ready.
    */
   bool WaitReady(double timeout_s, const std::vector<std::string>& deployed = {});
+  /** After WaitReady returned false: which endpoints had not matched ("gc/instruction: 5 of 6 readers; ..."). */
+  const std::string& Unmatched() const { return unmatched_; }
 
   /**
    * Publishes an instruction (turn 1 of `dialogue`); returns its ID. A write the transport
@@ -112,6 +114,7 @@ class PipelineClient {
   Writer<groundcell::PlaybackRequest> playback_;
   std::vector<Subscription> subs_;  // one per watched topic, in WatchedTopics() order
   Subscription scene_sub_;
+  std::string unmatched_;   // WaitReady's last account
   std::mutex heartbeat_mu_;  // before mu_, never while holding it
   std::map<std::string, Subscription> heartbeat_subs_;  // per service, made by its first AwaitHeartbeat
   struct Beat {

@@ -148,7 +148,7 @@ int Run(const RunOptions& o) {
     }
   }
   if (!client.WaitReady(15.0, services)) {
-    std::fprintf(stderr, "groundcell run: the gates did not answer discovery in 15 s\n");
+    std::fprintf(stderr, "groundcell run: the gates did not answer discovery in 15 s (%s)\n", client.Unmatched().c_str());
     return 1;
   }
 
@@ -255,7 +255,9 @@ int Run(const RunOptions& o) {
       cr.fault = fault->Finish();
       fault.reset();
       // a restarted service is a new participant: the next case starts once the path is whole again
-      if (!client.WaitReady(15.0, services)) cr.why.push_back("the gates did not answer discovery within 15 s after the fault");
+      if (!client.WaitReady(15.0, services)) {
+        cr.why.push_back("the gates did not answer discovery within 15 s after the fault (" + client.Unmatched() + ")");
+      }
     }
     // a late decision comes after the turn ended, and belongs to this case: wait for it, and for
     // the approval gate's audit of every decision the console made

@@ -127,7 +127,8 @@ int Say(const SayOptions& options) {
                          : o.dialogue;
   PipelineClient client(o.where.domain, o.qos_file, furthest, ClientIdentity(o.where, "cli"));
   if (!client.WaitReady(10.0, services)) {
-    std::fprintf(stderr, "groundcell say: the language proposer and schema gate did not answer discovery in 10 s\n");
+    std::fprintf(stderr, "groundcell say: the language proposer and schema gate did not answer discovery in 10 s (%s)\n",
+                 client.Unmatched().c_str());
     return 1;
   }
   if (frames) {
