@@ -168,6 +168,18 @@ TEST_F(CliInputTest, ConsoleAndTokenRefuseWhatTheyCannotTrust) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// A --pki that is a file: `up` stops with exit 2 naming it, and writes nothing beside it.
+TEST_F(CliInputTest, UpRefusesAPkiThatIsNotADirectory) {
+  const std::string file = dir_ + "/not-a-dir";
+  std::ofstream(file) << "x";
+  const auto r = Cli({"up", "--pki", file});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pki " + file), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file + ".lock"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/run/mesh.json")) << "nothing started";
+}
+
 TEST_F(CliInputTest, PkiNeverOverwritesACaAndNamesWhatItCannotFind) {
   const std::string pki = dir_ + "/pki";
   auto r = Cli({"pki", "list", "--dir", pki});

@@ -180,7 +180,6 @@ FastDdsBus::FastDdsBus(const FastDdsBusOptions& options)
     throw Error(file + ": no participant profile '" + options.participant_profile + "'");
   }
   if (!options.participant_name.empty()) pqos.name(options.participant_name);
-  for (const auto& [name, value] : options.properties) pqos.properties().properties().emplace_back(name, value);
   for (const auto& [name, value] : FastDdsSecurityProperties(options.security)) {
     pqos.properties().properties().emplace_back(name, value);
   }

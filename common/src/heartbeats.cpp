@@ -1,32 +1,29 @@
 #include "groundcell/heartbeats.hpp"
 
 #include <memory>
+#include <utility>
 
 namespace groundcell {
 
 std::vector<Subscription> SubscribeHeartbeats(const HeartbeatSubscribe& subscribe, const std::vector<std::string>& services,
                                               HeartbeatHandlers handlers) {
   auto h = std::make_shared<HeartbeatHandlers>(std::move(handlers));
+  std::function<void(uint64_t)> on_deadline;
+  if (h->on_deadline_missed) on_deadline = [h](uint64_t instance) { h->on_deadline_missed(instance); };
+  // (service, partition): no service named, one reader in every partition that checks nothing
+  std::vector<std::pair<std::string, std::string>> readers;
+  for (const std::string& s : services) readers.emplace_back(s, HeartbeatPartition(s));
+  if (readers.empty()) readers.emplace_back("", "*");
   std::vector<Subscription> out;
-  if (services.empty()) {
-    std::function<void(uint64_t)> on_deadline;
-    if (h->on_deadline_missed) on_deadline = [h](uint64_t instance) { h->on_deadline_missed(instance); };
-    out.push_back(subscribe([h](const groundcell::Heartbeat& hb, const SampleInfo& info) { if (h->on_beat) h->on_beat(hb, info); },
-                            std::move(on_deadline), "*"));
-    return out;
-  }
-  for (const std::string& service : services) {
-    const std::string partition = HeartbeatPartition(service);
+  for (const auto& [service, partition] : readers) {
     auto on_data = [h, service, partition](const groundcell::Heartbeat& hb, const SampleInfo& info) {
-      if (hb.service() != service) {
+      if (!service.empty() && hb.service() != service) {
         if (h->on_forged) h->on_forged(partition, hb);
         return;
       }
       if (h->on_beat) h->on_beat(hb, info);
     };
-    std::function<void(uint64_t)> on_deadline;
-    if (h->on_deadline_missed) on_deadline = [h](uint64_t instance) { h->on_deadline_missed(instance); };
-    out.push_back(subscribe(std::move(on_data), std::move(on_deadline), partition));
+    out.push_back(subscribe(std::move(on_data), on_deadline, partition));
   }
   return out;
 }

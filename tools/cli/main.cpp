@@ -12,11 +12,8 @@ namespace {
 
 using groundcell::cli::MeshLocation;
 
-std::string pki_dir_opt;
-bool insecure_opt = false;
-
 /** `--pki`, `--insecure`; `makes`: the command makes the PKI when it is not there (up, run). */
-void AddSecurity(CLI::App* cmd, bool makes = false) {
+void AddSecurity(CLI::App* cmd, std::string& pki_dir_opt, bool& insecure_opt, bool makes = false) {
   CLI::Option* pki = cmd->add_option(
       "--pki", pki_dir_opt,
       makes ? "DDS Security: the cell's PKI, made or completed here (default .groundcell/pki/CELL)"
@@ -38,12 +35,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int domain = -1;
   std::string run_dir;
+  std::string pki_dir;
+  bool insecure = false;
   std::string qos = groundcell::DefaultQosFile();
 
   groundcell::cli::UpOptions up;
   up.manifest = groundcell::SourceRoot() + "/deploy/cell.yaml";
   CLI::App* up_cmd = app.add_subcommand("up", "start the mesh: one supervised process per service of the manifest");
-  AddSecurity(up_cmd, true);
+  AddSecurity(up_cmd, pki_dir, insecure, true);
   AddLocation(up_cmd, up.where, domain, run_dir);
   up_cmd->add_option("--manifest", up.manifest, "deployment manifest")->capture_default_str();
   up_cmd->add_option("--cell", up.cell, "cell file passed to every service");
@@ -66,7 +65,7 @@ int main(int argc, char** argv) {
 
   groundcell::cli::EchoOptions echo;
   CLI::App* echo_cmd = app.add_subcommand("echo", "print the records of a topic as JSON lines, field by field");
-  AddSecurity(echo_cmd);
+  AddSecurity(echo_cmd, pki_dir, insecure);
   echo_cmd->add_option("topic", echo.topic, "topic name, e.g. gc/heartbeat")->required();
   echo_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
   echo_cmd->add_option("--count", echo.count, "stop after N records")->check(CLI::Range(1, 100000000));
@@ -77,14 +76,14 @@ int main(int argc, char** argv) {
   groundcell::cli::DiscoveryOptions discovery;
   CLI::App* discovery_cmd =
       app.add_subcommand("discovery", "print what DDS discovery sees (participants, readers, writers) as JSON lines");
-  AddSecurity(discovery_cmd);
+  AddSecurity(discovery_cmd, pki_dir, insecure);
   discovery_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
   discovery_cmd->add_option("--timeout", discovery.timeout_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
   discovery_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::SayOptions say;
   CLI::App* say_cmd = app.add_subcommand("say", "say an instruction to the running mesh and print the outcome record");
-  AddSecurity(say_cmd);
+  AddSecurity(say_cmd, pki_dir, insecure);
   say_cmd->add_option("text", say.text, "the instruction (or, with --answer, the reply); - reads it from stdin")
       ->required();
   AddLocation(say_cmd, say.where, domain, run_dir);
@@ -112,7 +111,7 @@ int main(int argc, char** argv) {
   groundcell::cli::RunOptions run;
   run.manifest = up.manifest;
   CLI::App* run_cmd = app.add_subcommand("run", "start the mesh, replay a suite, write report.md and report.json");
-  AddSecurity(run_cmd, true);
+  AddSecurity(run_cmd, pki_dir, insecure, true);
   run_cmd->add_option("suite", run.suite, "suite file")->required();
   AddLocation(run_cmd, run.where, domain, run_dir);
   run_cmd->add_option("--out", run.out_dir, "report directory (default: out/<suite name>)");
@@ -141,7 +140,7 @@ int main(int argc, char** argv) {
 
   groundcell::cli::ConsoleOptions console;
   CLI::App* console_cmd = app.add_subcommand("console", "serve the web approval console (localhost by default)");
-  AddSecurity(console_cmd);
+  AddSecurity(console_cmd, pki_dir, insecure);
   AddLocation(console_cmd, console.where, domain, run_dir);
   console_cmd->add_option("--port", console.port, "TCP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
   console_cmd->add_option("--bind", console.bind, "address to listen on")->capture_default_str();
@@ -194,8 +193,8 @@ int main(int argc, char** argv) {
   try {
     where.domain = domain >= 0 ? domain : groundcell::DefaultDomain();
     where.run_dir = run_dir.empty() ? groundcell::DefaultRunDir(where.domain) : run_dir;
-    where.pki_dir = pki_dir_opt;
-    where.insecure = insecure_opt;
+    where.pki_dir = pki_dir;
+    where.insecure = insecure;
     if (where.insecure && !where.pki_dir.empty()) throw groundcell::Error("--insecure and --pki: choose one");
   } catch (const groundcell::Error& e) {
     std::fprintf(stderr, "groundcell: %s\n", e.what());

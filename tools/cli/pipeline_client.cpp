@@ -54,7 +54,7 @@ PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage te
         return w != nullptr ? w->max_samples_per_instance : -1;
       }()),
       bus_(std::make_unique<FastDdsBus>(
-          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true, nullptr, {},
+          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "cli", nullptr, /*observer=*/true, nullptr,
                             std::move(security)})) {
   instructions_ = bus_->Advertise(topics::kInstruction);
   answers_ = bus_->Advertise(topics::kAnswer);

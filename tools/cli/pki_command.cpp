@@ -21,8 +21,10 @@ namespace groundcell::cli {
 
 std::string DefaultPkiDir(const std::string& cell_id) { return SourceRoot() + "/.groundcell/pki/" + cell_id; }
 
-std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
-                      const std::vector<std::string>& consoles) {
+namespace {
+
+std::string EnsurePkiIn(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
+                        const std::vector<std::string>& consoles) {
   pki::PkiOptions p;
   p.dir = std::filesystem::absolute(dir).lexically_normal().string();
   p.cell_id = cell.VersionString();
@@ -32,8 +34,8 @@ std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std:
   }
   const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, approvers);
   // meshes started at once (parallel tests, two `run`s) make or complete the PKI one at a time
-  std::filesystem::create_directories(std::filesystem::path(p.dir).parent_path());
-  const std::string lock_file = p.dir + ".lock";
+  std::filesystem::create_directories(p.dir);
+  const std::string lock_file = p.dir + "/.lock";
   const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
   if (fd < 0 || ::flock(fd, LOCK_EX) != 0) throw Error(lock_file + ": cannot lock: " + std::strerror(errno));
   struct Unlock {
@@ -60,6 +62,17 @@ std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std:
     said += (said.empty() ? "issued in " + p.dir + ": " : ", ") + s->name;
   }
   return said;
+}
+
+}  // namespace
+
+std::string EnsurePki(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
+                      const std::vector<std::string>& consoles) {
+  try {
+    return EnsurePkiIn(dir, cell, services, consoles);
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw Error("--pki " + dir + ": " + e.what());  // not a directory, not writable, ...
+  }
 }
 
 int Pki(const PkiOptions& o) {
@@ -114,6 +127,9 @@ int Pki(const PkiOptions& o) {
     std::fprintf(stderr, "groundcell pki regen: no identity '%s' in this mesh (%s)\n", o.name.c_str(), names.c_str());
     return 2;
   } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell pki %s: %s\n", o.action.c_str(), e.what());
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
     std::fprintf(stderr, "groundcell pki %s: %s\n", o.action.c_str(), e.what());
     return 1;
   }

@@ -13,7 +13,7 @@ ScriptedConsole::ScriptedConsole(int domain, const std::string& qos_file, std::s
     : approver_(std::move(approver)),
       observe_again_(std::move(observe_again)),
       bus_(std::make_unique<FastDdsBus>(
-          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "console-scripted", nullptr, false, nullptr, {},
+          FastDdsBusOptions{domain, qos_file, "groundcell.participant", "console-scripted", nullptr, false, nullptr,
                             DdsIdentity{pki_dir, "console-" + approver_}})) {
   decisions_ = bus_->Advertise(topics::kApprovalDecision);
   requests_ = bus_->Subscribe(topics::kApprovalRequest,

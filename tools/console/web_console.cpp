@@ -124,7 +124,7 @@ int RunWebConsole(const WebConsoleOptions& o) {
   try {
     bus = std::make_unique<FastDdsBus>(
         FastDdsBusOptions{o.domain, o.qos_file, "groundcell.participant", "console-" + name, nullptr, false, nullptr,
-                          {}, o.security});
+                          o.security});
     decisions = bus->Advertise(topics::kApprovalDecision);
     requests = bus->Subscribe(topics::kApprovalRequest, [&](const groundcell::ApprovalRequest& r, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(mu);

@@ -182,7 +182,7 @@ int Supervisor::Run() {
     hb_sub.clear();
     bus = std::make_unique<FastDdsBus>(
         FastDdsBusOptions{options_.domain, options_.qos_file, "groundcell.participant", "supervisor", nullptr, false,
-                          nullptr, {}, DdsIdentity{options_.pki_dir, "supervisor"}});
+                          nullptr, DdsIdentity{options_.pki_dir, "supervisor"}});
     HeartbeatHandlers h;
     h.on_beat = [&](const groundcell::Heartbeat& hb, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(hb_mu);

@@ -37,8 +37,6 @@ struct FastDdsBusOptions {
   bool observer = false;
   /** Optional: told each time a reader or writer of this participant matches or unmatches a remote one. */
   std::function<void(const std::string& line)> match_log = nullptr;
-  /** Participant properties on top of the profile's. */
-  std::vector<std::pair<std::string, std::string>> properties = {};
   /** The DDS Security identity this participant takes (docs/security.md); none: plain DDS. */
   DdsIdentity security = {};
 };
