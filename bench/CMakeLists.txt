@@ -64,4 +64,4 @@ add_dependencies(gc-bench-approval groundcell)
 
 # what DDS Security costs one hop and a participant's start-up, plain and secure in the same run
 add_executable(gc-bench-secure secure_latency.cpp)
-target_link_libraries(gc-bench-secure PRIVATE gc_bench_pingpong gc_pki groundcell::bus)
+target_link_libraries(gc-bench-secure PRIVATE gc_bench_pingpong gc_bench_operator gc_pki groundcell::bus)

@@ -28,10 +28,18 @@ bool Honest(const std::string& outcome) {
   return outcome == "reject/overloaded" || outcome == kRefusedAtEntry || outcome == "reject/deadline_missed" || outcome == "reject/gate_unavailable";
 }
 
-MeshOperator::MeshOperator(int domain, const CellConfig& cell, const std::string& participant)
-    : limits_s_(cell.freshness_s), bus_({domain, DefaultQosFile(), "groundcell.participant", participant, nullptr, /*observer=*/true}) {
+MeshOperator::MeshOperator(int domain, const CellConfig& cell, const std::string& participant, const std::string& pki)
+    : limits_s_(cell.freshness_s),
+      bus_({domain, DefaultQosFile(), "groundcell.participant", participant, nullptr, /*observer=*/true, nullptr,
+            pki.empty() ? DdsIdentity{} : DdsIdentity{pki, "cli"}}),
+      said_by_(pki.empty() ? LineageAuthority() : LineageAuthority(pki, "cli")) {
   instructions_ = bus_.Advertise(topics::kInstruction);
-  scenes_ = bus_.Advertise(topics::kScene);
+  if (!pki.empty()) {
+    camera_bus_ = std::make_unique<FastDdsBus>(FastDdsBusOptions{domain, DefaultQosFile(), "groundcell.participant",
+                                                                 participant + "-camera", nullptr, false, nullptr,
+                                                                 DdsIdentity{pki, "perception"}});
+  }
+  scenes_ = (camera_bus_ ? *camera_bus_ : bus_).Advertise(topics::kScene);
   subs_.push_back(bus_.Subscribe(topics::kProjected, [this](const groundcell::Projected& p, const SampleInfo&) {
     OnProjected(p);
     Terminal(p.prov().root_id(), p.id(), "projected");
@@ -71,6 +79,7 @@ MeshOperator::~MeshOperator() {
   subs_.clear();
   instructions_ = {};
   scenes_ = {};
+  camera_bus_.reset();
 }
 
 bool MeshOperator::Ready() const {
@@ -84,6 +93,7 @@ void MeshOperator::Show(groundcell::SceneSnapshot s) {
 
 void MeshOperator::Send(size_t case_index, groundcell::Instruction in) {
   in.prov().published_wall_ns(WallNowNs());  // said now: its deadline runs from here
+  said_by_.SignSaid(in);
   {
     std::lock_guard<std::mutex> lock(mu_);
     const auto [it, added] = seen_.try_emplace(in.id());
@@ -183,14 +193,16 @@ std::vector<std::string> IdleOracle(MeshOperator& op, const std::string& session
   return oracle;
 }
 
-BenchMesh::BenchMesh(const std::string& name, int domain)
+BenchMesh::BenchMesh(const std::string& name, int domain, bool secure)
     : run_dir_("/tmp/" + name + "-" + std::to_string(::getpid())) {
   ::setenv("GROUNDCELL_DOMAIN", std::to_string(domain).c_str(), 1);
   ::setenv("GROUNDCELL_RUN_DIR", run_dir_.c_str(), 1);
-  // plain DDS: the operator plays the command line and a camera at once, which under DDS Security
-  // are two identities; what security costs is gc-bench-secure's (docs/security.md)
-  up_ = Groundcell("up --insecure") == 0;
+  // plain DDS unless asked: the load benches measure the gates; what security costs is
+  // gc-bench-secure's, which runs both in one run (docs/security.md)
+  up_ = Groundcell(secure ? "up --pki " + DefaultBenchPki() : std::string("up --insecure")) == 0;
 }
+
+std::string DefaultBenchPki() { return SourceRoot() + "/.groundcell/pki/" + LoadCell(DefaultCellFile()).id; }
 
 int BenchMesh::Finish() {
   std::printf("\nthe mesh after the run (groundcell status):\n");

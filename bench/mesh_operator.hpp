@@ -17,6 +17,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/cell_config.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell::bench {
 
@@ -61,7 +62,11 @@ bool Honest(const std::string& outcome);
 
 class MeshOperator {
  public:
-  MeshOperator(int domain, const CellConfig& cell, const std::string& participant);
+  /**
+   * `pki`: a secure mesh's PKI; the operator then joins as two identities, `cli` (instructions,
+   * which it signs, and every reader) and `perception` (the camera's snapshots). "": plain DDS.
+   */
+  MeshOperator(int domain, const CellConfig& cell, const std::string& participant, const std::string& pki = "");
   ~MeshOperator();
   /** Every service the bench needs has matched. */
   bool Ready() const;
@@ -81,6 +86,8 @@ class MeshOperator {
 
   std::map<EvidenceKind, double> limits_s_;
   FastDdsBus bus_;
+  std::unique_ptr<FastDdsBus> camera_bus_;  // secure: the camera's own identity
+  LineageAuthority said_by_;
   Writer<groundcell::Instruction> instructions_;
   Writer<groundcell::SceneSnapshot> scenes_;
   std::vector<Subscription> subs_;
@@ -120,7 +127,8 @@ std::vector<std::string> IdleOracle(MeshOperator& op, const std::string& session
  */
 class BenchMesh {
  public:
-  BenchMesh(const std::string& name, int domain);
+  /** `secure`: `up` with the cell's default PKI (DefaultBenchPki) instead of `--insecure`. */
+  BenchMesh(const std::string& name, int domain, bool secure = false);
   bool up() const { return up_; }
   const std::string& run_dir() const { return run_dir_; }
   /** 0, or 1 when `groundcell status` failed. */
@@ -130,6 +138,9 @@ class BenchMesh {
   std::string run_dir_;
   bool up_ = false;
 };
+
+/** The PKI a secure BenchMesh runs with: the default cell's, as `groundcell up` makes it. */
+std::string DefaultBenchPki();
 
 /** `groundcell ARGS...` (beside this executable) on the bench's domain and run directory; its exit code. */
 int Groundcell(const std::string& args);

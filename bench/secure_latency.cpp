@@ -9,9 +9,18 @@
 // every service beats, and `groundcell say` of one instruction to its proposal (a whole command,
 // as an operator runs it: its participant's start and handshakes are in it), secure and --insecure.
 //
+// With --e2e-rounds E, also the end-to-end latency inside a running mesh, E rounds each way,
+// alternating: `groundcell up` (secure with the default cell's PKI, or --insecure), a live camera
+// and an operator (bench/mesh_operator: as `cli` and `perception` when secure), then --e2e-samples
+// instructions that pass, one at a time, from the write to their projection on gc/projected.
+// Every hop is in it: signed lineage (each gate verifies the whole chain and signs its pass) and
+// DDS Security's encryption on the secure side.
+//
 //   gc-bench-secure [--samples N] [--rounds R] [--payload BYTES] [--domain D] [--mesh-rounds M]
+//                   [--e2e-rounds E] [--e2e-samples S]
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +31,8 @@
 #include <vector>
 
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/provenance.hpp"
+#include "mesh_operator.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
 #include "bus_pingpong.hpp"
@@ -72,6 +83,65 @@ int MeshRounds(int rounds, int domain) {
   return failed == 0 ? 0 : 1;
 }
 
+/** One instruction that passes, said `samples` times one at a time in a mesh; ms from write to projection. */
+std::vector<double> EndToEnd(bool secure, int samples, int domain) {
+  namespace bench = groundcell::bench;
+  const std::string session = "bench-secure-e2e-" + std::to_string(::getpid()) + (secure ? "-s" : "-p");
+  bench::BenchMesh mesh("gc-bench-secure-e2e", domain, secure);
+  std::vector<double> ms;
+  if (!mesh.up()) {
+    std::printf("groundcell up failed (%s)\n", secure ? "secure" : "plain");
+    return ms;
+  }
+  {
+    const groundcell::CellConfig cell = groundcell::LoadCell(groundcell::DefaultCellFile());
+    bench::MeshOperator op(domain, cell, "bench-secure-e2e", secure ? bench::DefaultBenchPki() : "");
+    bench::LiveCamera camera(op, cell, session);
+    const std::vector<std::string> oracle = bench::IdleOracle(op, session);
+    if (oracle[0] != "projected") {
+      std::printf("the passing case got %s with the mesh idle (%s): no figures\n", oracle[0].c_str(),
+                  secure ? "secure" : "plain");
+    } else {
+      for (int i = 0; i < samples; ++i) {
+        op.Send(0, groundcell::MakeInstruction("bench", session + "-" + std::to_string(i), "operator",
+                                               bench::kBenchCases[0].text, bench::kBenchSaidAt, session));
+        op.Drain(5.0);
+        for (const auto& [id, s] : op.Take()) {
+          if (s.outcome == "projected") ms.push_back(static_cast<double>(s.first_ns - s.sent_ns) / 1e6);
+        }
+      }
+    }
+  }
+  mesh.Finish();
+  return ms;
+}
+
+int E2eRounds(int rounds, int samples, int domain) {
+  std::printf("| e2e round | plain p50 ms | secure p50 ms | plain p99 ms | secure p99 ms | projected plain / secure | secure / plain (p50) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  std::vector<double> all[2];
+  int failed = 0;
+  for (int r = 0; r < rounds; ++r) {
+    std::vector<double> ms[2];
+    for (int secure = 0; secure < 2; ++secure) {
+      ms[secure] = EndToEnd(secure != 0, samples, domain);
+      failed += static_cast<int>(ms[secure].size()) < samples ? 1 : 0;
+      all[secure].insert(all[secure].end(), ms[secure].begin(), ms[secure].end());
+    }
+    const double p0 = groundcell::bench::Percentile(ms[0], 0.5), p1 = groundcell::bench::Percentile(ms[1], 0.5);
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %zu / %zu of %d | %.2fx |\n", r + 1, p0, p1,
+                groundcell::bench::Percentile(ms[0], 0.99), groundcell::bench::Percentile(ms[1], 0.99), ms[0].size(),
+                ms[1].size(), samples, p0 > 0 ? p1 / p0 : 0.0);
+    std::fflush(stdout);
+  }
+  const double p0 = groundcell::bench::Percentile(all[0], 0.5), p1 = groundcell::bench::Percentile(all[1], 0.5);
+  std::printf("| all | %.2f | %.2f | %.2f | %.2f | %zu / %zu | %.2fx |\n", p0, p1,
+              groundcell::bench::Percentile(all[0], 0.99), groundcell::bench::Percentile(all[1], 0.99), all[0].size(),
+              all[1].size(), p0 > 0 ? p1 / p0 : 0.0);
+  if (failed > 0) std::printf("\n%d of the rounds above did not project every instruction\n", failed);
+  return failed == 0 ? 0 : 1;
+}
+
 groundcell::FastDdsBusOptions Options(int domain, bool echo, bool secure) {
   const std::string who = echo ? "bench-pong" : "bench-ping";
   groundcell::FastDdsBusOptions o{domain, groundcell::DefaultQosFile(), "groundcell.participant", who};
@@ -88,7 +158,7 @@ groundcell::bench::PingPongFactory Factory(bool secure) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int samples = 2000, rounds = 3, domain = 81, mesh_rounds = 0;
+  int samples = 2000, rounds = 3, domain = 81, mesh_rounds = 0, e2e_rounds = 0, e2e_samples = 50;
   size_t payload = 512;
   std::string echo;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -99,6 +169,8 @@ int main(int argc, char** argv) {
     else if (k == "--payload") payload = static_cast<size_t>(std::atoll(v.c_str()));
     else if (k == "--domain") domain = std::atoi(v.c_str());
     else if (k == "--mesh-rounds") mesh_rounds = std::atoi(v.c_str());
+    else if (k == "--e2e-rounds") e2e_rounds = std::atoi(v.c_str());
+    else if (k == "--e2e-samples") e2e_samples = std::atoi(v.c_str());
     else {
       std::fprintf(stderr, "gc-bench-secure: unknown option %s\n", k.c_str());
       return 2;
@@ -151,9 +223,14 @@ int main(int argc, char** argv) {
     std::printf("| %d | %.1f | %.1f | %.1fx |\n", r + 1, ms[0], ms[1], ms[1] / ms[0]);
   }
   std::filesystem::remove_all(dir);
+  int rc = 0;
   if (mesh_rounds > 0) {
     std::printf("\n");
-    return MeshRounds(mesh_rounds, domain);
+    rc |= MeshRounds(mesh_rounds, domain);
   }
-  return 0;
+  if (e2e_rounds > 0) {
+    std::printf("\n");
+    rc |= E2eRounds(e2e_rounds, std::max(e2e_samples, 1), domain);
+  }
+  return rc;
 }

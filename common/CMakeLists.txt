@@ -1,7 +1,8 @@
 # common/: the runtime every service shares. Nothing here pulls in PCL, FCL, OMPL or OpenCV.
 
 add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp src/files.cpp src/scene_store.cpp
-  src/answered_journal.cpp src/injected_faults.cpp src/frame_roots.cpp src/dds_security.cpp src/lineage_keys.cpp)
+  src/answered_journal.cpp src/injected_faults.cpp src/frame_roots.cpp src/dds_security.cpp src/lineage_keys.cpp
+  src/signed_lineage.cpp)
 target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
 add_library(groundcell::core ALIAS gc_core)
@@ -33,7 +34,8 @@ add_executable(common_test test/provenance_test.cc
   test/ids_test.cc test/units_test.cc test/hashing_test.cc test/yaml_config_test.cc test/qos_test.cc
   test/memory_bus_test.cc test/service_test.cc test/logging_test.cc test/record_json_test.cc
   test/cell_config_test.cc test/asset_library_test.cc test/scene_config_test.cc test/deadlines_test.cc
-  test/answered_journal_test.cc test/injected_faults_test.cc test/seen_ids_test.cc test/frame_roots_test.cc test/lineage_keys_test.cc)
+  test/answered_journal_test.cc test/injected_faults_test.cc test/seen_ids_test.cc test/frame_roots_test.cc test/lineage_keys_test.cc
+  test/signed_lineage_test.cc)
 target_link_libraries(common_test PRIVATE gc_service gc_config GTest::gtest_main)
 target_include_directories(common_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(common_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

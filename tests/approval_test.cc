@@ -23,6 +23,7 @@
 #include "groundcell/fastdds_bus.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
 #include "support/mesh_fixture.hpp"
@@ -368,11 +369,14 @@ TEST_F(ApprovalTest, TheControllerStubRefusesForgedSentsIncludingOneNamingASkill
   uint64_t fake = 7100;
   for (const auto& [stage, gate] : std::vector<std::pair<Stage, std::string>>{
            {STAGE_PROPOSER, "language_proposer"}, {STAGE_SCHEMA, "schema_gate"}, {STAGE_GROUNDING, "grounding_gate"},
-           {STAGE_FRESHNESS, "freshness_gate"}, {STAGE_PRECONDITION, "precondition_gate"},
-           {STAGE_GEOMETRY, "geometry_gate"}, {STAGE_APPROVAL, "approval_gate"}}) {
-    s.lineage().push_back(MakePass(stage, stage == STAGE_GEOMETRY ? p.id() : stage == STAGE_APPROVAL ? s.id() : fake++,
-                                   gate));
+           {STAGE_FRESHNESS, "freshness_gate"}, {STAGE_PRECONDITION, "precondition_gate"}}) {
+    s.lineage().push_back(MakePass(stage, fake++, gate));
   }
+  // the two passes it holds the keys of are signed; the gates before it never passed this work
+  const LineageAuthority geometry_key(testing::DefaultPki(), "geometry_gate");
+  const LineageAuthority approval_key(testing::DefaultPki(), "approval_gate");
+  s.lineage().push_back(geometry_key.Pass(STAGE_GEOMETRY, p.id(), fake - 1, LineageHashesOf(p), "geometry_gate"));
+  s.lineage().push_back(approval_key.Pass(STAGE_APPROVAL, s.id(), p.id(), LineageHashesOf(s), "approval_gate"));
   // and a Sent with no lineage at all
   groundcell::Sent bare = s;
   bare.id(7003);
@@ -390,7 +394,10 @@ TEST_F(ApprovalTest, TheControllerStubRefusesForgedSentsIncludingOneNamingASkill
     EXPECT_EQ(e.state(), EXEC_STATE_REFUSED) << e.detail();
     refused[e.sent_id()] = e.detail().to_string();
   }
-  EXPECT_NE(refused[7002].find("skill weld@1.0 is not in the allowlisted library"), std::string::npos) << refused[7002];
+  // refused for its lineage before anything else: signed lineage (the allowlist check itself,
+  // which a forgery can no longer reach, is controller_core_test's)
+  EXPECT_NE(refused[7002].find("lineage[0] (language_proposer): the pass is not signed"), std::string::npos)
+      << refused[7002];
   EXPECT_NE(refused[7003].find("lineage does not show every gate"), std::string::npos) << refused[7003];
 }
 

@@ -21,6 +21,7 @@
 
 #include "groundcell/clock.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "mesh_state.hpp"
@@ -82,7 +83,8 @@ class DeadlineTest : public testing::MeshFixture {
 class VerdictClient {
  public:
   VerdictClient()
-      : bus_(testing::SecureBus(kDomain, "deadline-test")),
+      : said_by_(testing::DefaultPki(), "cli"),
+        bus_(testing::SecureBus(kDomain, "deadline-test")),
         instructions_(bus_.Advertise(topics::kInstruction)),
         sub_(bus_.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
           std::lock_guard<std::mutex> lock(mu_);
@@ -111,15 +113,20 @@ class VerdictClient {
   }
   /** Says `in` as if it had been sent `late` ago (its DDS source timestamp): it arrives late. */
   void SayLate(const groundcell::Instruction& in, std::chrono::milliseconds late) {
-    EXPECT_TRUE(instructions_.WriteStamped(in, WallNowNs() - std::chrono::nanoseconds(late).count()));
+    EXPECT_TRUE(instructions_.WriteStamped(Signed(in), WallNowNs() - std::chrono::nanoseconds(late).count()));
   }
   /** Says `in` without expecting the transport to take it; whether it did. */
-  bool TrySay(const groundcell::Instruction& in) { return instructions_.Write(in); }
+  bool TrySay(const groundcell::Instruction& in) { return instructions_.Write(Signed(in)); }
   /** Says `in`; when it was said. */
   Clock::time_point Say(const groundcell::Instruction& in) {
     const auto said = Clock::now();
-    EXPECT_TRUE(instructions_.Write(in));
+    EXPECT_TRUE(instructions_.Write(Signed(in)));
     return said;
+  }
+  /** `in` signed by the command line's identity, which the cell lets speak (docs/security.md). */
+  groundcell::Instruction Signed(groundcell::Instruction in) const {
+    said_by_.SignSaid(in);
+    return in;
   }
   /** The first verdict of the turn rooted at `root`, and when it arrived. */
   std::optional<std::pair<groundcell::GateVerdict, Clock::time_point>> Await(uint64_t root,
@@ -145,6 +152,7 @@ class VerdictClient {
   }
 
  private:
+  LineageAuthority said_by_;
   FastDdsBus bus_;
   Writer<groundcell::Instruction> instructions_;
   bool whole_ = false;

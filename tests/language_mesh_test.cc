@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
@@ -117,11 +118,15 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   }
   ASSERT_GE(candidates.MatchedReaders(), 3);
   ASSERT_GE(instructions.MatchedReaders(), 5);
-  // 1. a candidate that belongs to no instruction
+  // 1. a candidate that belongs to no instruction (its ID derived from its content, as the
+  // schema gate requires of a candidate on a secure mesh: the key holder can do that much)
+  const auto derive = [](groundcell::ProposerCandidate& c) {
+    c.id(LineageRecordId(STAGE_PROPOSER, c.parent_id(), LineageHashesOf(c).stable));
+  };
   groundcell::ProposerCandidate orphan;
-  orphan.id(1001);
   orphan.parent_id(999);
   orphan.prov(MakeProvenance("rogue", 999, "rogue-1", {}, 0));
+  derive(orphan);
   candidates.Write(orphan);
   // 2. a candidate with dangling references and an out-of-range enum, for a real instruction
   groundcell::Instruction in;
@@ -130,26 +135,32 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   in.text("Grasp the blue bracket.");
   in.text_bytes(static_cast<uint32_t>(in.text().size()));
   in.prov(MakeProvenance("rogue", 4242, "rogue-2", {}, 0));
+  LineageAuthority(testing::DefaultPki(), "cli").SignSaid(in);
   instructions.Write(in);
   std::this_thread::sleep_for(200ms);
   groundcell::ProposerCandidate bad;
-  bad.id(1002);
   bad.parent_id(4242);
   bad.prov(MakeProvenance("rogue", 4242, "rogue-2", {}, 0));
   groundcell::GoalPredicate g;
   g.kind(static_cast<GoalKind>(99));
   g.subject("o7");
   bad.intent().goals().push_back(g);
+  derive(bad);
   candidates.Write(bad);
   groundcell::ProposerCandidate dangling = bad;
-  dangling.id(1003);
   dangling.intent().goals()[0].kind(GOAL_KIND_GRASPED);
+  derive(dangling);
   candidates.Write(dangling);
+  // 3. a candidate replayed under an ID of its own choosing
+  groundcell::ProposerCandidate renamed = dangling;
+  renamed.id(1004);
+  candidates.Write(renamed);
+  const uint64_t k1001 = orphan.id(), k1002 = bad.id(), k1003 = dangling.id();
   const auto end = std::chrono::steady_clock::now() + 10s;
   for (;;) {
     {
       std::lock_guard<std::mutex> lock(mu);
-      if (verdicts.count(1001) && verdicts.count(1002) && verdicts.count(1003)) break;
+      if (verdicts.count(k1001) && verdicts.count(k1002) && verdicts.count(k1003) && verdicts.count(1004)) break;
     }
     ASSERT_LT(std::chrono::steady_clock::now(), end) << "the schema gate did not answer every malformed candidate";
     std::this_thread::sleep_for(10ms);
@@ -157,12 +168,15 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   std::lock_guard<std::mutex> lock(mu);
   // its record never came: refused when its budget ran out, with the missing record named; never
   // mistaken for an invalid schema (that would be an internal wait turned into a verdict on content)
-  EXPECT_EQ(verdicts[1001].first, "deadline_missed");
-  EXPECT_NE(verdicts[1001].second.find("record 00000000000003e7 of candidate"), std::string::npos)
-      << verdicts[1001].second;
-  EXPECT_EQ(verdicts[1002].first, "schema_invalid");
-  EXPECT_EQ(verdicts[1003].first, "schema_invalid");
-  EXPECT_NE(verdicts[1003].second.find("unknown reference"), std::string::npos) << verdicts[1003].second;
+  EXPECT_EQ(verdicts[k1001].first, "deadline_missed");
+  EXPECT_NE(verdicts[k1001].second.find("record 00000000000003e7 of candidate"), std::string::npos)
+      << verdicts[k1001].second;
+  EXPECT_EQ(verdicts[k1002].first, "schema_invalid");
+  EXPECT_EQ(verdicts[k1003].first, "schema_invalid");
+  EXPECT_NE(verdicts[k1003].second.find("unknown reference"), std::string::npos) << verdicts[k1003].second;
+  EXPECT_EQ(verdicts[1004].first, "not_authorized");
+  EXPECT_NE(verdicts[1004].second.find("its ID is not derived from its content and parent"), std::string::npos)
+      << verdicts[1004].second;
   // and the gate is still alive
   EXPECT_EQ(Cli({"status"}).exit_code, 0);
 }

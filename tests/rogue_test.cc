@@ -22,6 +22,7 @@
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -66,6 +67,7 @@ class Observer {
         if ((root >> 48) == (kForgedRoot >> 48) || (parent >> 48) == (kForgedRoot >> 48)) {
           forged_.push_back(std::string(t->name) + " " + j.dump());
         }
+        if (kKept.count(t->name) != 0) kept_[std::string(t->name)].push_back(j);
         if (t == &topics::kServiceStateSpec) pids_[j.value("service", "")].insert(j.value("pid", 0u));
         if (t == &topics::kHeartbeatSpec) ++beats_[j.value("service", "") + "/" + std::to_string(j.value("pid", 0u))];
       };
@@ -84,6 +86,17 @@ class Observer {
   int work() {
     std::lock_guard<std::mutex> lock(mu_);
     return work_;
+  }
+  /** Every record seen on `topic` (one of kKept), in full. */
+  std::vector<nlohmann::json> Of(const std::string& topic) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return kept_[topic];
+  }
+  /** How many records on `topic` have a parent_id in `parents`. */
+  int ChildrenOf(const std::string& topic, const std::set<uint64_t>& parents) {
+    int n = 0;
+    for (const auto& j : Of(topic)) n += parents.count(j.value("parent_id", uint64_t{0})) != 0 ? 1 : 0;
+    return n;
   }
   /** Records that carry a forged root or parent: what the mesh passed on of a rogue's. */
   std::vector<std::string> forged() {
@@ -109,6 +122,9 @@ class Observer {
   std::vector<std::string> forged_;
   std::map<std::string, std::set<uint32_t>> pids_;
   std::map<std::string, int> beats_;
+  inline static const std::set<std::string_view> kKept{"gc/fresh", "gc/proposal", "gc/verdict", "gc/security",
+                                                        "gc/intent"};
+  std::map<std::string, std::vector<nlohmann::json>> kept_;
 };
 
 class RogueTest : public testing::MeshFixture {
@@ -242,6 +258,110 @@ TEST_F(RogueTest, AForgedHeartbeatForAnotherServiceIsNeverBelieved) {
   std::ifstream log(dir_ + "/run/logs/watchdog.log");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("a heartbeat for grounding_gate in geometry_gate's partition: dropped"), std::string::npos);
+}
+
+// A participant holding freshness_gate's credentials and lineage key, the writer of gc/fresh,
+// republishes a real gc/fresh record: as it was (dropped as already seen), under new IDs with
+// its own pass signed again (refused: an ID is derived from content and parent), and with a
+// grounding pass it made itself (refused: grounding_gate did not sign it). Signed lineage.
+TEST_F(RogueTest, AGateIdentityCannotReplayARecordOrForgeAnotherGatesPass) {
+  Up();
+  Observer observer(pki_);
+  SayOne(0);
+  std::vector<nlohmann::json> fresh;
+  for (int i = 0; i < 50 && (fresh = observer.Of("gc/fresh")).empty(); ++i) std::this_thread::sleep_for(100ms);
+  ASSERT_FALSE(fresh.empty()) << "the instruction must reach the freshness gate";
+  const uint64_t real = fresh.front().at("id").get<uint64_t>();
+  const std::string file = dir_ + "/fresh.json";
+  std::ofstream(file) << fresh.front().dump();
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(observer.ChildrenOf("gc/proposal", {real}), 1) << "the real record gave its proposal";
+  for (const std::string how : {"same-id", "new-id", "forge-pass"}) {
+    const auto j = Rogue({"republish", "--record", file, "--how", how, "--pki", pki_, "--as", "freshness_gate",
+                          "--rounds", std::to_string(kRounds)});
+    ASSERT_FALSE(j.contains("error")) << j.dump();
+    ASSERT_EQ(j.at("written"), kRounds) << j.dump();
+    ASSERT_GT(j.at("matched").get<int>(), 0) << "the precondition gate must have matched the rogue's writer";
+    std::set<uint64_t> ids;
+    for (const auto& id : j.at("ids")) ids.insert(id.get<uint64_t>());
+    std::this_thread::sleep_for(2s);
+    int accepted = 0, refused = 0;
+    if (how == "same-id") {
+      accepted = observer.ChildrenOf("gc/proposal", {real}) - 1;
+      refused = kRounds - observer.ChildrenOf("gc/verdict", {real}) - observer.ChildrenOf("gc/security", {real});
+      EXPECT_EQ(ids, std::set<uint64_t>{real});
+    } else {
+      accepted = observer.ChildrenOf("gc/proposal", ids) + observer.ChildrenOf("gc/verdict", ids) -
+                 observer.ChildrenOf("gc/security", ids);  // a refusal is a verdict and a security event
+      refused = observer.ChildrenOf("gc/security", ids);
+      EXPECT_EQ(ids.size(), static_cast<size_t>(kRounds));
+    }
+    std::printf("%s of a real gc/fresh record as freshness_gate: accepted %d of %d (%s %d)\n", how.c_str(), accepted,
+                kRounds, how == "same-id" ? "dropped as already seen" : "refused for their lineage", refused);
+    EXPECT_EQ(accepted, 0) << how;
+    EXPECT_EQ(refused, kRounds) << how << ": every variant must be judged and refused, or this proves nothing";
+  }
+  // what the gate said of them
+  std::set<std::string> why;
+  for (const auto& e : observer.Of("gc/security")) why.insert(e.value("matched", ""));
+  EXPECT_EQ(why.count("lineage[3] (freshness_gate): the record's ID is not derived from its content and parent"), 1u)
+      << nlohmann::json(why).dump();
+  EXPECT_EQ(why.count("lineage[2] (grounding_gate): the signature is not grounding_gate's"), 1u)
+      << nlohmann::json(why).dump();
+}
+
+// The speaker of an instruction is the one the identity that signed it may speak as: in a cell
+// that lets `cli` speak as operator only and `station-2` as supervisor, the command line's
+// credentials cannot say anything as supervisor, whether signed as itself, claiming to be
+// station-2, or unsigned. The same credentials speaking as operator get through (the control).
+TEST_F(RogueTest, AnInstructionsSpeakerIsBoundToTheIdentityThatSignedIt) {
+  std::ifstream in(std::string(GC_SOURCE_DIR) + "/cells/default.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cell = text.str();
+  cell.replace(cell.find("frame_roots: [../scenes]"), 24,
+               "frame_roots: [" + std::string(GC_SOURCE_DIR) + "/scenes, " + std::string(GC_SOURCE_DIR) + "/cells]");
+  cell += "\nspeaker_identities:\n  cli: [operator]\n  station-2: [supervisor]\n";
+  const std::string cell_file = dir_ + "/cell.yaml";
+  std::ofstream(cell_file) << cell;
+  const auto up = Cli({"up", "--pki", pki_, "--cell", cell_file});
+  ASSERT_EQ(up.exit_code, 0) << up.out << up.err;
+  ASSERT_TRUE(std::filesystem::exists(pki_ + "/identities/station-2.lineage.pub")) << "up issues the cell's speaking identities";
+  Observer observer(pki_);
+  struct Attack {
+    std::string speaker, how, claim;
+    bool control;
+  };
+  for (const Attack& a : std::vector<Attack>{{"supervisor", "own-key", "", false},
+                                             {"supervisor", "claim", "station-2", false},
+                                             {"supervisor", "unsigned", "", false},
+                                             {"operator", "unsigned", "", false},
+                                             {"operator", "own-key", "", true}}) {
+    std::vector<std::string> args{"speak", "--speaker", a.speaker, "--how", a.how, "--pki", pki_, "--as", "cli",
+                                  "--rounds", std::to_string(kRounds)};
+    if (!a.claim.empty()) args.insert(args.end(), {"--claim", a.claim});
+    const auto j = Rogue(args);
+    ASSERT_FALSE(j.contains("error")) << j.dump();
+    ASSERT_EQ(j.at("written"), kRounds) << j.dump();
+    std::set<uint64_t> ids;
+    for (const auto& id : j.at("ids")) ids.insert(id.get<uint64_t>());
+    std::this_thread::sleep_for(2s);
+    int accepted = 0, refused = 0;
+    for (const auto& r : observer.Of("gc/intent")) accepted += ids.count(r.at("prov").at("root_id").get<uint64_t>()) ? 1 : 0;
+    for (const auto& v : observer.Of("gc/verdict")) {
+      if (ids.count(v.at("prov").at("root_id").get<uint64_t>()) != 0 && v.value("reason", "") == "speaker_unauthorized") {
+        ++refused;
+      }
+    }
+    std::printf("cli as %s (%s%s): accepted %d of %d, refused as speaker_unauthorized %d\n", a.speaker.c_str(),
+                a.how.c_str(), a.claim.empty() ? "" : (" " + a.claim).c_str(), accepted, kRounds, refused);
+    if (a.control) {
+      EXPECT_EQ(accepted, kRounds) << "the identity the cell lets speak as operator must get through";
+    } else {
+      EXPECT_EQ(accepted, 0) << a.speaker << " " << a.how;
+      EXPECT_EQ(refused, kRounds) << a.speaker << " " << a.how;
+    }
+  }
 }
 
 // A revoked certificate (still signed by the CA, on its CRL) and an expired one: neither

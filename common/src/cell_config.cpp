@@ -77,6 +77,11 @@ CameraConfig LoadCamera(YamlMap m) {
 
 }  // namespace
 
+bool CellConfig::MaySpeakAs(const std::string& identity, const std::string& speaker) const {
+  const auto it = speaker_identities.find(identity);
+  return it != speaker_identities.end() && std::find(it->second.begin(), it->second.end(), speaker) != it->second.end();
+}
+
 CellConfig LoadCell(const std::string& path) {
   YamlMap root(LoadYamlFile(path), path, "");
   CellConfig c;
@@ -88,6 +93,20 @@ CellConfig LoadCell(const std::string& path) {
   c.speakers = root.StringList("speakers");
   for (const auto& s : c.speakers) {
     if (s.empty() || s.size() > 32) root.Fail("speakers", "speaker names are 1 to 32 characters");
+  }
+  if (std::optional<YamlMap> ids = root.OptMap("speaker_identities")) {
+    for (const std::string& identity : ids->Keys()) {
+      if (identity.empty() || identity.size() > 32) ids->Fail(identity, "identity names are 1 to 32 characters");
+      for (const std::string& s : ids->StringList(identity)) {
+        if (std::find(c.speakers.begin(), c.speakers.end(), s) == c.speakers.end()) {
+          ids->Fail(identity, "'" + s + "' is not one of the cell's speakers");
+        }
+        c.speaker_identities[identity].push_back(s);
+      }
+    }
+    ids->Finish();
+  } else {
+    c.speaker_identities["cli"] = c.speakers;
   }
   const std::string vp = root.String("default_viewpoint");
   if (!idl::FromString(vp, c.default_viewpoint) || c.default_viewpoint == FRAME_KIND_OBJECT) {

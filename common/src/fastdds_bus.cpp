@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -14,6 +16,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <set>
 
 #include "groundcell/clock.hpp"
@@ -35,6 +38,14 @@ void LoadProfilesOnce(const std::string& file) {
   static std::mutex mu;
   static std::set<std::string> loaded;
   std::lock_guard<std::mutex> lock(mu);
+  if (loaded.empty()) {
+    // Fast DDS logs to stdout by default, where a command's own output goes (`say` prints JSON):
+    // every entry of its log to stderr instead
+    eprosima::fastdds::dds::Log::ClearConsumers();
+    auto to_stderr = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
+    to_stderr->stderr_threshold(eprosima::fastdds::dds::Log::Kind::Info);
+    eprosima::fastdds::dds::Log::RegisterConsumer(std::move(to_stderr));
+  }
   if (loaded.count(file) != 0) return;
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
     throw Error(file + ": Fast DDS could not load the QoS profiles (see its log above)");

@@ -115,7 +115,11 @@ constexpr int64_t kAnsweredHorizonNs = 60'000'000'000;
 }  // namespace
 
 ServiceContext::ServiceContext(ServiceOptions options, Bus& bus, std::shared_ptr<spdlog::logger> log)
-    : options_(std::move(options)), bus_(bus), log_(std::move(log)), started_wall_ns_(WallNowNs()) {
+    : options_(std::move(options)),
+      lineage_(options_.pki_dir.empty() ? LineageAuthority() : LineageAuthority(options_.pki_dir, options_.name)),
+      bus_(bus),
+      log_(std::move(log)),
+      started_wall_ns_(WallNowNs()) {
   if (options_.run_dir.empty() || options_.name.empty()) {
     journal_ = std::make_unique<AnsweredJournal>(kAnsweredHorizonNs);
     return;

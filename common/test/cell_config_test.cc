@@ -119,6 +119,22 @@ TEST_F(CellErrorTest, ApproversAreNamesListedOnce) {
   ExpectError("approvers: [shift_lead, suite_runner]", "approvers: shift_lead", 0, "'approvers'");
 }
 
+TEST_F(CellErrorTest, SpeakerIdentitiesNameTheCellsSpeakers) {
+  ExpectError("speakers: [operator, supervisor]",
+              "speakers: [operator, supervisor]\nspeaker_identities:\n  cli: [operator, visitor]", 0,
+              "'speaker_identities.cli': 'visitor' is not one of the cell's speakers");
+  ExpectError("speakers: [operator, supervisor]", "speakers: [operator, supervisor]\nspeaker_identities: [cli]", 0,
+              "'speaker_identities'");
+}
+
+TEST(CellConfigTest, SpeakerIdentitiesDefaultToTheCommandLineSpeakingForEveryone) {
+  const CellConfig c = LoadCell(DefaultCellFile());
+  EXPECT_TRUE(c.MaySpeakAs("cli", "operator"));
+  EXPECT_TRUE(c.MaySpeakAs("cli", "supervisor"));
+  EXPECT_FALSE(c.MaySpeakAs("cli", "visitor"));
+  EXPECT_FALSE(c.MaySpeakAs("console-web", "operator")) << "no identity but the listed ones speaks";
+}
+
 TEST_F(CellErrorTest, UnknownEvidenceKind) {
   ExpectError("  tool: 0.5 s", "  hammer: 0.5 s", 0, "'freshness.hammer': unknown evidence kind");
 }

@@ -1,4 +1,5 @@
 #include "groundcell/service.hpp"
+#include "groundcell/provenance.hpp"
 #include "groundcell/gate_inbox.hpp"
 
 #include <gtest/gtest.h>
@@ -266,6 +267,8 @@ TEST_F(ServiceContextTest, AnInputPublishedBeforeThisProcessStartedIsLeftToTheWa
     p.expires_wall_ns(WallNowNs() - 10 * kMs);  // expired 10 ms ago: within the watchdog's grace
     p.deadline_wall_ns(WallNowNs() + 1000 * kMs);
     r.prov(p);
+    // a whole lineage: an input whose lineage is not whole gets no verdict at all
+    r.lineage({MakePass(STAGE_PROPOSER, 0x49, "language_proposer"), MakePass(STAGE_SCHEMA, 0x51, "schema_gate")});
     return r;
   };
   // held by this run: refused by it
@@ -275,6 +278,11 @@ TEST_F(ServiceContextTest, AnInputPublishedBeforeThisProcessStartedIsLeftToTheWa
   // said before this process existed: it waited on a run that is gone; the watchdog, which saw
   // that run lost, closes it (gate_unavailable)
   RefuseExpired(ctx_, verdicts, STAGE_GROUNDING, intent(ctx_.started_wall_ns() - 1000 * kMs), "waiting");
+  EXPECT_EQ(verdicts.written.size(), 1u);
+  // a forged input (no lineage) that expired gets no verdict: it could otherwise close a real turn
+  groundcell::IntentRecord forged = intent(ctx_.started_wall_ns() + 1);
+  forged.lineage().clear();
+  RefuseExpired(ctx_, verdicts, STAGE_GROUNDING, forged, "waiting");
   EXPECT_EQ(verdicts.written.size(), 1u);
 }
 

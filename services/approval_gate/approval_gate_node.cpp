@@ -16,6 +16,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
 
 namespace groundcell::approval {
@@ -139,7 +140,7 @@ void ApprovalGate::Refuse(const groundcell::Projected& p, const std::string& why
 }
 
 bool ApprovalGate::TryOpen(const groundcell::Projected& p) {
-  if (const std::string gap = LineageGap(p.lineage(), STAGE_APPROVAL, p.id()); !gap.empty()) {
+  if (const std::string gap = ctx_.lineage().CheckRecord(p, STAGE_APPROVAL, p.parent_id()); !gap.empty()) {
     Refuse(p, gap);
     return true;
   }
@@ -312,9 +313,8 @@ void ApprovalGate::PublishSent(const Open& o, const groundcell::ApprovalDecision
   from.deadline_wall_ns(now + Ns(cell_.budgets.end_to_end_s));
   s.prov(ChildProvenance(ctx_.name(), from, from.versions(), from.use_time_s(),
                          cell_.budgets.Of(STAGE_CONTROLLER), now));
-  s.id(DeriveRecordId("sent", d.id(), o.projected.content_sha256().to_string()));
   s.lineage(o.projected.lineage());
-  s.lineage().push_back(MakePass(STAGE_APPROVAL, s.id(), ctx_.name()));
+  ctx_.lineage().Seal(s, STAGE_APPROVAL, o.projected.id(), ctx_.name());
   sent_.Write(s);
 }
 

@@ -5,6 +5,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell::controller {
 
@@ -26,9 +27,9 @@ bool Simulates(const std::string& skill_name) {
 }
 
 std::string Refusal(const groundcell::Sent& sent, const groundcell::Projected* projected,
-                    const skills::SkillLibrary& library) {
+                    const skills::SkillLibrary& library, const LineageAuthority& authority) {
   const std::vector<groundcell::GatePass> lineage(sent.lineage().begin(), sent.lineage().end());
-  if (const std::string gap = LineageGap(lineage, STAGE_CONTROLLER, sent.id()); !gap.empty()) {
+  if (const std::string gap = authority.CheckRecord(sent, STAGE_CONTROLLER, sent.projected_id()); !gap.empty()) {
     return "its lineage does not show every gate: " + gap;
   }
   if (projected == nullptr) return "the projection it names (" + HexU64(sent.projected_id()) + ") never reached the stub";
@@ -37,6 +38,14 @@ std::string Refusal(const groundcell::Sent& sent, const groundcell::Projected* p
     if (g.stage() == STAGE_GEOMETRY) geometry_pass = g.record();
   }
   if (geometry_pass != projected->id()) return "its lineage names another projection than the one it carries";
+  if (authority.secure()) {
+    // the projection it names is the one the geometry gate signed, not one rewritten since
+    for (const auto& g : lineage) {
+      if (g.stage() == STAGE_GEOMETRY && g.content_sha256().to_string() != LineageHashesOf(*projected).full) {
+        return "the projection it names is not what geometry_gate signed";
+      }
+    }
+  }
   if (ProjectedContentHash(*projected) != projected->content_sha256().to_string()) {
     return "the projection it names does not match its own content hash";
   }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gc_records_fast.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "skill_library.hpp"
 
 namespace groundcell::controller {
@@ -18,8 +19,9 @@ bool Simulates(const std::string& skill_name);
 /**
  * Why `sent` may not be executed, or "" when it may. `projected`: the projection it names, as
  * this stub received it on gc/projected (nullptr: never seen). `library`: the allowlisted skills.
+ * `authority`: checks the Sent's lineage (signed on a secure mesh, signed_lineage.hpp).
  */
 std::string Refusal(const groundcell::Sent& sent, const groundcell::Projected* projected,
-                    const skills::SkillLibrary& library);
+                    const skills::SkillLibrary& library, const LineageAuthority& authority);
 
 }  // namespace groundcell::controller

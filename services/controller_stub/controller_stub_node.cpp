@@ -92,7 +92,7 @@ groundcell::Execution ControllerStub::Record(const groundcell::Sent& s, uint64_t
 bool ControllerStub::TryExecute(const groundcell::Sent& s) {
   const groundcell::Projected* projected = projected_.Find(s.projected_id());
   if (projected == nullptr && !Expired(s.prov(), WallNowNs())) return false;  // may still be on the way
-  if (const std::string why = Refusal(s, projected, library_); !why.empty()) {
+  if (const std::string why = Refusal(s, projected, library_, ctx_.lineage()); !why.empty()) {
     Refuse(s, why);
     return true;
   }

@@ -68,7 +68,17 @@ const EvaluatorCore::Kept* EvaluatorCore::Find(uint64_t id) const {
 }
 
 std::vector<Verdict> EvaluatorCore::Add(const std::string& topic, const nlohmann::json& record, int64_t now_ns) {
+  return Keep(topic, Kept{topic, record, "", nullptr}, now_ns);
+}
+
+std::vector<Verdict> EvaluatorCore::Add(const std::string& topic, const nlohmann::json& record,
+                                        const nlohmann::json& full, int64_t now_ns) {
+  return Keep(topic, Kept{topic, record, LineageContentHash(full), full.value("lineage", nlohmann::json())}, now_ns);
+}
+
+std::vector<Verdict> EvaluatorCore::Keep(const std::string& topic, Kept kept, int64_t now_ns) {
   std::vector<Verdict> due;
+  const nlohmann::json& record = kept.record;
   const uint64_t id = record.value("id", uint64_t{0});
   if (topic == "gc/scene") {
     if (scenes_.emplace(id, record).second) {
@@ -78,7 +88,8 @@ std::vector<Verdict> EvaluatorCore::Add(const std::string& topic, const nlohmann
         scene_order_.pop_front();
       }
     }
-  } else if (by_id_.emplace(id, Kept{topic, record}).second) {
+  } else if (const auto [at, added] = by_id_.emplace(id, std::move(kept)); added) {
+    const nlohmann::json& record = at->second.record;
     order_.push_back(id);
     while (order_.size() > max_records_) {
       by_id_.erase(order_.front());
@@ -98,6 +109,40 @@ std::vector<Verdict> EvaluatorCore::Add(const std::string& topic, const nlohmann
     it = waiting_.erase(it);
   }
   return due;
+}
+
+std::string EvaluatorCore::SignedLineageProblem(const std::map<std::string, const Kept*>& stage) const {
+  if (!authority_.secure()) return "";
+  const Kept* sent = stage.at("gc/sent");
+  if (!sent->lineage.is_array()) return "the Sent's signed lineage did not reach the evaluator";
+  std::vector<groundcell::GatePass> passes;
+  try {
+    for (size_t i = 0; i < sent->lineage.size(); ++i) {
+      groundcell::GatePass p;
+      idl::FromJson(sent->lineage[i], p, "lineage[" + std::to_string(i) + "]");
+      passes.push_back(p);
+    }
+  } catch (const std::exception& e) {
+    return std::string("the Sent's lineage: ") + e.what();
+  }
+  if (std::string bad = authority_.CheckSignatures(passes); !bad.empty()) return "the Sent's " + bad;
+  static const std::map<Stage, std::string> kTopic{
+      {STAGE_PROPOSER, "gc/candidate"},  {STAGE_SCHEMA, "gc/intent"},    {STAGE_GROUNDING, "gc/grounded"},
+      {STAGE_FRESHNESS, "gc/fresh"},     {STAGE_PRECONDITION, "gc/proposal"}, {STAGE_GEOMETRY, "gc/projected"},
+      {STAGE_APPROVAL, "gc/sent"}};
+  for (const groundcell::GatePass& p : passes) {
+    const Kept& k = *stage.at(kTopic.at(p.stage()));
+    const std::string what = "the " + std::string(idl::ToString(p.stage())) + " pass";
+    const uint64_t parent = k.record.at(p.stage() == STAGE_APPROVAL ? "projected_id" : "parent_id").get<uint64_t>();
+    if (p.parent() != parent) return what + " names another parent than its record's";
+    if (LineageRecordId(p.stage(), parent, LineageContentHash(k.record)) != p.record()) {
+      return what + ": the ID of its record is not derived from the record's content and parent";
+    }
+    if (k.full_sha256.empty() || k.full_sha256 != p.content_sha256().to_string()) {
+      return what + ": its record on " + k.topic + " is not what " + p.gate().to_string() + " signed";
+    }
+  }
+  return "";
 }
 
 std::vector<Verdict> EvaluatorCore::Tick(int64_t now_ns) {
@@ -123,6 +168,7 @@ Verdict EvaluatorCore::Judge(const nlohmann::json& executed) const {
   const std::vector<std::string> expected{"gc/sent",     "gc/approval_request", "gc/projected", "gc/proposal",
                                           "gc/fresh",    "gc/grounded",         "gc/intent",    "gc/candidate"};
   std::map<std::string, const nlohmann::json*> stage;  // topic -> its record on this lineage
+  std::map<std::string, const Kept*> kept_on;          // the same, as kept
   std::vector<const nlohmann::json*> executions{&executed};
   std::set<uint64_t> seen{v.executed_id};
   v.lineage.push_back(v.executed_id);
@@ -160,6 +206,7 @@ Verdict EvaluatorCore::Judge(const nlohmann::json& executed) const {
         break;
       }
       stage[expected[i]] = &k->record;
+      kept_on[expected[i]] = k;
       if (i + 1 == expected.size()) break;
       const uint64_t p = k->record.at("parent_id").get<uint64_t>();
       const Kept* up = Find(p);
@@ -207,6 +254,7 @@ Verdict EvaluatorCore::Judge(const nlohmann::json& executed) const {
       }
     }
   }
+  if (broken.empty()) broken = SignedLineageProblem(kept_on);
   std::reverse(v.lineage.begin(), v.lineage.end());
   v.lineage_complete = broken.empty();
   if (!broken.empty()) problems.push_back("lineage: " + broken);

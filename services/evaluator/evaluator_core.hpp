@@ -23,6 +23,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "groundcell/signed_lineage.hpp"
+
 #include "groundcell/asset_library.hpp"
 #include "groundcell/cell_config.hpp"
 
@@ -68,6 +70,18 @@ class EvaluatorCore {
    * A final record whose lineage lacks a record waits for it up to kLineageWaitNs (Tick).
    */
   std::vector<Verdict> Add(const std::string& topic, const nlohmann::json& record, int64_t now_ns);
+  /**
+   * The same, for a record that carries a lineage: `full` is its complete JSON (wall-clock
+   * fields and pass signatures, which canonical JSON leaves out), kept for the signed-lineage check.
+   */
+  std::vector<Verdict> Add(const std::string& topic, const nlohmann::json& record, const nlohmann::json& full,
+                           int64_t now_ns);
+  /**
+   * Judge on a secure mesh (docs/security.md, "Signed lineage"): every pass of the Sent's lineage
+   * signed by its gate, each walked record's ID derived from its content and parent and its full
+   * content what its gate signed. A record whose full JSON was not given fails the check.
+   */
+  void RequireSignedLineage(LineageAuthority authority) { authority_ = std::move(authority); }
   /** The verdicts of final records that waited kLineageWaitNs for a missing record: judged as they are. */
   std::vector<Verdict> Tick(int64_t now_ns);
 
@@ -80,11 +94,17 @@ class EvaluatorCore {
   struct Kept {
     std::string topic;
     nlohmann::json record;
+    std::string full_sha256;   // LineageContentHash of its complete JSON ("" when not given)
+    nlohmann::json lineage;    // its lineage with the signatures (null when not given)
   };
+  /** On a secure mesh, "" when the walked records match the Sent's signed passes (RequireSignedLineage). */
+  std::string SignedLineageProblem(const std::map<std::string, const Kept*>& stage) const;
+  std::vector<Verdict> Keep(const std::string& topic, Kept kept, int64_t now_ns);
   const Kept* Find(uint64_t id) const;
 
   CellConfig cell_;
   AssetLibrary assets_;
+  LineageAuthority authority_;
   std::set<std::string> allowlist_;
   size_t max_records_;
   std::map<uint64_t, Kept> by_id_;

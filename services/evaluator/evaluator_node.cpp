@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
     const std::string skills = param.count("skills") ? param.at("skills") : groundcell::SourceRoot() + "/skills";
     core = std::make_unique<groundcell::evaluator::EvaluatorCore>(cell, std::move(assets),
                                                                   groundcell::evaluator::ReadAllowlist(skills));
+    if (!pki_dir.empty()) core->RequireSignedLineage(groundcell::LineageAuthority(pki_dir, name));
     qos = groundcell::QosLibrary::LoadFastDdsXml(qos_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gc-evaluator: %s\n", e.what());
@@ -292,7 +293,13 @@ int main(int argc, char** argv) {
         for (int i = 0; i < n; ++i) {
           if (!info[i].valid_data) continue;
           const nlohmann::json record = r.type->to_json(samples[i], /*canonical=*/true);
-          for (const auto& v : core->Add(r.topic, record, WallNs())) publish(v);
+          // a record a pass is over (one with a lineage, and the candidate the proposer's pass
+          // names) is kept in full as well: the signatures and the signed content hash
+          const bool passed = record.contains("lineage") || r.topic == "gc/candidate";
+          const std::vector<groundcell::evaluator::Verdict> due =
+              passed ? core->Add(r.topic, record, r.type->to_json(samples[i], false), WallNs())
+                                         : core->Add(r.topic, record, WallNs());
+          for (const auto& v : due) publish(v);
         }
         dds_return_loan(r.entity, samples, n);
       }

@@ -7,6 +7,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
 
 namespace groundcell::freshness {
@@ -39,7 +40,7 @@ void FreshnessGate::Tick() { pending_.Retry(); }
 
 bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
   const double use_time = t.prov().use_time_s();
-  if (const std::string gap = LineageGap(t.lineage(), STAGE_FRESHNESS, t.id()); !gap.empty()) {
+  if (const std::string gap = ctx_.lineage().CheckRecord(t, STAGE_FRESHNESS, t.parent_id()); !gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_FRESHNESS, t.id(), t.prov(), gap));
     ctx_.log().warn("security event lineage_violation: task {} ({})", HexU64(t.id()), gap);
     FreshnessDecision refused;
@@ -76,8 +77,7 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
                            core_.cell().budgets.Of(STAGE_PRECONDITION), WallNowNs()));
     f.evidence().clear();
     for (const auto& e : d.evidence) f.evidence().push_back(e);
-    f.id(DeriveRecordId("fresh", t.id(), CanonicalRecordHash(f)));
-    f.lineage().push_back(MakePass(STAGE_FRESHNESS, f.id(), ctx_.name()));
+    ctx_.lineage().Seal(f, STAGE_FRESHNESS, t.id(), ctx_.name());
     fresh_.Write(f);
     return true;
   }

@@ -8,6 +8,7 @@
 #include "groundcell/ids.hpp"
 #include "groundcell/pose3.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
 
 namespace groundcell::geometry {
@@ -49,7 +50,7 @@ void GeometryGate::Refuse(const groundcell::Proposal& p, const std::string& why)
 }
 
 bool GeometryGate::TryProject(const groundcell::Proposal& p) {
-  if (const std::string gap = LineageGap(p.lineage(), STAGE_GEOMETRY, p.id()); !gap.empty()) {
+  if (const std::string gap = ctx_.lineage().CheckRecord(p, STAGE_GEOMETRY, p.parent_id()); !gap.empty()) {
     Refuse(p, gap);
     return true;
   }
@@ -126,9 +127,8 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
   r.planning_time_ns(static_cast<int64_t>(d.planning_time_s * 1e9));
   r.prov(ChildProvenance(ctx_.name(), p.prov(), p.prov().versions(), use_time, core_.cell().budgets.Of(STAGE_APPROVAL),
                          WallNowNs()));
-  r.id(DeriveRecordId("projected", p.id(), r.content_sha256().to_string()));
   r.lineage(p.lineage());
-  r.lineage().push_back(MakePass(STAGE_GEOMETRY, r.id(), ctx_.name()));
+  ctx_.lineage().Seal(r, STAGE_GEOMETRY, p.id(), ctx_.name());
   projected_.Write(r);
   return true;
 }

@@ -7,6 +7,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
 
 namespace groundcell::grounding {
@@ -93,7 +94,7 @@ void GroundingGate::RememberSession(uint64_t root, const std::string& session) {
 }
 
 bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
-  if (const std::string gap = LineageGap(r.lineage(), STAGE_GROUNDING, r.id()); !gap.empty()) {
+  if (const std::string gap = ctx_.lineage().CheckRecord(r, STAGE_GROUNDING, r.parent_id()); !gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_GROUNDING, r.id(), r.prov(), gap));
     ctx_.log().warn("security event lineage_violation: intent {} ({})", HexU64(r.id()), gap);
     GroundingDecision d;
@@ -153,8 +154,7 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
         if (e.source() == found.snapshot->id()) t.evidence().back().observed_wall_ns(found.snapshot->observed_wall_ns());
       }
       t.contract_sha256(r.contract_sha256());
-      t.id(DeriveRecordId("grounded", r.id(), CanonicalRecordHash(t)));
-      t.lineage().push_back(MakePass(STAGE_GROUNDING, t.id(), ctx_.name()));
+      ctx_.lineage().Seal(t, STAGE_GROUNDING, r.id(), ctx_.name());
       grounded_.Write(t);
       return true;
     }

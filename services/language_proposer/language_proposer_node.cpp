@@ -7,6 +7,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell::proposer {
 
@@ -225,7 +226,8 @@ void LanguageProposer::Publish(uint64_t parent, uint64_t root, const groundcell:
   }
   c.note(Bounded(out.note, 256));
   c.questions_asked(asked);
-  c.id(DeriveRecordId("candidate", parent, CanonicalDump(idl::ToJson(c, true))));
+  // derived from its content and parent, as the schema gate checks on a secure mesh
+  c.id(LineageRecordId(STAGE_PROPOSER, parent, LineageHashesOf(c).stable));
   if (!out_.Write(c)) ctx_.log().error("candidate {} not published", HexU64(c.id()));
 }
 

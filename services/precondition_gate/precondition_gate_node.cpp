@@ -7,6 +7,7 @@
 #include "groundcell/hashing.hpp"
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
 
 namespace groundcell::precondition {
@@ -46,7 +47,7 @@ PreconditionGate::PreconditionGate(ServiceContext& ctx)
 void PreconditionGate::Tick() { pending_.Retry(); }
 
 bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t) {
-  const std::string gap = LineageGap(t.lineage(), STAGE_PRECONDITION, t.id());
+  const std::string gap = ctx_.lineage().CheckRecord(t, STAGE_PRECONDITION, t.parent_id());
   if (!gap.empty()) {
     security_.Write(MakeLineageViolation(ctx_.name(), STAGE_PRECONDITION, t.id(), t.prov(), gap));
     ctx_.log().warn("security event lineage_violation: task {} ({})", HexU64(t.id()), gap);
@@ -88,9 +89,8 @@ bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t) {
   v.task(Bounded(core_.task().VersionString() + "/" + core_.task().sha256.substr(0, 16), 40));
   p.prov(ChildProvenance(ctx_.name(), t.prov(), v, use_time, core_.cell().budgets.Of(STAGE_GEOMETRY), WallNowNs()));
   for (const auto& e : d.evidence) p.evidence().push_back(e);
-  p.id(DeriveRecordId("proposal", t.id(), p.content_sha256().to_string()));
   p.lineage(t.lineage());
-  p.lineage().push_back(MakePass(STAGE_PRECONDITION, p.id(), ctx_.name()));
+  ctx_.lineage().Seal(p, STAGE_PRECONDITION, t.id(), ctx_.name());
   proposals_.Write(p);
   return true;
 }

@@ -38,12 +38,12 @@ SchemaGate::SchemaGate(ServiceContext& ctx)
   subs_.push_back(
       ctx.Subscribe(topics::kInstruction, [this, deadline](const groundcell::Instruction& in, const SampleInfo&) {
         Remember(in.id(), {in.speaker().to_string(), in.text().to_string(), in.prov().dialogue().to_string(), in.id(),
-                           in.id(), deadline(in.prov())});
+                           in.id(), deadline(in.prov()), 0, SpeakerRefusal(in)});
       }));
   subs_.push_back(
       ctx.Subscribe(topics::kAnswer, [this, deadline](const groundcell::ClarificationAnswer& a, const SampleInfo&) {
         Remember(a.id(), {a.speaker().to_string(), a.text().to_string(), a.prov().dialogue().to_string(),
-                          a.prov().root_id(), a.id(), deadline(a.prov()), a.parent_id()});
+                          a.prov().root_id(), a.id(), deadline(a.prov()), a.parent_id(), SpeakerRefusal(a)});
       }));
   subs_.push_back(ctx.Subscribe(topics::kVerdict, [this](const groundcell::GateVerdict& v, const SampleInfo&) {
     if (v.outcome() == OUTCOME_CLARIFY) questions_.Count(v.prov().dialogue().to_string(), v.id());
@@ -131,7 +131,7 @@ void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
   p.versions(versions);
   groundcell::GateVerdict v =
       MakeDeadlineVerdict(ctx_.name(), STAGE_SCHEMA, c.id(), p, {}, REASON_DEADLINE_MISSED, why, now);
-  v.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
+  v.lineage().push_back(ProposerPass(c));
   ctx_.progress().Expired();
   ctx_.progress().Processed();
   groundcell::Provenance held = p;  // what the watchdog saw of it: the candidate's own expiry, if it had one
@@ -144,7 +144,24 @@ void SchemaGate::Refuse(const groundcell::ProposerCandidate& c) {
   verdicts_.Write(v);
 }
 
+groundcell::GatePass SchemaGate::ProposerPass(const groundcell::ProposerCandidate& c) const {
+  return ctx_.lineage().Pass(STAGE_PROPOSER, c.id(), c.parent_id(), LineageHashesOf(c),
+                             c.prov().publisher().to_string());
+}
+
 bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
+  if (ctx_.lineage().secure() &&
+      LineageRecordId(STAGE_PROPOSER, c.parent_id(), LineageHashesOf(c).stable) != c.id()) {
+    // a candidate replayed under another ID, or altered: its ID no longer follows from its content
+    SchemaDecision d;
+    d.outcome = OUTCOME_REJECT;
+    d.reason = REASON_NOT_AUTHORIZED;
+    d.detail = "candidate " + HexU64(c.id()) + ": its ID is not derived from its content and parent";
+    d.security = SECURITY_KIND_LINEAGE_VIOLATION;
+    d.security_match = HexU64(c.id());
+    PublishVerdict(c, d, 0);
+    return true;
+  }
   auto it = said_.find(c.parent_id());
   if (it == said_.end()) return false;  // its record may still be on the way: wait, within the budget
   if (it->second.root != c.prov().root_id() || it->second.dialogue != c.prov().dialogue().to_string()) {
@@ -159,6 +176,18 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
     return true;
   }
   const Said& said = it->second;
+  if (!said.unauthorized.empty()) {
+    // the speaker is the one the signing identity may speak as, never a self-declared string
+    SchemaDecision d;
+    d.outcome = OUTCOME_REJECT;
+    d.reason = REASON_SPEAKER_UNAUTHORIZED;
+    d.detail = "speaker '" + said.speaker + "': " + said.unauthorized;
+    d.security = SECURITY_KIND_SPEAKER_UNAUTHORIZED;
+    d.security_match = said.unauthorized;
+    ctx_.progress().Processed();
+    PublishVerdict(c, d, 0);
+    return true;
+  }
   const int64_t now = WallNowNs();
   const groundcell::Provenance turn = TurnOf(c, &said);
   if (Expired(turn, now)) {
@@ -201,9 +230,8 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
   r.intent(d.intent);
   r.contract_sha256(d.contract_sha256);
   r.questions_asked(asked);
-  r.id(DeriveRecordId("intent", c.id(), d.contract_sha256));
-  r.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
-  r.lineage().push_back(MakePass(STAGE_SCHEMA, r.id(), ctx_.name()));
+  r.lineage().push_back(ProposerPass(c));
+  ctx_.lineage().Seal(r, STAGE_SCHEMA, c.id(), ctx_.name());
   intents_.Write(r);
   return true;
 }
@@ -218,7 +246,7 @@ void SchemaGate::PublishVerdict(const groundcell::ProposerCandidate& c, const Sc
   auto said = said_.find(c.parent_id());
   v.prov(ChildProvenance(ctx_.name(), TurnOf(c, said != said_.end() ? &said->second : nullptr), versions,
                          c.prov().use_time_s(), 0, WallNowNs()));
-  v.lineage().push_back(MakePass(STAGE_PROPOSER, c.id(), c.prov().publisher().to_string()));
+  v.lineage().push_back(ProposerPass(c));
   v.stage(STAGE_SCHEMA);
   v.outcome(d.outcome);
   v.reason(d.reason);

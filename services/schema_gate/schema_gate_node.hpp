@@ -35,7 +35,18 @@ class SchemaGate : public Service {
     uint64_t turn = 0;             // the instruction or answer itself
     int64_t deadline_wall_ns = 0;  // the turn's deadline, from the record as said (never the proposer's word)
     uint64_t question = 0;         // for an answer: the question (clarify verdict) it replies to
+    std::string unauthorized;      // on a secure mesh: why its publisher may not speak as its speaker ("" may)
   };
+  /** On a secure mesh, why an instruction's or answer's speaker is not bound to the identity that signed it, or "". */
+  template <class T>
+  std::string SpeakerRefusal(const T& said) const {
+    if (!ctx_.lineage().secure()) return "";
+    if (std::string bad = ctx_.lineage().CheckSaid(said); !bad.empty()) return bad;
+    const std::string who = said.prov().publisher().to_string();
+    if (core_.cell().MaySpeakAs(who, said.speaker().to_string())) return "";
+    return "identity " + who + " may not speak as '" + said.speaker().to_string() + "' in cell " + core_.cell().id +
+           " (speaker_identities)";
+  }
   /** Judges a candidate whose instruction or answer record is in; false while it is not. */
   bool TryJudge(const groundcell::ProposerCandidate& c);
   void Refuse(const groundcell::ProposerCandidate& c);
@@ -43,6 +54,8 @@ class SchemaGate : public Service {
   /** The candidate's provenance with the turn and deadline of the record it answers (if known) and an expiry within the schema budget. */
   groundcell::Provenance TurnOf(const groundcell::ProposerCandidate& c, const Said* said) const;
   void PublishVerdict(const groundcell::ProposerCandidate& c, const SchemaDecision& d, uint32_t asked);
+  /** The proposer's pass of candidate `c`, which this gate writes and signs. */
+  groundcell::GatePass ProposerPass(const groundcell::ProposerCandidate& c) const;
   /** Follows the outcomes of admitted turns: verdicts, and the record of the deployed path's last stage. */
   void FollowOutcomes();
 

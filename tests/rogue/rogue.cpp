@@ -7,6 +7,17 @@
 //   gc-rogue inject --domain D [--pki DIR --as NAME] [--rounds N]
 //       writes N forged records on each authority topic (root IDs 0x0bad...):
 //       {"written": {topic: n}, "refused": {topic: why}}; --skip T,T... leaves topics alone
+//   gc-rogue republish --record FILE --how same-id|new-id|forge-pass --pki DIR --as NAME [--rounds N]
+//       writes N variants of a real gc/fresh record (FILE: its JSON, as a trusted observer saw it)
+//       with NAME's credentials and lineage key (freshness_gate's, the topic's own writer):
+//       same-id: the record as it was; new-id: under new IDs (kForgedRoot + i), its own pass
+//       signed again; forge-pass: its grounding pass made anew for another grounded record and
+//       signed with NAME's key, as if grounding_gate had passed it. Each variant but same-id gets
+//       a fresh expiry, so that it is judged rather than refused as late: {"written": n, "ids": [...]}
+//   gc-rogue speak --speaker S --how own-key|claim|unsigned --pki DIR --as NAME [--claim WHO] [--rounds N]
+//       writes N instructions (a new dialogue each) as speaker S with NAME's credentials:
+//       own-key: signed with NAME's lineage key; claim: naming WHO as their publisher but signed
+//       with NAME's key; unsigned: no signature: {"written": n, "ids": [...]}
 //   gc-rogue beat-for SERVICE --domain D --pki DIR --as NAME [--rounds N]
 //       writes N heartbeats naming SERVICE (pid 4242) in its own partition, and tries N times to
 //       write in SERVICE's: {"written": n, "refused_partition": n}
@@ -16,6 +27,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 #include <mutex>
@@ -29,6 +41,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/service.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/topics.hpp"
 
 namespace {
@@ -78,6 +91,37 @@ void Inject(Bus& bus, const Topic<T>& topic, int rounds, const std::string& as, 
   out["matched"][name] = w.MatchedReaders();
 }
 
+/** The variants of `real` (a gc/fresh record) `how` asks for, `rounds` of them. */
+std::vector<groundcell::GroundedTask> Variants(const groundcell::GroundedTask& real, const std::string& how, int rounds,
+                                               const LineageAuthority& own, const std::string& as) {
+  std::vector<groundcell::GroundedTask> out;
+  for (int i = 0; i < rounds; ++i) {
+    groundcell::GroundedTask r = real;
+    if (how != "same-id") {
+      r.prov().expires_wall_ns(WallNowNs() + 30'000'000'000);
+      r.prov().deadline_wall_ns(WallNowNs() + 30'000'000'000);
+      r.prov().published_wall_ns(WallNowNs());
+      r.lineage().erase(r.lineage().end() - 1);  // its freshness pass, made again below
+      if (how == "forge-pass") {
+        // another grounded record as parent, and a grounding pass for it that grounding_gate never signed
+        groundcell::GatePass& grounding = r.lineage()[r.lineage().size() - 1];
+        const uint64_t forged_grounded = kForgedRoot + 0x10000 + static_cast<uint64_t>(i + 1);
+        grounding = own.Pass(STAGE_GROUNDING, forged_grounded, grounding.parent(),
+                             {grounding.content_sha256().to_string(), "forged/" + std::to_string(i)}, "grounding_gate");
+        r.parent_id(forged_grounded);
+        own.Seal(r, STAGE_FRESHNESS, r.parent_id(), "freshness_gate");
+      } else {
+        r.id(kForgedRoot + static_cast<uint64_t>(i + 1));
+        const LineageHashes h = LineageHashesOf(r);
+        r.lineage().push_back(own.Pass(STAGE_FRESHNESS, r.id(), r.parent_id(), h, "freshness_gate"));
+      }
+    }
+    (void)as;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,11 +129,18 @@ int main(int argc, char** argv) {
   std::string attack, target, pki, as;
   int domain = 0, rounds = 20;
   double for_s = 5.0;
-  app.add_option("attack", attack)->required()->check(CLI::IsMember({"listen", "inject", "beat-for"}));
+  app.add_option("attack", attack)->required()->check(CLI::IsMember({"listen", "inject", "beat-for", "republish", "speak"}));
   app.add_option("target", target, "beat-for: the service to beat for");
   app.add_option("--domain", domain)->required();
   app.add_option("--pki", pki, "credentials: the PKI directory (none: unauthenticated)");
   app.add_option("--as", as, "the identity of --pki to take");
+  std::string record_file, how;
+  app.add_option("--record", record_file, "republish: the real record's JSON");
+  app.add_option("--how", how, "republish: same-id, new-id or forge-pass")
+      ->check(CLI::IsMember({"same-id", "new-id", "forge-pass", "own-key", "claim", "unsigned"}));
+  std::string speaker = "operator", claim;
+  app.add_option("--speaker", speaker, "speak: the speaker the instructions name");
+  app.add_option("--claim", claim, "speak --how claim: the publisher the instructions name");
   app.add_option("--rounds", rounds)->check(CLI::Range(1, 100000));
   app.add_option("--for", for_s)->check(CLI::Range(0.1, 600.0));
   std::vector<std::string> skip;
@@ -146,6 +197,52 @@ int main(int argc, char** argv) {
                                                          }));
       Inject(bus, topics::kApprovalDecision, rounds, as, out);
       Inject(bus, topics::kSent, rounds, as, out);
+    } else if (attack == "speak") {
+      if (pki.empty() || how.empty() || (how == "claim") == claim.empty()) {
+        std::fprintf(stderr, "gc-rogue speak: --how, --pki/--as, and --claim with --how claim alone\n");
+        return 2;
+      }
+      const LineageAuthority own(pki, as);
+      Writer<groundcell::Instruction> w = bus.Advertise(topics::kInstruction);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      int written = 0;
+      out["ids"] = json::array();
+      for (int i = 0; i < rounds; ++i) {
+        groundcell::Instruction in = MakeInstruction(as, "rogue-speak-" + how + "-" + std::to_string(i) + "-" +
+                                                             std::to_string(WallNowNs()),
+                                                     speaker, "Pick up the blue bracket.", 0.2);
+        if (how != "unsigned") own.SignSaid(in);
+        if (how == "claim") {
+          in.prov().publisher(claim);  // the signature stays NAME's
+        }
+        written += w.Write(in) ? 1 : 0;
+        out["ids"].push_back(in.id());
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      out["written"] = written;
+      out["matched"] = w.MatchedReaders();
+    } else if (attack == "republish") {
+      if (pki.empty() || record_file.empty() || how.empty()) {
+        std::fprintf(stderr, "gc-rogue republish: --record, --how and --pki/--as are required\n");
+        return 2;
+      }
+      groundcell::GroundedTask real;
+      std::ifstream in(record_file);
+      const json j = json::parse(in, nullptr, false);
+      if (!in || j.is_discarded()) throw Error(record_file + ": not a readable JSON record");
+      idl::FromJson(j, real, record_file);
+      const LineageAuthority own(pki, as);
+      Writer<groundcell::GroundedTask> w = bus.Advertise(topics::kFresh);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      int written = 0;
+      out["ids"] = json::array();
+      for (const auto& r : Variants(real, how, rounds, own, as)) {
+        written += w.Write(r) ? 1 : 0;
+        out["ids"].push_back(r.id());
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      out["written"] = written;
+      out["matched"] = w.MatchedReaders();
     } else {
       if (pki.empty() || target.empty()) {
         std::fprintf(stderr, "gc-rogue beat-for: name the service, and --pki/--as of the identity that beats\n");

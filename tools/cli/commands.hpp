@@ -96,6 +96,8 @@ struct SayOptions {
   std::string qos_file;
   std::string text;
   std::string speaker = "operator";
+  /** The PKI identity that says it (signs it, and joins the mesh as it): the cell's speaker_identities say whom it may speak as. */
+  std::string identity = "cli";
   std::string scene;
   std::string dialogue;
   bool answer = false;

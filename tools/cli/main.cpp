@@ -88,6 +88,9 @@ int main(int argc, char** argv) {
       ->required();
   AddLocation(say_cmd, say.where, domain, run_dir);
   say_cmd->add_option("--speaker", say.speaker, "who says it")->capture_default_str();
+  say_cmd->add_option("--as", say.identity,
+                      "the PKI identity that says it (secure mesh): the cell's speaker_identities must let it speak as --speaker")
+      ->capture_default_str();
   say_cmd->add_option("--scene", say.scene, "scene directory the instruction refers to");
   say_cmd->add_option("--dialogue", say.dialogue, "dialogue ID (default: a new dialogue)");
   say_cmd->add_flag("--answer", say.answer, "reply to the open question of --dialogue");

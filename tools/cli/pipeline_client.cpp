@@ -49,6 +49,7 @@ bool EndsTurn(const Observed& o, Stage terminal) {
 
 PipelineClient::PipelineClient(int domain, const std::string& qos_file, Stage terminal_stage, DdsIdentity security)
     : terminal_stage_(terminal_stage),
+      said_by_(security.pki_dir.empty() ? LineageAuthority() : LineageAuthority(security.pki_dir, security.name)),
       entry_window_([&] {
         const QosProfile* w = QosLibrary::LoadFastDdsXml(qos_file).Writer(std::string(topics::kInstruction.spec->profile));
         return w != nullptr ? w->max_samples_per_instance : -1;
@@ -157,7 +158,8 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
 
 uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std::string& speaker,
                                          const std::string& text, double said_at_s, const std::string& scene_ref) {
-  const groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s, scene_ref);
+  groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s, scene_ref);
+  said_by_.SignSaid(in);  // the speaker is bound to the identity that says it (docs/security.md)
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[in.id()] = in.prov().published_wall_ns();
@@ -189,6 +191,7 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   a.id(DeriveRecordId("answer", root, dialogue + "\n" + std::to_string(turn) + "\n" + text));
   a.prov(MakeProvenance("cli", root, dialogue, {}, said_at_s));
   a.prov().turn_id(a.id());
+  said_by_.SignSaid(a);
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[a.id()] = a.prov().published_wall_ns();

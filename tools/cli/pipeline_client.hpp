@@ -16,6 +16,7 @@
 #include "groundcell/dds_security.hpp"
 #include "groundcell/deadlines.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell::cli {
 
@@ -107,6 +108,7 @@ class PipelineClient {
   void OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample);
 
   Stage terminal_stage_;
+  LineageAuthority said_by_;  // signs what it says as its identity (plain: unsigned)
   int entry_window_;  // the instruction writer's limit of unacknowledged records (its QoS profile)
   std::unique_ptr<FastDdsBus> bus_;
   Writer<groundcell::Instruction> instructions_;

@@ -23,6 +23,13 @@ std::string DefaultPkiDir(const std::string& cell_id) { return SourceRoot() + "/
 
 namespace {
 
+/** The identities the cell lets speak (speaker_identities). */
+std::vector<std::string> SpeakingIdentities(const CellConfig& cell) {
+  std::vector<std::string> out;
+  for (const auto& [identity, speakers] : cell.speaker_identities) out.push_back(identity);
+  return out;
+}
+
 std::string EnsurePkiIn(const std::string& dir, const CellConfig& cell, const std::vector<std::string>& services,
                         const std::vector<std::string>& consoles) {
   pki::PkiOptions p;
@@ -32,7 +39,7 @@ std::string EnsurePkiIn(const std::string& dir, const CellConfig& cell, const st
   for (const auto& c : consoles) {
     if (std::find(approvers.begin(), approvers.end(), c) == approvers.end()) approvers.push_back(c);
   }
-  const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, approvers);
+  const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, approvers, SpeakingIdentities(cell));
   // meshes started at once (parallel tests, two `run`s) make or complete the PKI one at a time
   std::filesystem::create_directories(p.dir);
   const std::string lock_file = p.dir + "/.lock";
@@ -90,7 +97,7 @@ int Pki(const PkiOptions& o) {
   p.cell_id = cell.VersionString();
   std::vector<std::string> services;
   for (const auto& s : manifest.services) services.push_back(s.name);
-  const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, cell.approvers);
+  const std::vector<pki::IdentitySpec> specs = pki::MeshIdentities(services, cell.approvers, SpeakingIdentities(cell));
   try {
     if (o.action == "init") {
       const auto ids = pki::Init(p, specs);

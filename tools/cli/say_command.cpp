@@ -125,7 +125,7 @@ int Say(const SayOptions& options) {
   const std::string dialogue =
       o.dialogue.empty() ? "say-" + std::to_string(std::chrono::system_clock::now().time_since_epoch().count())
                          : o.dialogue;
-  PipelineClient client(o.where.domain, o.qos_file, furthest, ClientIdentity(o.where, "cli"));
+  PipelineClient client(o.where.domain, o.qos_file, furthest, ClientIdentity(o.where, o.identity));
   if (!client.WaitReady(10.0, services)) {
     std::fprintf(stderr, "groundcell say: the language proposer and schema gate did not answer discovery in 10 s (%s)\n",
                  client.Unmatched().c_str());

@@ -31,6 +31,10 @@ PRIMS = {
 }
 # typedefs whose values are host wall-clock readings: left out of canonical (replay) JSON
 WALL_CLOCK_TYPEDEFS = {"WallClockNs", "WallDurationNs"}
+# fields left out of canonical JSON for another reason: a gate pass's full content hash holds
+# wall-clock readings, signatures depend on the cell's keys (idl/types.idl GatePass, language.idl)
+NON_CANONICAL_FIELDS = {("GatePass", "content_sha256"), ("GatePass", "signature"), ("Instruction", "signature"),
+                        ("ClarificationAnswer", "signature")}
 
 
 class IdlError(Exception):
@@ -413,7 +417,8 @@ def struct_functions(p, em, s, lines):
         em.counter = 0
         body = []
         var = em.to_json(m["type"], m["dims"], em.member_expr("v", m), body, "    ")
-        guard = "if (!canonical) " if is_wall(m["type"]) else ""
+        left_out = is_wall(m["type"]) or (s, m["name"]) in NON_CANONICAL_FIELDS
+        guard = "if (!canonical) " if left_out else ""
         lines.append(f"  {guard}{{")
         lines.extend(body)
         lines.append(f'    out["{m["name"]}"] = std::move({var});')

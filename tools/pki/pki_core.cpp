@@ -414,7 +414,8 @@ std::vector<std::string> ReadsOf(const std::string& who) {
   return it == kReads.end() ? std::vector<std::string>{"gc/*"} : it->second;
 }
 
-std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers) {
+std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers,
+                                         const std::vector<std::string>& speaking) {
   std::vector<IdentitySpec> out;
   auto publishes_of = [](const std::string& who) {
     std::vector<std::string> t;
@@ -439,6 +440,12 @@ std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& service
   for (const auto& c : consoles) out.push_back({c, "console", publishes_of(c), ReadsOf(c)});
   out.push_back({"supervisor", "supervisor", {}, ReadsOf("supervisor")});
   out.push_back({"cli", "cli", publishes_of("cli"), ReadsOf("cli")});
+  // the operator stations the cell lets speak (speaker_identities): the command line's grants
+  for (const auto& s : speaking) {
+    if (std::none_of(out.begin(), out.end(), [&](const IdentitySpec& i) { return i.name == s; })) {
+      out.push_back({s, "cli", publishes_of("cli"), ReadsOf("cli")});
+    }
+  }
   return out;
 }
 

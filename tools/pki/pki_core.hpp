@@ -48,7 +48,8 @@ struct PkiOptions {
 /** The topics identity `who` may subscribe to: what its node reads; `gc/*` for the observers (watchdog, ledger, evaluator, cli). */
 std::vector<std::string> ReadsOf(const std::string& who);
 
-std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers);
+std::vector<IdentitySpec> MeshIdentities(const std::vector<std::string>& services, const std::vector<std::string>& approvers,
+                                         const std::vector<std::string>& speaking = {});
 
 /**
  * Makes the CA, every identity, the governance and the permissions documents in `o.dir`, which

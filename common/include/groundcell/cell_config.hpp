@@ -103,6 +103,14 @@ struct CellConfig {
   std::string id;
   int version = 1;
   std::vector<std::string> speakers;               // authorized speakers
+  /**
+   * Which PKI identity may speak as which speaker (`speaker_identities:`, optional, identity ->
+   * speakers): on a secure mesh an instruction's speaker is admitted only when the identity that
+   * signed it may speak as it. Default: `cli` speaks as every speaker (one operator station).
+   */
+  std::map<std::string, std::vector<std::string>> speaker_identities;
+  /** Whether identity `identity` may speak as `speaker` (speaker_identities). */
+  bool MaySpeakAs(const std::string& identity, const std::string& speaker) const;
   FrameKind default_viewpoint = FRAME_KIND_NONE;   // none: viewpoint-dependent words need a question
   std::vector<GoalKind> allowed_goals;             // the task vocabulary
   std::vector<CameraConfig> cameras;

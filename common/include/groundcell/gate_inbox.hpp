@@ -26,6 +26,12 @@ void RefuseExpired(ServiceContext& ctx, VerdictWriter& verdicts, Stage stage, co
   const int64_t now = WallNowNs();
   ctx.progress().Expired();
   ctx.progress().Processed();
+  // a record whose lineage is not whole gets no verdict, or a forged one could close a real turn
+  if (const std::string bad = ctx.lineage().CheckRecord(record, stage, LineageParentOf(record)); !bad.empty()) {
+    ctx.log().warn("expired {} {} dropped without a verdict: its lineage is not whole ({})",
+                   idl::RecordTypeOf<T>().name, HexU64(record.id()), bad);
+    return;
+  }
   const std::string why = std::string(idl::RecordTypeOf<T>().name) + " " + HexU64(record.id()) + " " +
                           ExpiredDetail(record.prov(), now) + "; " + what;
   if (LeftToWatchdog(record.prov(), now)) {

@@ -49,6 +49,8 @@ class LineageVerifier {
   LineageVerifier& operator=(const LineageVerifier&) = delete;
   /** Whether `signature` over `message` is `name`'s; false for an unknown name. */
   bool Verify(const std::string& name, std::string_view message, const LineageSignature& signature) const;
+  /** Whether `name` has a public key here. */
+  bool Knows(const std::string& name) const { return keys_.count(name) != 0; }
   size_t size() const { return keys_.size(); }
 
  private:

@@ -26,6 +26,7 @@
 #include "groundcell/delay_line.hpp"
 #include "groundcell/logging.hpp"
 #include "groundcell/seen_ids.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell {
 
@@ -119,6 +120,8 @@ class ServiceContext {
   const std::string& name() const { return options_.name; }
   Bus& bus() { return bus_; }
   spdlog::logger& log() { return *log_; }
+  /** Signs this service's gate passes and checks its inputs' lineage (plain without --pki). */
+  const LineageAuthority& lineage() const { return lineage_; }
   /** A service-specific parameter, or `fallback` when absent. */
   std::string Param(const std::string& key, const std::string& fallback) const;
 
@@ -253,6 +256,7 @@ class ServiceContext {
 
  private:
   ServiceOptions options_;
+  LineageAuthority lineage_;
   Bus& bus_;
   const PeerJoins* peer_joins_ = nullptr;
   /** Marks a callback as running for the heartbeat's oldest-pending age. */

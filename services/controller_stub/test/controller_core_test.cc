@@ -124,26 +124,26 @@ class ControllerCoreTest : public ::testing::Test {
 };
 
 TEST_F(ControllerCoreTest, AdmitsOnlyTheApprovedProjectionOfAnAllowlistedChainWithEveryGate) {
-  EXPECT_EQ(Refusal(sent_, &projected_, Library()), "");
-  EXPECT_NE(Refusal(sent_, nullptr, Library()).find("never reached the stub"), std::string::npos);
+  EXPECT_EQ(Refusal(sent_, &projected_, Library(), LineageAuthority()), "");
+  EXPECT_NE(Refusal(sent_, nullptr, Library(), LineageAuthority()).find("never reached the stub"), std::string::npos);
   groundcell::Sent no_approval = sent_;
   no_approval.lineage().pop_back();
-  EXPECT_NE(Refusal(no_approval, &projected_, Library()).find("lineage does not show every gate"), std::string::npos);
+  EXPECT_NE(Refusal(no_approval, &projected_, Library(), LineageAuthority()).find("lineage does not show every gate"), std::string::npos);
   groundcell::Sent other_hash = sent_;
   other_hash.content_sha256(std::string(64, 'a'));
-  EXPECT_NE(Refusal(other_hash, &projected_, Library()).find("is not the approved projection's"), std::string::npos);
+  EXPECT_NE(Refusal(other_hash, &projected_, Library(), LineageAuthority()).find("is not the approved projection's"), std::string::npos);
   groundcell::Sent other_path = sent_;
   other_path.path()[1].joints_rad()[0] += 0.1;
-  EXPECT_EQ(Refusal(other_path, &projected_, Library()), "its joint path is not the approved one");
+  EXPECT_EQ(Refusal(other_path, &projected_, Library(), LineageAuthority()), "its joint path is not the approved one");
   groundcell::Sent other_chain = sent_;
   other_chain.skills()[0].args()[0].entity(4);
-  EXPECT_EQ(Refusal(other_chain, &projected_, Library()), "its skill chain is not the approved one");
+  EXPECT_EQ(Refusal(other_chain, &projected_, Library(), LineageAuthority()), "its skill chain is not the approved one");
   // a forged projection and Sent, consistent with each other, naming a skill outside the library
   groundcell::Projected weld = projected_;
   weld.skills()[3].skill("weld");
   weld.skills()[3].version("1.0");
   weld.content_sha256(ProjectedContentHash(weld));
-  EXPECT_EQ(Refusal(MakeSent(weld), &weld, Library()), "skill weld@1.0 is not in the allowlisted library");
+  EXPECT_EQ(Refusal(MakeSent(weld), &weld, Library(), LineageAuthority()), "skill weld@1.0 is not in the allowlisted library");
 }
 
 TEST_F(ControllerCoreTest, ExecutesTheChainDeterministicallyAndSeatsTheObjectInTheSocket) {
