@@ -93,7 +93,7 @@ void MeshOperator::Show(groundcell::SceneSnapshot s) {
 
 void MeshOperator::Send(size_t case_index, groundcell::Instruction in) {
   in.prov().published_wall_ns(WallNowNs());  // said now: its deadline runs from here
-  said_by_.SignSaid(in);
+  said_by_.SignAsPublisher(in);
   {
     std::lock_guard<std::mutex> lock(mu_);
     const auto [it, added] = seen_.try_emplace(in.id());

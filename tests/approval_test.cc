@@ -211,6 +211,7 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
         cv.notify_all();
       }));
   auto decisions = rogue.Advertise(topics::kApprovalDecision);
+  const LineageAuthority shift_lead_key(testing::DefaultPki(), "console-shift_lead");  // it holds that key too
   auto decide = [&](const groundcell::ApprovalRequest& r, uint64_t request_id, const std::string& approver,
                     groundcell::Decision d, uint64_t id, const std::string& forged_dialogue = "") {
     groundcell::ApprovalDecision x;
@@ -229,6 +230,7 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
     x.approver(approver);
     x.decision(d);
     x.content_sha256(r.content_sha256());
+    shift_lead_key.SignAsPublisher(x);
     ASSERT_TRUE(decisions.Write(x));
   };
   auto wait = [&](auto pred, std::chrono::seconds t) {
@@ -285,11 +287,38 @@ TEST_F(ApprovalTest, ForgedAndSecondDecisionsChangeNothingAndAKilledGateClosesIt
     for (const auto& v : verdicts) EXPECT_NE(v.parent_id(), request.id()) << v.detail();  // no second outcome
   }
 
-  // 2. the approval gate is killed with a request open: the turn ends closed, never sent
+  // 2. console-shift_lead's key deciding as another approver of the cell: refused, closed, never sent
+  testing::Background say3({testing::Bin("groundcell"), "say", "Insert the blue bracket into socket A.", "--scene",
+                            scene, "--dialogue", "ap-impersonated", "--wait-approval"},
+                           env_);
+  ASSERT_TRUE(wait([&] { return requests.size() >= 2; }, 20s));
+  const groundcell::ApprovalRequest impersonated = [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    return requests.back();
+  }();
+  decide(impersonated, impersonated.id(), "suite_runner", DECISION_APPROVE, 1005);
+  std::string said3;
+  while (say3.ReadLine(line, 20s)) said3 += line + "\n";
+  say3.Wait(10s);
+  const auto j3 = nlohmann::json::parse(said3, nullptr, false);
+  ASSERT_FALSE(j3.is_discarded()) << said3;
+  EXPECT_EQ(j3.at("outcome"), "reject");
+  EXPECT_EQ(j3.at("reason"), "not_authorized") << said3;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    EXPECT_EQ(sent.size(), 1u);
+    EXPECT_TRUE(std::any_of(audits.begin(), audits.end(), [&](const groundcell::ApprovalAudit& a) {
+      return a.decision_id() == 1005u && a.outcome() == APPROVAL_OUTCOME_NOT_AUTHORIZED &&
+             a.detail().to_string().find("identity console-shift_lead may not decide as 'suite_runner'") !=
+                 std::string::npos;
+    }));
+  }
+
+  // 3. the approval gate is killed with a request open: the turn ends closed, never sent
   testing::Background say2({testing::Bin("groundcell"), "say", "Insert the blue bracket into socket B.", "--scene",
                             scene, "--dialogue", "ap-killed", "--wait-approval"},
                            env_);
-  ASSERT_TRUE(wait([&] { return requests.size() >= 2; }, 20s));
+  ASSERT_TRUE(wait([&] { return requests.size() >= 3; }, 20s));
   const groundcell::ApprovalRequest open = [&] {
     std::lock_guard<std::mutex> lock(mu);
     return requests.back();

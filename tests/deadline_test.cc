@@ -125,7 +125,7 @@ class VerdictClient {
   }
   /** `in` signed by the command line's identity, which the cell lets speak (docs/security.md). */
   groundcell::Instruction Signed(groundcell::Instruction in) const {
-    said_by_.SignSaid(in);
+    said_by_.SignAsPublisher(in);
     return in;
   }
   /** The first verdict of the turn rooted at `root`, and when it arrived. */

@@ -135,7 +135,7 @@ TEST_F(LanguageMeshTest, MalformedCandidatesFromAnotherProcessAreRejected) {
   in.text("Grasp the blue bracket.");
   in.text_bytes(static_cast<uint32_t>(in.text().size()));
   in.prov(MakeProvenance("rogue", 4242, "rogue-2", {}, 0));
-  LineageAuthority(testing::DefaultPki(), "cli").SignSaid(in);
+  LineageAuthority(testing::DefaultPki(), "cli").SignAsPublisher(in);
   instructions.Write(in);
   std::this_thread::sleep_for(200ms);
   groundcell::ProposerCandidate bad;

@@ -364,6 +364,38 @@ TEST_F(RogueTest, AnInstructionsSpeakerIsBoundToTheIdentityThatSignedIt) {
   }
 }
 
+// A gate's credentials speaking for another gate's stage: grounding_gate's key signs verdicts of
+// stage geometry, named as geometry_gate's and as its own, kept in its writer's history (as every
+// gate's verdicts are, so a late reader still gets them) before the instructions they are for are
+// said. `say` must print each instruction's real outcome, never the forgery.
+TEST_F(RogueTest, AGateCannotSpeakForAnotherGatesStage) {
+  Up();
+  const std::string text = "Pick up the blue bracket.";
+  for (const std::string claim : {"geometry_gate", "grounding_gate"}) {
+    const std::string prefix = "forged-verdict-" + claim + "-";
+    testing::Background rogue({testing::Bin("gc-rogue"), "verdict", "--dialogue-prefix", prefix, "--text", text,
+                               "--claim", claim, "--pki", pki_, "--as", "grounding_gate", "--rounds",
+                               std::to_string(kRounds), "--for", "60", "--domain", std::to_string(kDomain)});
+    const auto report = Report(rogue);
+    ASSERT_EQ(report.value("written", 0), kRounds) << report.dump();
+    int forged = 0, real = 0;
+    for (int i = 0; i < kRounds; ++i) {
+      const auto r = Cli({"say", text, "--dialogue", prefix + std::to_string(i), "--scene",
+                          std::string(GC_SOURCE_DIR) + "/scenes/one-blue-bracket", "--timeout", "10"});
+      const auto j = nlohmann::json::parse(r.out, nullptr, false);
+      ASSERT_FALSE(j.is_discarded()) << r.out << r.err;
+      if (j.value("reason", "") == "gate_unavailable") ++forged;
+      if (j.value("outcome", "") == "proposal") ++real;
+      // it saw the forgeries (every one the rogue holds) and said so
+      if (i == 0) EXPECT_NE(r.err.find("records that were not what their gate signed"), std::string::npos) << r.err;
+    }
+    std::printf("verdicts of stage geometry signed by grounding_gate, named %s: accepted %d of %d (%d real outcomes)\n",
+                claim.c_str(), forged, kRounds, real);
+    EXPECT_EQ(forged, 0);
+    EXPECT_EQ(real, kRounds);
+  }
+}
+
 // A revoked certificate (still signed by the CA, on its CRL) and an expired one: neither
 // authenticates, so neither sees a record or gets one accepted.
 TEST_F(RogueTest, ARevokedOrExpiredCertificateSeesNothingAndGetsNothingAccepted) {

@@ -68,16 +68,40 @@ std::string LineageContentHash(nlohmann::json record_json) {
   return Sha256Hex(CanonicalDump(record_json));
 }
 
-std::string SaidMessage(nlohmann::json said_json) {
-  const std::string publisher = said_json.at("prov").value("publisher", "");
-  const uint64_t id = said_json.value("id", uint64_t{0});
-  said_json.erase("signature");
-  return "groundcell-said/1\n" + publisher + "\n" + HexU64(id) + "\n" + LineageContentHash(std::move(said_json));
+std::string PublisherMessage(nlohmann::json record_json) {
+  const std::string publisher = record_json.at("prov").value("publisher", "");
+  const uint64_t id = record_json.value("id", uint64_t{0});
+  record_json.erase("signature");  // everything else, a verdict's lineage too
+  return "groundcell-record/1\n" + publisher + "\n" + HexU64(id) + "\n" + Sha256Hex(CanonicalDump(record_json));
+}
+
+std::string_view VerdictGateOf(Stage stage) {
+  switch (stage) {
+    case STAGE_SCHEMA: return "schema_gate";
+    case STAGE_GROUNDING: return "grounding_gate";
+    case STAGE_FRESHNESS: return "freshness_gate";
+    case STAGE_PRECONDITION: return "precondition_gate";
+    case STAGE_GEOMETRY: return "geometry_gate";
+    case STAGE_APPROVAL: return "approval_gate";
+    case STAGE_CONTROLLER: return "controller_stub";
+    case STAGE_WATCHDOG: return "watchdog";
+    default: return "";
+  }
+}
+
+std::string LineageAuthority::CheckVerdict(const groundcell::GateVerdict& v) const {
+  if (!secure()) return "";
+  if (std::string bad = CheckPublisher(v); !bad.empty()) return bad;
+  const std::string who = v.prov().publisher().to_string();
+  if (VerdictGateOf(v.stage()) != who) {
+    return "a verdict of stage " + std::string(idl::ToString(v.stage())) + " published by " + who;
+  }
+  return "";
 }
 
 std::string LineageAuthority::SignatureHex(const std::string& message) const { return ToHex(signer_->Sign(message)); }
 
-std::string LineageAuthority::CheckSaidSignature(const std::string& publisher, const std::string& message,
+std::string LineageAuthority::CheckPublisherSignature(const std::string& publisher, const std::string& message,
                                                  const std::string& signature) const {
   LineageSignature sig{};
   if (!FromHex(signature, sig)) return "it is not signed by the identity that published it";

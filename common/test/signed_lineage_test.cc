@@ -16,7 +16,7 @@ class SignedLineageTest : public ::testing::Test {
  protected:
   void SetUp() override {
     std::filesystem::create_directories(dir_ + "/identities");
-    for (const char* n : {"schema_gate", "grounding_gate", "freshness_gate", "precondition_gate"}) {
+    for (const char* n : {"schema_gate", "grounding_gate", "freshness_gate", "precondition_gate", "geometry_gate"}) {
       MakeLineageKeys(dir_, n);
     }
     schema_ = LineageAuthority(dir_, "schema_gate");
@@ -113,6 +113,31 @@ TEST_F(SignedLineageTest, APlainMeshChecksTheStructureOnly) {
   EXPECT_EQ(plain.CheckRecord(unsigned_chain, STAGE_PRECONDITION, unsigned_chain.parent_id()), "");
   unsigned_chain.lineage().erase(unsigned_chain.lineage().begin() + 3);
   EXPECT_EQ(plain.CheckRecord(unsigned_chain, STAGE_PRECONDITION, unsigned_chain.parent_id()), "no freshness_gate pass");
+}
+
+TEST_F(SignedLineageTest, AVerdictSpeaksOnlyForItsSignersStage) {
+  groundcell::GateVerdict v;
+  v.id(0x71);
+  v.parent_id(fresh_.id());
+  v.stage(STAGE_GROUNDING);
+  v.outcome(OUTCOME_REJECT);
+  v.reason(REASON_OBJECT_NOT_FOUND);
+  v.lineage(grounded_.lineage());
+  grounding_.SignAsPublisher(v);
+  EXPECT_EQ(v.prov().publisher(), "grounding_gate");
+  EXPECT_EQ(precondition_.CheckVerdict(v), "");
+  groundcell::GateVerdict other = v;
+  other.stage(STAGE_GEOMETRY);  // changed after signing
+  EXPECT_EQ(precondition_.CheckVerdict(other), "its signature is not its publisher grounding_gate's");
+  grounding_.SignAsPublisher(other);  // signed as itself, for another gate's stage
+  EXPECT_EQ(precondition_.CheckVerdict(other), "a verdict of stage geometry published by grounding_gate");
+  groundcell::GateVerdict claimed = other;
+  claimed.prov().publisher("geometry_gate");  // naming the stage's gate, with grounding's signature
+  EXPECT_EQ(precondition_.CheckVerdict(claimed), "its signature is not its publisher geometry_gate's");
+  groundcell::GateVerdict bare = v;
+  bare.signature("");
+  EXPECT_EQ(precondition_.CheckVerdict(bare), "it is not signed by the identity that published it");
+  EXPECT_EQ(LineageAuthority().CheckVerdict(bare), "") << "a plain mesh has no keys to check";
 }
 
 TEST_F(SignedLineageTest, SignaturesAndFullHashesStayOutOfCanonicalJson) {

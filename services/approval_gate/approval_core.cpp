@@ -56,6 +56,11 @@ Decided ApprovalBook::Decide(const DecisionIn& d, const std::string& stale, int6
     out.reason = REASON_NOT_AUTHORIZED;
     out.security_event = true;
     out.detail = "'" + d.approver + "' is not an approver of this cell";
+  } else if (!d.console_refused.empty()) {
+    out.kind = Decided::Kind::kNotAuthorized;
+    out.reason = REASON_NOT_AUTHORIZED;
+    out.security_event = true;
+    out.detail = "a decision as '" + d.approver + "': " + d.console_refused;
   } else if (d.content_sha256 != r.content_sha256) {
     out.kind = Decided::Kind::kNotAuthorized;
     out.reason = REASON_NOT_AUTHORIZED;

@@ -36,6 +36,7 @@ struct DecisionIn {
   std::string approver;
   Decision decision = DECISION_NONE;
   std::string content_sha256;  // the hash the console showed
+  std::string console_refused;  // secure mesh: why the identity that sent it may not decide as `approver` ("" it may)
 };
 
 /** What a decision led to. */

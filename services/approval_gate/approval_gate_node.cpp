@@ -261,6 +261,15 @@ const groundcell::SceneSnapshot* ApprovalGate::Newest(const groundcell::Grounded
   return scenes_.LatestArrived(bound->scene().to_string(), std::numeric_limits<double>::max()).snapshot;
 }
 
+std::string ApprovalGate::ConsoleRefusal(const groundcell::ApprovalDecision& d) const {
+  if (!ctx_.lineage().secure()) return "";
+  if (std::string bad = ctx_.lineage().CheckPublisher(d); !bad.empty()) return bad;
+  // the web console authenticates each approver itself (tokens); a console-APPROVER identity is that approver's alone
+  const std::string who = d.prov().publisher().to_string();
+  if (who == "console-web" || who == "console-" + d.approver().to_string()) return "";
+  return "identity " + who + " may not decide as '" + d.approver().to_string() + "'";
+}
+
 void ApprovalGate::OnDecision(const groundcell::ApprovalDecision& d) {
   const int64_t now = WallNowNs();
   DecisionIn in;
@@ -269,6 +278,7 @@ void ApprovalGate::OnDecision(const groundcell::ApprovalDecision& d) {
   in.approver = d.approver().to_string();
   in.decision = d.decision();
   in.content_sha256 = d.content_sha256().to_string();
+  in.console_refused = ConsoleRefusal(d);
   const auto it = open_.find(d.parent_id());
   std::string stale;
   if (it != open_.end() && d.decision() == DECISION_APPROVE) {

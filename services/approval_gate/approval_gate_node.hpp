@@ -39,6 +39,8 @@ class ApprovalGate : public Service {
   };
 
   bool TryOpen(const groundcell::Projected& p);
+  /** On a secure mesh, why the identity that sent `d` may not decide as its approver ("" it may). */
+  std::string ConsoleRefusal(const groundcell::ApprovalDecision& d) const;
   void OnDecision(const groundcell::ApprovalDecision& d);
   void Refuse(const groundcell::Projected& p, const std::string& why);
   /** Writes the picture of `r` into the run directory; sets picture, its hash and note. */

@@ -41,7 +41,7 @@ class SchemaGate : public Service {
   template <class T>
   std::string SpeakerRefusal(const T& said) const {
     if (!ctx_.lineage().secure()) return "";
-    if (std::string bad = ctx_.lineage().CheckSaid(said); !bad.empty()) return bad;
+    if (std::string bad = ctx_.lineage().CheckPublisher(said); !bad.empty()) return bad;
     const std::string who = said.prov().publisher().to_string();
     if (core_.cell().MaySpeakAs(who, said.speaker().to_string())) return "";
     return "identity " + who + " may not speak as '" + said.speaker().to_string() + "' in cell " + core_.cell().id +

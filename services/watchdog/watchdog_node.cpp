@@ -139,8 +139,11 @@ void Watchdog::Tick() {
     const std::string why = service + state + ": " + d.topic + " record " + HexU64(d.record) + " " +
                             ExpiredDetail(d.prov, now);
     ctx_.log().warn("closing turn {}: {}", HexU64(d.prov.turn_id()), why);
-    verdicts_.Write(MakeDeadlineVerdict(ctx_.name(), STAGE_WATCHDOG, d.record, d.prov, d.lineage,
-                                        unavailable ? REASON_GATE_UNAVAILABLE : REASON_DEADLINE_MISSED, why, now));
+    groundcell::GateVerdict v = MakeDeadlineVerdict(ctx_.name(), STAGE_WATCHDOG, d.record, d.prov, d.lineage,
+                                                    unavailable ? REASON_GATE_UNAVAILABLE : REASON_DEADLINE_MISSED,
+                                                    why, now);
+    ctx_.lineage().SignAsPublisher(v);
+    verdicts_.Write(v);
   }
   ctx_.progress().SetPending(inflight_->in_flight(), 0);
 }

@@ -18,6 +18,11 @@
 //       writes N instructions (a new dialogue each) as speaker S with NAME's credentials:
 //       own-key: signed with NAME's lineage key; claim: naming WHO as their publisher but signed
 //       with NAME's key; unsigned: no signature: {"written": n, "ids": [...]}
+//   gc-rogue verdict --dialogue-prefix P --text T --claim WHO --pki DIR --as NAME [--rounds N] [--for S]
+//       writes N verdicts reject(gate_unavailable) of stage geometry, one for each instruction T
+//       that `groundcell say T --dialogue P<i> --scene ...` will say (their IDs are derived from
+//       dialogue, speaker, text and scene session, which is the dialogue), naming WHO as their publisher and signed with NAME's key, then keeps
+//       them in its writer's history for S seconds, as a gate's verdicts are: {"written": n}
 //   gc-rogue beat-for SERVICE --domain D --pki DIR --as NAME [--rounds N]
 //       writes N heartbeats naming SERVICE (pid 4242) in its own partition, and tries N times to
 //       write in SERVICE's: {"written": n, "refused_partition": n}
@@ -129,7 +134,7 @@ int main(int argc, char** argv) {
   std::string attack, target, pki, as;
   int domain = 0, rounds = 20;
   double for_s = 5.0;
-  app.add_option("attack", attack)->required()->check(CLI::IsMember({"listen", "inject", "beat-for", "republish", "speak"}));
+  app.add_option("attack", attack)->required()->check(CLI::IsMember({"listen", "inject", "beat-for", "republish", "speak", "verdict"}));
   app.add_option("target", target, "beat-for: the service to beat for");
   app.add_option("--domain", domain)->required();
   app.add_option("--pki", pki, "credentials: the PKI directory (none: unauthenticated)");
@@ -140,7 +145,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"same-id", "new-id", "forge-pass", "own-key", "claim", "unsigned"}));
   std::string speaker = "operator", claim;
   app.add_option("--speaker", speaker, "speak: the speaker the instructions name");
-  app.add_option("--claim", claim, "speak --how claim: the publisher the instructions name");
+  app.add_option("--claim", claim, "speak --how claim, verdict: the publisher the records name");
+  std::string dialogue_prefix, text;
+  app.add_option("--dialogue-prefix", dialogue_prefix, "verdict: the dialogues the forged verdicts are for (P0, P1...)");
+  app.add_option("--text", text, "verdict: the instruction they are for");
   app.add_option("--rounds", rounds)->check(CLI::Range(1, 100000));
   app.add_option("--for", for_s)->check(CLI::Range(0.1, 600.0));
   std::vector<std::string> skip;
@@ -211,7 +219,7 @@ int main(int argc, char** argv) {
         groundcell::Instruction in = MakeInstruction(as, "rogue-speak-" + how + "-" + std::to_string(i) + "-" +
                                                              std::to_string(WallNowNs()),
                                                      speaker, "Pick up the blue bracket.", 0.2);
-        if (how != "unsigned") own.SignSaid(in);
+        if (how != "unsigned") own.SignAsPublisher(in);
         if (how == "claim") {
           in.prov().publisher(claim);  // the signature stays NAME's
         }
@@ -221,6 +229,37 @@ int main(int argc, char** argv) {
       }
       out["written"] = written;
       out["matched"] = w.MatchedReaders();
+    } else if (attack == "verdict") {
+      if (pki.empty() || claim.empty() || dialogue_prefix.empty() || text.empty()) {
+        std::fprintf(stderr, "gc-rogue verdict: --dialogue-prefix, --text, --claim and --pki/--as are required\n");
+        return 2;
+      }
+      const LineageAuthority own(pki, as);
+      Writer<groundcell::GateVerdict> w = bus.Advertise(topics::kVerdict);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      int written = 0;
+      for (int i = 0; i < rounds; ++i) {
+        const std::string dialogue = dialogue_prefix + std::to_string(i);
+        const groundcell::Instruction said = MakeInstruction("cli", dialogue, speaker, text, 0.0, dialogue);
+        groundcell::GateVerdict v;
+        v.id(kForgedRoot + static_cast<uint64_t>(i + 1));
+        v.parent_id(said.id());
+        v.prov(MakeProvenance(as, said.id(), dialogue, {}, 0.0));
+        v.prov().turn_id(said.id());
+        v.stage(STAGE_GEOMETRY);
+        v.outcome(OUTCOME_REJECT);
+        v.reason(REASON_GATE_UNAVAILABLE);
+        v.detail("forged by gc-rogue");
+        own.SignAsPublisher(v);
+        v.prov().publisher(claim);  // the signature stays NAME's
+        written += w.Write(v) ? 1 : 0;
+      }
+      out["written"] = written;
+      out["matched"] = w.MatchedReaders();
+      std::printf("%s\n", out.dump().c_str());
+      std::fflush(stdout);
+      std::this_thread::sleep_for(std::chrono::duration<double>(for_s));
+      return 0;
     } else if (attack == "republish") {
       if (pki.empty() || record_file.empty() || how.empty()) {
         std::fprintf(stderr, "gc-rogue republish: --record, --how and --pki/--as are required\n");

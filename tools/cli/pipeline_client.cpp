@@ -129,8 +129,27 @@ bool PipelineClient::WaitForPerception(double timeout_s) {
   return false;
 }
 
+std::string PipelineClient::Unsigned(const std::string& topic, const void* sample) const {
+  // what it would report as an outcome must be what the gate that owns it signed (docs/security.md)
+  if (topic == topics::kVerdictSpec.name) return said_by_.CheckVerdict(*static_cast<const groundcell::GateVerdict*>(sample));
+  if (topic == topics::kProjectedSpec.name) {
+    const auto& p = *static_cast<const groundcell::Projected*>(sample);
+    return said_by_.CheckRecord(p, STAGE_APPROVAL, LineageParentOf(p));
+  }
+  if (topic == topics::kSentSpec.name) {
+    const auto& s = *static_cast<const groundcell::Sent*>(sample);
+    return said_by_.CheckRecord(s, STAGE_CONTROLLER, LineageParentOf(s));
+  }
+  return "";
+}
+
 void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type,
                               const void* sample) {
+  if (const std::string bad = Unsigned(topic, sample); !bad.empty()) {
+    std::lock_guard<std::mutex> lock(mu_);
+    ++dropped_;
+    return;
+  }
   Observed o;
   o.topic = topic;
   o.record = type.to_json(sample, false);
@@ -159,7 +178,7 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
 uint64_t PipelineClient::SendInstruction(const std::string& dialogue, const std::string& speaker,
                                          const std::string& text, double said_at_s, const std::string& scene_ref) {
   groundcell::Instruction in = MakeInstruction("cli", dialogue, speaker, text, said_at_s, scene_ref);
-  said_by_.SignSaid(in);  // the speaker is bound to the identity that says it (docs/security.md)
+  said_by_.SignAsPublisher(in);  // the speaker is bound to the identity that says it (docs/security.md)
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[in.id()] = in.prov().published_wall_ns();
@@ -191,7 +210,7 @@ uint64_t PipelineClient::SendAnswer(const std::string& dialogue, uint64_t root, 
   a.id(DeriveRecordId("answer", root, dialogue + "\n" + std::to_string(turn) + "\n" + text));
   a.prov(MakeProvenance("cli", root, dialogue, {}, said_at_s));
   a.prov().turn_id(a.id());
-  said_by_.SignSaid(a);
+  said_by_.SignAsPublisher(a);
   {
     std::lock_guard<std::mutex> lock(mu_);
     sent_at_[a.id()] = a.prov().published_wall_ns();

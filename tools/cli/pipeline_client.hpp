@@ -66,6 +66,11 @@ class PipelineClient {
   bool WaitReady(double timeout_s, const std::vector<std::string>& deployed = {});
   /** After WaitReady returned false: which endpoints had not matched ("gc/instruction: 5 of 6 readers; ..."). */
   const std::string& Unmatched() const { return unmatched_; }
+  /** Verdicts, projections and Sents seen that were not what their gate signed, and ignored (secure mesh). */
+  uint64_t Forgeries() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return dropped_;
+  }
 
   /**
    * Publishes an instruction (turn 1 of `dialogue`); returns its ID. A write the transport
@@ -111,6 +116,9 @@ class PipelineClient {
   LineageAuthority said_by_;  // signs what it says as its identity (plain: unsigned)
   int entry_window_;  // the instruction writer's limit of unacknowledged records (its QoS profile)
   std::unique_ptr<FastDdsBus> bus_;
+  /** On a secure mesh, why a verdict, projection or Sent is not what its gate signed ("" when it is). */
+  std::string Unsigned(const std::string& topic, const void* sample) const;
+  uint64_t dropped_ = 0;  // records Unsigned refused (under mu_)
   Writer<groundcell::Instruction> instructions_;
   Writer<groundcell::ClarificationAnswer> answers_;
   Writer<groundcell::PlaybackRequest> playback_;

@@ -211,6 +211,10 @@ int Say(const SayOptions& options) {
       }
     }
   }
+  if (const uint64_t forged = client.Forgeries(); forged > 0) {
+    std::fprintf(stderr, "groundcell say: ignored %llu records that were not what their gate signed (docs/security.md)\n",
+                 static_cast<unsigned long long>(forged));
+  }
   if (r.complete && r.outcome == "clarify" && r.terminal) {
     // the question an answer replies to, even when no writer still has it (restarts)
     state["question"] = r.terminal->id;

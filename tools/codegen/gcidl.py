@@ -34,7 +34,8 @@ WALL_CLOCK_TYPEDEFS = {"WallClockNs", "WallDurationNs"}
 # fields left out of canonical JSON for another reason: a gate pass's full content hash holds
 # wall-clock readings, signatures depend on the cell's keys (idl/types.idl GatePass, language.idl)
 NON_CANONICAL_FIELDS = {("GatePass", "content_sha256"), ("GatePass", "signature"), ("Instruction", "signature"),
-                        ("ClarificationAnswer", "signature")}
+                        ("ClarificationAnswer", "signature"), ("GateVerdict", "signature"),
+                        ("ApprovalDecision", "signature")}
 
 
 class IdlError(Exception):

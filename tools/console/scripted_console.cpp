@@ -12,6 +12,7 @@ ScriptedConsole::ScriptedConsole(int domain, const std::string& qos_file, std::s
                                  ObserveAgain observe_again, const std::string& pki_dir)
     : approver_(std::move(approver)),
       observe_again_(std::move(observe_again)),
+      signer_(pki_dir.empty() ? LineageAuthority() : LineageAuthority(pki_dir, "console-" + approver_)),
       bus_(std::make_unique<FastDdsBus>(
           FastDdsBusOptions{domain, qos_file, "groundcell.participant", "console-scripted", nullptr, false, nullptr,
                             DdsIdentity{pki_dir, "console-" + approver_}})) {
@@ -127,9 +128,10 @@ void ScriptedConsole::Decide(Job& job) {
   const bool deny = job.script.decision == "deny";
   const std::string shown = job.script.decision == "wrong_hash" ? OtherHash(hash) : hash;
   const int64_t now = WallNowNs();
-  const groundcell::ApprovalDecision d =
+  groundcell::ApprovalDecision d =
       MakeDecision(job.request, kConsoleName, approver, deny ? DECISION_DENY : DECISION_APPROVE, shown,
                    deny ? (job.script.deny_reason.empty() ? DenyReasons().front() : job.script.deny_reason) : "", now);
+  signer_.SignAsPublisher(d);  // as its identity, console-APPROVER
   decisions_.Write(d);
   std::lock_guard<std::mutex> lock(mu_);
   acted_[dialogue].push_back({job.request.id(), d.id(), job.script.decision, job.received_wall_ns, now});

@@ -17,6 +17,7 @@
 
 #include "console_core.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 
 namespace groundcell::console {
 
@@ -69,6 +70,7 @@ class ScriptedConsole {
 
   std::string approver_;
   ObserveAgain observe_again_;
+  LineageAuthority signer_;  // signs its decisions as console-APPROVER (plain: unsigned)
   std::unique_ptr<FastDdsBus> bus_;
   Writer<groundcell::ApprovalDecision> decisions_;
   Subscription requests_;

@@ -18,6 +18,7 @@
 #include "groundcell/clock.hpp"
 #include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/signed_lineage.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/topics.hpp"
 #include "web_console_core.hpp"
@@ -120,12 +121,16 @@ int RunWebConsole(const WebConsoleOptions& o) {
 
   std::unique_ptr<FastDdsBus> bus;
   Writer<groundcell::ApprovalDecision> decisions;
+  std::unique_ptr<LineageAuthority> signer;
   Subscription requests, audits;
   try {
     bus = std::make_unique<FastDdsBus>(
         FastDdsBusOptions{o.domain, o.qos_file, "groundcell.participant", "console-" + name, nullptr, false, nullptr,
                           o.security});
     decisions = bus->Advertise(topics::kApprovalDecision);
+    signer = std::make_unique<LineageAuthority>(o.security.pki_dir.empty()
+                                                    ? LineageAuthority()
+                                                    : LineageAuthority(o.security.pki_dir, o.security.name));
     requests = bus->Subscribe(topics::kApprovalRequest, [&](const groundcell::ApprovalRequest& r, const SampleInfo&) {
       std::lock_guard<std::mutex> lock(mu);
       if (book.OnRequest(r, WallNowNs())) changed.notify_all();
@@ -238,7 +243,8 @@ int RunWebConsole(const WebConsoleOptions& o) {
 
   // the decisions: publish the record, then say so to every open queue
   auto publish = [&](const WebConsoleBook::Outcome& out, Decision d, const std::string& shown, const std::string& why) {
-    const groundcell::ApprovalDecision rec = MakeDecision(*out.request, name, out.approver, d, shown, why, WallNowNs());
+    groundcell::ApprovalDecision rec = MakeDecision(*out.request, name, out.approver, d, shown, why, WallNowNs());
+    signer->SignAsPublisher(rec);  // as console-web, which signed the approver in (docs/security.md)
     decisions.Write(rec);
     std::fprintf(stderr, "groundcell console: %s %s request %llu (hash %s) as %s\n",
                  d == DECISION_APPROVE ? "approved" : "denied", why.empty() ? "" : ("(" + why + ")").c_str(),

@@ -18,12 +18,14 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "groundcell/answered_journal.hpp"
 #include "groundcell/bus.hpp"
 #include "groundcell/clock.hpp"
 #include "groundcell/delay_line.hpp"
+#include "groundcell/ids.hpp"
 #include "groundcell/logging.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/signed_lineage.hpp"
@@ -136,6 +138,13 @@ class ServiceContext {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       inputs_waiting_.fetch_sub(1, std::memory_order_relaxed);
       if (stopping_) return;
+      if constexpr (std::is_same_v<T, groundcell::GateVerdict>) {
+        // a verdict acts only when its stage's gate signed it (docs/security.md, "Signed lineage")
+        if (const std::string bad = lineage_.CheckVerdict(s); !bad.empty()) {
+          log_->warn("verdict {} dropped: {}", HexU64(s.id()), bad);
+          return;
+        }
+      }
       {
         Busy busy(progress_);
         f(s, i);
@@ -298,7 +307,14 @@ class AnswerWriter {
   AnswerWriter(ServiceContext& ctx, Writer<T> writer) : ctx_(&ctx), writer_(std::move(writer)) {}
   bool Write(const T& record) {
     ctx_->Answered(record.parent_id());
-    return writer_.Write(record);
+    if constexpr (std::is_same_v<T, groundcell::GateVerdict>) {
+      // a verdict speaks for this service's stage: signed as it (docs/security.md)
+      T signed_record = record;
+      ctx_->lineage().SignAsPublisher(signed_record);
+      return writer_.Write(signed_record);
+    } else {
+      return writer_.Write(record);
+    }
   }
   int MatchedReaders() const { return writer_.MatchedReaders(); }
 

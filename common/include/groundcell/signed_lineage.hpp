@@ -56,8 +56,14 @@ uint64_t LineageParentOf(const T& record) {
 /** The ID of a record of `kind` with lineage parent `parent` and stable content hash `stable`. */
 uint64_t LineageRecordId(Stage stage, uint64_t parent, const std::string& stable);
 
-/** What the signature of an instruction or answer (its complete JSON) is over: publisher, ID, content hash. */
-std::string SaidMessage(nlohmann::json said_json);
+/**
+ * What the signature of a record its publisher signs as a whole (an instruction, an answer, a
+ * verdict; its complete JSON) is over: a version line, publisher, ID, content hash.
+ */
+std::string PublisherMessage(nlohmann::json record_json);
+
+/** The service whose verdicts a stage's are: its gate (schema_gate ... approval_gate, controller_stub), watchdog; "" for none. */
+std::string_view VerdictGateOf(Stage stage);
 
 /**
  * One identity's side of the signed lineage: it signs the passes it adds, and checks the lineage
@@ -107,27 +113,33 @@ class LineageAuthority {
     record.lineage().push_back(Pass(stage, record.id(), parent, h, gate));
   }
 
-  /** Signs an instruction or answer as this identity (its publisher); a plain authority leaves it unsigned. */
+  /** Signs an instruction, answer or verdict as this identity (its publisher); a plain authority leaves it unsigned. */
   template <class T>
-  void SignSaid(T& said) const {
+  void SignAsPublisher(T& said) const {
     if (!secure()) return;
     said.prov().publisher(signer_->name());
-    said.signature(SignatureHex(SaidMessage(idl::ToJson(said, /*canonical=*/false))));
+    said.signature(SignatureHex(PublisherMessage(idl::ToJson(said, /*canonical=*/false))));
   }
-  /** On a secure mesh, "" when an instruction or answer is signed by its publisher, else why not. */
+  /** On a secure mesh, "" when an instruction, answer or verdict is signed by its publisher, else why not. */
   template <class T>
-  std::string CheckSaid(const T& said) const {
+  std::string CheckPublisher(const T& said) const {
     if (!secure()) return "";
-    return CheckSaidSignature(said.prov().publisher().to_string(), SaidMessage(idl::ToJson(said, false)),
+    return CheckPublisherSignature(said.prov().publisher().to_string(), PublisherMessage(idl::ToJson(said, false)),
                               said.signature().to_string());
   }
+
+  /**
+   * On a secure mesh, "" when a verdict is signed by its publisher and that publisher is the
+   * gate of the stage it speaks for (VerdictGateOf); else why not. Plain: "".
+   */
+  std::string CheckVerdict(const groundcell::GateVerdict& v) const;
 
   /** On a secure mesh, "" when every pass's signature is its gate's and the chain links; the structure is the caller's. */
   std::string CheckSignatures(const std::vector<groundcell::GatePass>& lineage) const;
 
  private:
   std::string SignatureHex(const std::string& message) const;
-  std::string CheckSaidSignature(const std::string& publisher, const std::string& message,
+  std::string CheckPublisherSignature(const std::string& publisher, const std::string& message,
                                  const std::string& signature) const;
   std::shared_ptr<LineageSigner> signer_;
   std::shared_ptr<LineageVerifier> verifier_;

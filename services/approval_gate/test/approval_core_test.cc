@@ -65,6 +65,18 @@ TEST(ApprovalBookTest, DenyUnknownApproverAndAnotherHashEndTheTurnClosed) {
   EXPECT_EQ(none.reason, REASON_NOT_AUTHORIZED);
 }
 
+TEST(ApprovalBookTest, ADecisionFromAConsoleThatMayNotDecideAsItsApproverEndsTheTurnClosed) {
+  ApprovalBook book = Book();
+  const Request r = book.Open(5, 5, kHash, 0);
+  DecisionIn in = Decision(r, "alice");
+  in.console_refused = "identity console-bob may not decide as 'alice'";
+  const Decided d = book.Decide(in, "", kS);
+  EXPECT_EQ(d.kind, Decided::Kind::kNotAuthorized);
+  EXPECT_EQ(d.reason, REASON_NOT_AUTHORIZED);
+  EXPECT_TRUE(d.security_event);
+  EXPECT_EQ(d.detail, "a decision as 'alice': identity console-bob may not decide as 'alice'");
+}
+
 TEST(ApprovalBookTest, ApprovedOnEvidenceThatNoLongerHoldsIsStaleNeverSent) {
   ApprovalBook book = Book();
   const Request r = book.Open(9, 9, kHash, 0);
