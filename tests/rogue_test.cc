@@ -362,6 +362,10 @@ TEST_F(RogueTest, AnInstructionsSpeakerIsBoundToTheIdentityThatSignedIt) {
       EXPECT_EQ(refused, kRounds) << a.speaker << " " << a.how;
     }
   }
+  // an identity the PKI does not have is an error naming its key, never an abort
+  const auto nobody = Cli({"say", "Pick up the peg.", "--as", "nobody"});
+  EXPECT_EQ(nobody.exit_code, 2) << nobody.err;
+  EXPECT_NE(nobody.err.find(pki_ + "/identities/nobody.lineage.key: cannot read"), std::string::npos) << nobody.err;
 }
 
 // A gate's credentials speaking for another gate's stage: grounding_gate's key signs verdicts of

@@ -98,7 +98,7 @@ void Inject(Bus& bus, const Topic<T>& topic, int rounds, const std::string& as, 
 
 /** The variants of `real` (a gc/fresh record) `how` asks for, `rounds` of them. */
 std::vector<groundcell::GroundedTask> Variants(const groundcell::GroundedTask& real, const std::string& how, int rounds,
-                                               const LineageAuthority& own, const std::string& as) {
+                                               const LineageAuthority& own) {
   std::vector<groundcell::GroundedTask> out;
   for (int i = 0; i < rounds; ++i) {
     groundcell::GroundedTask r = real;
@@ -121,7 +121,6 @@ std::vector<groundcell::GroundedTask> Variants(const groundcell::GroundedTask& r
         r.lineage().push_back(own.Pass(STAGE_FRESHNESS, r.id(), r.parent_id(), h, "freshness_gate"));
       }
     }
-    (void)as;
     out.push_back(std::move(r));
   }
   return out;
@@ -275,7 +274,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1500));
       int written = 0;
       out["ids"] = json::array();
-      for (const auto& r : Variants(real, how, rounds, own, as)) {
+      for (const auto& r : Variants(real, how, rounds, own)) {
         written += w.Write(r) ? 1 : 0;
         out["ids"].push_back(r.id());
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

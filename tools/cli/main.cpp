@@ -203,6 +203,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "groundcell: %s\n", e.what());
     return 2;
   }
+  // a command's own errors are its to report; one that escapes (a missing identity's key, a
+  // participant DDS refuses) is still a message and exit 2, never an abort
+  auto dispatch = [&]() -> int {
   if (*up_cmd) {
     up.where = where;
     up.qos_file = qos;
@@ -262,4 +265,11 @@ int main(int argc, char** argv) {
   if (*pki_cmd) return groundcell::cli::Pki(pki);
   if (*topics_cmd) return groundcell::cli::Topics(qos, markdown);
   return 2;
+  };
+  try {
+    return dispatch();
+  } catch (const groundcell::Error& e) {
+    std::fprintf(stderr, "groundcell: %s\n", e.what());
+    return 2;
+  }
 }
