@@ -19,6 +19,7 @@
 #include "groundcell/frames_manifest.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/topics.hpp"
+#include "support/clouds.hpp"
 #include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/mesh_fixture.hpp"
@@ -179,6 +180,26 @@ TEST_F(SceneMeshTest, PerceptionOpensNoFileOutsideItsFrameRootsAndSaysWhoAsked) 
   const auto r = Cli({"say", "Insert the blue bracket into socket A.", "--scene",
                       std::string(GC_SOURCE_DIR) + "/scenes/real-mug", "--timeout", "8"});
   EXPECT_EQ(r.out.find("outside the frame roots"), std::string::npos) << r.out << r.err;
+}
+
+TEST_F(SceneMeshTest, AnUnusableFrameIsASpecificRejectNotAnEmptyScene) {
+  ASSERT_EQ(Cli({"up"}).exit_code, 0);
+  // a real recording under the run directory whose one cloud has no usable depth (every z NaN)
+  const std::string scene = dir_ + "/run/nan-scene";
+  std::filesystem::create_directories(scene);
+  std::ofstream(scene + "/nan.pcd", std::ios::binary) << testing::AllNanCloud();
+  std::ofstream(scene + "/scene.yaml") << "scene: nan-scene\ncell: default\ncalibration: missing\n"
+                                          "intrinsics: {fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n"
+                                          "frames:\n  - {at: 0.0, cloud: nan.pcd}\n";
+  const auto r = Cli({"say", "Pick up the cap.", "--scene", scene, "--timeout", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("outcome"), "reject") << r.out;
+  EXPECT_EQ(j.at("reason"), "stale_observation") << r.out;
+  EXPECT_EQ(j.at("stage"), "grounding") << r.out;
+  const std::string detail = j.dump();
+  EXPECT_NE(detail.find(scene + "/nan.pcd: no usable depth"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("z = NaN"), std::string::npos) << detail;
 }
 
 }  // namespace

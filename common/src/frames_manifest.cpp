@@ -58,6 +58,7 @@ FramesManifest LoadFramesManifest(const std::string& file) {
   m.cx = in.Number("cx");
   m.cy = in.Number("cy");
   if (!(m.fx > 0) || !(m.fy > 0)) in.Fail("fx", "focal lengths must be positive");
+  m.intrinsics_source = in.OptString("source").value_or("");
   in.Finish();
   YamlMap robot = root.Map("robot_state");
   m.gripper_holding = robot.Bool("gripper_holding");
@@ -96,6 +97,7 @@ void WriteFramesManifest(const FramesManifest& m, const std::string& file) {
   out << YAML::Key << "width" << YAML::Value << m.width << YAML::Key << "height" << YAML::Value << m.height;
   out << YAML::Key << "fx" << YAML::Value << m.fx << YAML::Key << "fy" << YAML::Value << m.fy;
   out << YAML::Key << "cx" << YAML::Value << m.cx << YAML::Key << "cy" << YAML::Value << m.cy;
+  if (!m.intrinsics_source.empty()) out << YAML::Key << "source" << YAML::Value << m.intrinsics_source;
   out << YAML::EndMap;
   out << YAML::Key << "robot_state" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "gripper_holding" << YAML::Value << m.gripper_holding;
@@ -121,13 +123,17 @@ FramesManifest ManifestFromScene(const SceneConfig& scene, const CellConfig& cel
   m.cell_file = fs::absolute(scene.cell_file).lexically_normal().string();
   m.camera = scene.frames.front().camera;
   m.calibrated = scene.calibrated;
-  if (const CameraConfig* cam = cell.Camera(m.camera)) UseCamera(m, *cam);
+  if (const CameraConfig* cam = cell.Camera(m.camera)) {
+    UseCamera(m, *cam);
+    m.intrinsics_source = "camera " + cam->id + " of " + cell.file;
+  }
   if (scene.calibration_generation) m.calibration_generation = *scene.calibration_generation;
   if (scene.intrinsics) {
     m.fx = (*scene.intrinsics)[0];
     m.fy = (*scene.intrinsics)[1];
     m.cx = (*scene.intrinsics)[2];
     m.cy = (*scene.intrinsics)[3];
+    m.intrinsics_source = "intrinsics: of " + scene.file;
   }
   if (m.width == 0) {
     m.width = 640;  // a real recording with a camera the cell does not know: Kinect-size frames

@@ -13,6 +13,10 @@ add_executable(perception_test test/perception_core_test.cc test/color_naming_te
 target_link_libraries(perception_test PRIVATE gc_perception_core opencv_imgproc GTest::gtest_main)
 gtest_discover_tests(perception_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+add_executable(frame_reader_test test/frame_reader_test.cc)
+target_link_libraries(frame_reader_test PRIVATE gc_perception_core GTest::gtest_main)
+gtest_discover_tests(frame_reader_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;bad_input")
+
 # the process: playback requests in, snapshots out (perception_node.{hpp,cpp}, main.cpp)
 add_library(gc_perception_node STATIC perception_node.cpp)
 target_link_libraries(gc_perception_node PUBLIC gc_perception_core groundcell::service opencv_imgcodecs)

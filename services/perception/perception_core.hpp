@@ -25,23 +25,10 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/asset_library.hpp"
 #include "groundcell/cell_config.hpp"
+#include "frame_reader.hpp"
 #include "groundcell/frames_manifest.hpp"
 
 namespace groundcell::perception {
-
-/** One frame as images: the depth camera's view with colour registered to it. */
-struct FrameImages {
-  cv::Mat bgr;       // CV_8UC3
-  cv::Mat depth_mm;  // CV_16UC1, 0 = no return
-};
-
-/**
- * Reads one frame of a manifest: rgb + depth files (PNG/TIFF, cv::IMREAD_UNCHANGED) or an
- * organised PCD (fields x y z rgba, NaN = invalid; z becomes depth in millimetres). Throws
- * groundcell::Error naming the file and what is wrong: missing, unreadable, depth not 16-bit,
- * cloud not organised, size not the manifest's intrinsics width x height.
- */
-FrameImages ReadFrame(const ManifestFrame& frame, const FramesManifest& manifest);
 
 /** Fixture observations use instance IDs above every perceived instance's: kFixtureIdBase + 1 + k. */
 inline constexpr uint32_t kFixtureIdBase = 60000;

@@ -137,10 +137,12 @@ void PrintScores(const char* what, const render::PerceptionScores& s) {
 int Perceive(const PerceiveOptions& o) {
   render::LoadedScene in;
   fs::path out;
+  bool out_is_new = false;
   try {
     in = render::LoadSceneDir(o.scene_dir);
     out = fs::absolute(o.out_dir.empty() ? fs::path(o.scene_dir) / "perceive" : fs::path(o.out_dir)).lexically_normal();
     std::error_code ec;
+    out_is_new = !fs::exists(out, ec);
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out)) {
       throw Error("cannot create the output directory " + out.string() + ": " +
@@ -151,10 +153,15 @@ int Perceive(const PerceiveOptions& o) {
     return 2;
   }
   FramesManifest manifest;
+  std::vector<perception::FrameImages> frames;
   try {
+    // every frame read first: an unusable one is bad input, and leaves no output directory behind
     manifest = render::EnsureFrames(in.scene, in.cell, in.assets, (out / "frames").string());
+    for (const ManifestFrame& f : manifest.frames) frames.push_back(perception::ReadFrame(f, manifest));
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell perceive: %s\n", e.what());
+    std::error_code ec;
+    if (out_is_new) fs::remove_all(out, ec);
     return 2;
   }
   try {
@@ -162,8 +169,9 @@ int Perceive(const PerceiveOptions& o) {
     perception::Perceiver perceiver(manifest, in.cell, in.assets);
     std::vector<perception::Perceiver::Result> results;
     std::vector<cv::Mat> images;
-    for (const ManifestFrame& f : manifest.frames) {
-      const perception::FrameImages frame = perception::ReadFrame(f, manifest);
+    for (size_t i = 0; i < manifest.frames.size(); ++i) {
+      const ManifestFrame& f = manifest.frames[i];
+      const perception::FrameImages& frame = frames[i];
       results.push_back(perceiver.Process(f, frame));
       // the fields a mesh's perception node would set: no transport here, so arrival = event time
       SceneSnapshot& snap = results.back().snapshot;

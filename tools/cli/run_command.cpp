@@ -127,7 +127,7 @@ int Run(const RunOptions& o) {
     ~Downer() {
       if (up) Down({where, 20.0});
     }
-  } downer{{o.where.domain, run_dir}, starts_some};
+  } downer{up.where, starts_some};
 
   std::vector<std::string> local;  // this host's share, which `up` saw beating
   if (starts_some) {

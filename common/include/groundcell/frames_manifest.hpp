@@ -30,6 +30,7 @@ struct FramesManifest {
   uint32_t calibration_generation = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
+  std::string intrinsics_source;  // where fx..cy came from, for messages ("scene.yaml intrinsics:"); "" = this file
   bool gripper_holding = false;  // the robot's own state stream, not vision
   bool tool_ready = true;
   std::vector<ManifestFrame> frames;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/clouds.hpp"
 #include "support/process.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -122,6 +123,30 @@ TEST(RenderCliRunTest, PerceivesAShippedSceneAndScoresIt) {
       120s);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(out + "/snapshot_0001.json"))["instances"], snapshot["instances"]);
+}
+
+TEST(RenderCliRunTest, AnUnusableCloudIsBadInputAndWritesNothing) {
+  testing::ScratchDir scratch("gc-render-cli");
+  const std::string cloud = scratch.Write("s/nan.pcd", testing::AllNanCloud());
+  scratch.Write("s/scene.yaml",
+                "scene: s\ncell: default\ncalibration: missing\nintrinsics: {fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n"
+                "frames:\n  - {at: 0.0, cloud: nan.pcd}\n");
+  auto r = testing::Run({testing::Bin("groundcell"), "perceive", scratch.path() + "/s"}, {}, 60s);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("groundcell perceive: " + cloud + ": no usable depth"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("z = NaN"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch.path() + "/s/perceive"));
+
+  // the shipped mug cloud with intrinsics its own x/y contradict: the error gives the fitted ones
+  const std::string mug = std::string(GC_SOURCE_DIR) + "/scenes/real-mug/table_scene_mug_stereo_textured.pcd";
+  scratch.Write("m/scene.yaml",
+                "scene: m\ncell: default\ncalibration: missing\nintrinsics: {fx: 1000, fy: 1000, cx: 319.8, cy: 223.4}\n"
+                "frames:\n  - {at: 0.0, cloud: " + mug + "}\n");
+  r = testing::Run({testing::Bin("groundcell"), "perceive", scratch.path() + "/m"}, {}, 60s);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find(mug + ": its x/y give intrinsics {fx: 964.36, fy: 964.36"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("intrinsics: of " + scratch.path() + "/m/scene.yaml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch.path() + "/m/perceive"));
 }
 
 }  // namespace
