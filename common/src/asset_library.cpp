@@ -70,6 +70,7 @@ Asset LoadAsset(const std::string& path) {
                                                    std::string::npos) {
     root.Fail("asset", "asset names are 1-32 characters of a-z, 0-9 and _");
   }
+  if (a.name == kUnknownAsset) root.Fail("asset", "'unknown' is reserved: perception names an object of no known asset so");
   const std::string stem = std::filesystem::path(path).stem().string();
   if (stem != a.name) root.Fail("asset", "the file of asset '" + a.name + "' must be named " + a.name + ".yaml");
   a.version = static_cast<int>(root.Int("version"));

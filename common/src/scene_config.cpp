@@ -23,10 +23,17 @@ std::optional<std::array<int, 3>> PaletteColor(const std::string& name) {
   static const std::map<std::string, std::array<int, 3>> palette{
       {"red", {200, 30, 30}},    {"orange", {235, 130, 20}}, {"yellow", {230, 210, 40}},
       {"green", {40, 160, 60}},  {"blue", {30, 70, 200}},    {"purple", {130, 50, 170}},
-      {"black", {25, 25, 25}},   {"white", {235, 235, 235}}, {"gray", {128, 128, 128}}};
+      {"pink", {235, 130, 170}}, {"brown", {120, 70, 45}},   {"black", {25, 25, 25}},
+      {"white", {235, 235, 235}}, {"gray", {128, 128, 128}}};
   auto it = palette.find(name);
   if (it == palette.end()) return std::nullopt;
   return it->second;
+}
+
+const std::vector<std::string>& PaletteNames() {
+  static const std::vector<std::string> names{"red",  "orange", "yellow", "green", "blue", "purple",
+                                              "pink", "brown",  "black",  "white", "gray"};
+  return names;
 }
 
 namespace {
@@ -49,7 +56,7 @@ std::array<int, 3> ReadColor(YamlMap& o, std::string& name) {
   }
   if (word) {
     auto rgb = PaletteColor(*word);
-    if (!rgb) o.Fail("color", "unknown colour '" + *word + "' (palette: red orange yellow green blue purple black white gray)");
+    if (!rgb) o.Fail("color", "unknown colour '" + *word + "' (palette: red orange yellow green blue purple pink brown black white gray)");
     name = *word;
     return *rgb;
   }

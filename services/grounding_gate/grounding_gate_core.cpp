@@ -33,6 +33,7 @@ struct Candidate {
   const groundcell::FixtureObservation* seen = nullptr;  // the snapshot's view of the fixture
   const Asset* asset = nullptr;
   double score = 1.0;
+  std::string uncertain;  // an attribute perception could not settle: "colour: orange or brown"
 
   bool operator==(const Candidate& o) const { return inst == o.inst && fixture == o.fixture; }
   uint32_t Id() const { return inst != nullptr ? inst->instance_id() : (seen != nullptr ? seen->instance_id() : 0); }
@@ -88,17 +89,26 @@ std::string AttrText(const groundcell::ObjectAttribute& a) {
 
 /** What the candidate shows for an attribute kind ("red", "plain"), for contradiction messages. */
 std::string Observed(const Candidate& c, AttributeKind kind) {
-  if (kind == ATTRIBUTE_KIND_COLOR) return c.inst != nullptr ? S(c.inst->color().name()) : "";
+  if (kind == ATTRIBUTE_KIND_COLOR) return c.inst != nullptr ? ColourText(*c.inst) : "";
   if (kind == ATTRIBUTE_KIND_SHAPE && c.asset != nullptr && !c.asset->shape_words.empty())
     return c.asset->shape_words[0];
   return "";
+}
+
+/** Whether the perceived colour is `w`: surely, or one of the two names it is ambiguous between. */
+enum class ColourMatch { kNo, kMaybe, kYes };
+ColourMatch MatchColour(const groundcell::SceneInstance& inst, const std::string& w) {
+  const auto& c = inst.color();
+  if (S(c.name()) == w) return c.ambiguous() ? ColourMatch::kMaybe : ColourMatch::kYes;
+  if (c.ambiguous() && c.top().size() > 1 && S(c.top()[1].name()) == w) return ColourMatch::kMaybe;
+  return ColourMatch::kNo;
 }
 
 bool Satisfies(const Candidate& c, const groundcell::ObjectAttribute& a) {
   const std::string w = AttrText(a);
   switch (a.kind()) {
     case ATTRIBUTE_KIND_COLOR:
-      return c.inst != nullptr && S(c.inst->color().name()) == w;
+      return c.inst != nullptr && MatchColour(*c.inst, w) != ColourMatch::kNo;
     case ATTRIBUTE_KIND_SHAPE:
       return HasShapeWord(c.asset, w);
     default:
@@ -178,7 +188,11 @@ void Grounder::ApplyAttributes(const groundcell::ObjectRef& o, Resolution& r) co
   for (const auto& a : o.attributes()) {
     std::vector<Candidate> keep;
     for (const Candidate& c : r.fitting) {
-      if (Satisfies(c, a)) keep.push_back(c);
+      if (!Satisfies(c, a)) continue;
+      keep.push_back(c);
+      if (a.kind() == ATTRIBUTE_KIND_COLOR && MatchColour(*c.inst, AttrText(a)) == ColourMatch::kMaybe) {
+        keep.back().uncertain = "its colour is " + ColourText(*c.inst) + ", not surely " + AttrText(a);
+      }
     }
     if (keep.empty() && !r.fitting.empty() && r.contradiction.empty()) {
       std::string seen;
@@ -479,6 +493,23 @@ GroundingDecision Grounder::Run() {
       q.candidates = d.candidates;
       return q;
     }
+    // one candidate, but perception could not settle an attribute the instruction names: asked
+    // once; an answer that names it again accepts it
+    const Candidate& only = r.fitting.front();
+    if (!only.uncertain.empty() && in_.questions_asked == 0) {
+      const std::string desc = only.inst != nullptr ? DescribeInstance(*only.inst, sc_.assets) : only.Label();
+      GroundingDecision q = Clarify(REASON_OBJECT_AMBIGUOUS, QUESTION_KIND_WHICH_OBJECT, ref,
+                                    "Do you mean " + desc + " as " + what + "? " + only.Label() + ": " +
+                                        only.uncertain + ".",
+                                    only.Label() + " fits " + what + " only if " + only.uncertain);
+      groundcell::VerdictCandidate vc;
+      vc.instance_id(only.Id());
+      vc.label(only.Label());
+      vc.score(only.score);
+      vc.description(desc.substr(0, 128));
+      q.candidates.push_back(vc);
+      return q;
+    }
   }
 
   // parts: on the ref itself and on goal subjects/targets
@@ -646,9 +677,15 @@ const Asset* BestAsset(const groundcell::SceneInstance& inst, const AssetLibrary
   return best;
 }
 
+std::string ColourText(const groundcell::SceneInstance& inst) {
+  const auto& c = inst.color();
+  if (!c.ambiguous() || c.top().size() < 2) return S(c.name());
+  return S(c.top()[0].name()) + " or " + S(c.top()[1].name());
+}
+
 std::string DescribeInstance(const groundcell::SceneInstance& inst, const AssetLibrary& assets) {
   const Asset* a = BestAsset(inst, assets, "");
-  std::string s = S(inst.label()) + " (" + S(inst.color().name()) + " " + (a != nullptr ? a->name : "object");
+  std::string s = S(inst.label()) + " (" + ColourText(inst) + " " + (a != nullptr ? a->name : "object of no known model");
   if (inst.pose().valid()) {
     s += Fmt(" at x %.2f y %.2f in base)", inst.pose().position()[0], inst.pose().position()[1]);
   } else {

@@ -47,7 +47,6 @@ inline constexpr uint32_t kMaxQuestions = 2;
  * asset. Perception's scores are likelihoods, not probabilities: the floor keeps objects of no
  * known model (they score about 0) out, the ratio keeps a weak second reading out.
  */
-inline constexpr double kCategoryMinScore = 0.02;
 inline constexpr double kCategoryRelative = 0.5;
 
 class GroundingCore {
@@ -64,6 +63,9 @@ class GroundingCore {
 
 /** The asset an instance most likely is, among those of `category` ("" = any); nullptr if none scores. */
 const Asset* BestAsset(const groundcell::SceneInstance& inst, const AssetLibrary& assets, const std::string& category);
+
+/** The perceived colour as a question says it: "blue", or "orange or brown" when ambiguous between them. */
+std::string ColourText(const groundcell::SceneInstance& inst);
 
 /** "inst-3 (blue bracket_slotted at x 0.41 y 0.15 in base)": how a candidate reads in a question. */
 std::string DescribeInstance(const groundcell::SceneInstance& inst, const AssetLibrary& assets);

@@ -32,7 +32,7 @@ nouns:
 
 # attribute words
 colors: {red: red, orange: orange, yellow: yellow, green: green, blue: blue, purple: purple, violet: purple,
-         black: black, white: white, gray: gray, grey: gray}
+         pink: pink, brown: brown, black: black, white: white, gray: gray, grey: gray}
 shapes: {slotted: slotted, plain: plain, round: round, cylindrical: round, square: square, flat: flat,
          long: long, short: short}
 marks: {marked: marked, labelled: marked, labeled: marked, tagged: marked}

@@ -256,7 +256,9 @@ struct Obs {
     return r;
   }
   std::string BestCategory() const {
-    return !categories.empty() && categories.front().second >= 0.3 ? categories.front().first : "";
+    return !categories.empty() && categories.front().second >= 0.3 && categories.front().first != kUnknownAsset
+               ? categories.front().first
+               : "";
   }
 };
 
@@ -296,7 +298,7 @@ struct Perceiver::Impl {
   mutable std::vector<int> scratch_px;
 
   Impl(const FramesManifest& m, const CellConfig& cell, const AssetLibrary& assets);
-  Result Run(const ManifestFrame& frame, const FrameImages& images);
+  Result Run(const ManifestFrame& frame, const FrameImages& images, const cv::Mat* given = nullptr);
 
   Eigen::Vector3d Point(int u, int v, double z) const { return {z * rx[u], z * ry[v], z}; }
   /** Whether clusters below min_points are kept for MergeFragments (a calibrated cell with assets). */
@@ -304,6 +306,7 @@ struct Perceiver::Impl {
   uint32_t FragmentPoints() const { return std::max<uint32_t>(10, min_points / 4); }
   Plane FitPlane(const cv::Mat& depth) const;
   void Cluster(const cv::Mat& depth, std::vector<Obs>& out, cv::Mat& labels);
+  void TakeSegments(const cv::Mat& given, std::vector<Obs>& out, cv::Mat& labels) const;
   void Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl, double h_min, double bright) const;
   void GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const Plane& pl, double h_min) const;
   void Categorise(Obs& o) const;
@@ -323,6 +326,7 @@ Perceiver::Impl::Impl(const FramesManifest& m, const CellConfig& cell, const Ass
   ry.resize(m.height);
   for (int u = 0; u < m.width; ++u) rx[u] = static_cast<float>((u - m.cx) / m.fx);
   for (int v = 0; v < m.height; ++v) ry[v] = static_cast<float>((v - m.cy) / m.fy);
+  ToLab(cv::Vec3b(128, 128, 128));  // OpenCV builds its Lab tables on first use (~0.1 s): not in a frame's time
   for (const Asset& a : assets.assets) {
     if (!a.fixture && !a.primitives.empty()) shapes.push_back(ShapeOf(a));
   }
@@ -578,6 +582,33 @@ void Perceiver::Impl::Cluster(const cv::Mat& depth, std::vector<Obs>& out, cv::M
     remap[c + 1] = static_cast<uint16_t>(out.size());
   }
   Remap(labels, remap);
+}
+
+/** Instances from a given segmentation: each object number's pixels that pass the height cut. */
+void Perceiver::Impl::TakeSegments(const cv::Mat& given, std::vector<Obs>& out, cv::Mat& labels) const {
+  if (given.type() != CV_32SC1 || given.cols != manifest.width || given.rows != manifest.height) {
+    throw Error(manifest.recording + ": a given segmentation must be CV_32SC1 " + std::to_string(manifest.width) +
+                " x " + std::to_string(manifest.height));
+  }
+  constexpr size_t kMinPixels = 20;
+  std::map<int32_t, std::vector<int>> pixels;
+  const int w = given.cols;
+  for (int v = 0; v < given.rows; ++v) {
+    const auto* g = given.ptr<int32_t>(v);
+    for (int u = 0; u < w; ++u) {
+      const size_t idx = static_cast<size_t>(v) * w + u;
+      if (g[u] > 0 && keep[idx]) pixels[g[u]].push_back(static_cast<int>(idx));
+    }
+  }
+  labels = cv::Mat::zeros(given.size(), CV_16UC1);
+  out.clear();
+  for (auto& [object, px] : pixels) {
+    if (px.size() < kMinPixels || out.size() >= kMaxInstances) continue;
+    for (int idx : px) labels.at<uint16_t>(idx / w, idx % w) = static_cast<uint16_t>(out.size() + 1);
+    Obs o;
+    o.pixels = std::move(px);
+    out.push_back(std::move(o));
+  }
 }
 
 void Perceiver::Impl::Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl, double h_min,
@@ -865,11 +896,14 @@ void Perceiver::Impl::Categorise(Obs& o) const {
           s.ExpectedFill(o.fill_nx, o.fill_ny, o.fill_solid_h, o.fill_sigma, o.fill_seen, flip & 1, flip & 2);
       zf = std::min(zf, std::abs(o.fill - e) / 0.08);
     }
-    o.categories.emplace_back(s.name, std::exp(-0.5 * (zh * zh + zl * zl + zw * zw + zf * zf)));
+    const double score = std::exp(-0.5 * (zh * zh + zl * zl + zw * zw + zf * zf));
+    if (score >= kCategoryMinScore) o.categories.emplace_back(s.name, score);
   }
   std::stable_sort(o.categories.begin(), o.categories.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
   if (o.categories.size() > kMaxCategories) o.categories.resize(kMaxCategories);
+  // no asset fits: said so, never a name at score 0
+  if (o.categories.empty()) o.categories.emplace_back(kUnknownAsset, 1.0);
 }
 
 /**
@@ -883,7 +917,9 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
                                      const Plane& pl, double h_min, double bright) const {
   if (shapes.empty()) return;
   const int w = labels.cols, h = labels.rows;
-  auto best = [](const Obs& o) { return o.categories.empty() ? 0.0 : o.categories.front().second; };
+  auto best = [](const Obs& o) {
+    return o.categories.empty() || o.categories.front().first == kUnknownAsset ? 0.0 : o.categories.front().second;
+  };
   for (Obs& o : obs) Categorise(o);
   bool merged = true;
   while (merged) {
@@ -1124,7 +1160,7 @@ groundcell::FixtureObservation Perceiver::Impl::ObserveFixture(const FixtureMode
   return fo;
 }
 
-Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameImages& images) {
+Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameImages& images, const cv::Mat* given) {
   const auto t0 = std::chrono::steady_clock::now();
   const cv::Mat& depth = images.depth_mm;
   const cv::Mat& bgr = images.bgr;
@@ -1222,11 +1258,16 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   }
 
   std::vector<Obs> obs;
-  Cluster(depth, obs, res.labels);
-  if (fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
+  const bool segment = given == nullptr;
+  if (segment) {
+    Cluster(depth, obs, res.labels);
+  } else {
+    TakeSegments(*given, obs, res.labels);
+  }
+  if (segment && fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
   const double bright = obs.empty() ? 1.0 : BrightLevel(bgr, depth);
   for (Obs& o : obs) Describe(o, depth, bgr, pl, h_min, bright);
-  if (fragments()) MergeFragments(obs, res.labels, depth, bgr, pl, h_min, bright);
+  if (segment && fragments()) MergeFragments(obs, res.labels, depth, bgr, pl, h_min, bright);
   if (manifest.calibrated) {
     for (const FixtureModel& f : fixtures)
       snap.fixtures().push_back(ObserveFixture(f, depth, res.labels, pl.sigma, obs));
@@ -1288,6 +1329,14 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
     si.shape_estimated(true);  // one view never shows the far side
     si.color().name(o.color.name);
     si.color().score(o.color.score);
+    for (const NameScore& n : o.color.top) {
+      groundcell::ColorScore cs;
+      cs.name(n.name);
+      cs.score(n.score);
+      si.color().top().push_back(cs);
+    }
+    si.color().ambiguous(o.color.ambiguous);
+    si.color().lab({o.color.lab.L, o.color.lab.a, o.color.lab.b});
     si.color().hue_deg(o.color.hue_deg);
     si.color().saturation(o.color.saturation);
     si.color().value(o.color.value);
@@ -1391,6 +1440,11 @@ Perceiver& Perceiver::operator=(Perceiver&&) noexcept = default;
 
 Perceiver::Result Perceiver::Process(const ManifestFrame& frame, const FrameImages& images) {
   return impl_->Run(frame, images);
+}
+
+Perceiver::Result Perceiver::ProcessSegmented(const ManifestFrame& frame, const FrameImages& images,
+                                              const cv::Mat& objects) {
+  return impl_->Run(frame, images, &objects);
 }
 
 }  // namespace groundcell::perception

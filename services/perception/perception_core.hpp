@@ -55,6 +55,15 @@ class Perceiver {
    */
   Result Process(const ManifestFrame& frame, const FrameImages& images);
 
+  /**
+   * Perceives one frame with a given segmentation instead of its own: `objects` (CV_32SC1, the
+   * manifest's size) holds an object number per pixel, 0 = none. The plane, the height cut and
+   * every rule after segmentation (box, pose, colour, category, tracking) are Process's, so an
+   * evaluation can tell segmentation errors from the others. Objects of under 20 kept pixels are
+   * dropped; fragments are not grown or merged.
+   */
+  Result ProcessSegmented(const ManifestFrame& frame, const FrameImages& images, const cv::Mat& objects);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -150,6 +150,14 @@ struct PerceiveOptions {
 /** Runs perception on every frame of a scene; writes snapshots, overlays and, with truth, scores. */
 int Perceive(const PerceiveOptions& o);
 
+struct EvaluateCloudsOptions {
+  std::string dir;          // the labelled .pcd clouds
+  std::string labels_file;  // colours and kinds written down per cloud ("": none)
+  std::string out_dir;      // "": print only; else evaluation.md, scores.json and overlays
+};
+/** Perceives every labelled cloud of a directory and scores it (docs/perception-eval.md). */
+int EvaluateClouds(const EvaluateCloudsOptions& o);
+
 struct ConsoleOptions {
   MeshLocation where;
   std::string qos_file;

@@ -141,6 +141,13 @@ int main(int argc, char** argv) {
   perceive_cmd->add_option("scene", perceive.scene_dir, "scene directory (with scene.yaml)")->required();
   perceive_cmd->add_option("--out", perceive.out_dir, "output directory (default: SCENE/perceive)");
 
+  groundcell::cli::EvaluateCloudsOptions evaluate;
+  CLI::App* evaluate_cmd = app.add_subcommand(
+      "evaluate-clouds", "score perception against labelled clouds (instances, box centres, plane, colour, time)");
+  evaluate_cmd->add_option("dir", evaluate.dir, "directory of labelled organised .pcd clouds")->required();
+  evaluate_cmd->add_option("--labels", evaluate.labels_file, "what each cloud shows: kind, colour per object (YAML)");
+  evaluate_cmd->add_option("--out", evaluate.out_dir, "write evaluation.md, scores.json and overlays here");
+
   groundcell::cli::ConsoleOptions console;
   CLI::App* console_cmd = app.add_subcommand("console", "serve the web approval console (localhost by default)");
   AddSecurity(console_cmd, pki_dir, insecure);
@@ -253,6 +260,7 @@ int main(int argc, char** argv) {
   }
   if (*render_cmd) return groundcell::cli::Render(render);
   if (*perceive_cmd) return groundcell::cli::Perceive(perceive);
+  if (*evaluate_cmd) return groundcell::cli::EvaluateClouds(evaluate);
   if (*console_cmd) {
     console.where = where;
     console.qos_file = qos;

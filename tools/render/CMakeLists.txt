@@ -11,6 +11,12 @@ add_library(gc_score STATIC score.cpp)
 target_link_libraries(gc_score PUBLIC gc_render nlohmann_json::nlohmann_json)
 add_library(groundcell::score ALIAS gc_score)
 
+# perception drawn on its frame, and perception scored against labelled clouds (evaluate-clouds)
+add_library(gc_perception_eval STATIC overlay.cpp labelled_eval.cpp)
+target_include_directories(gc_perception_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_perception_eval PUBLIC gc_perception_core groundcell::config nlohmann_json::nlohmann_json
+                      PRIVATE opencv_imgproc opencv_imgcodecs)
+
 add_executable(render_test test/render_test.cc test/noise_test.cc test/score_test.cc)
 target_link_libraries(render_test PRIVATE gc_score GTest::gtest_main)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -205,7 +205,7 @@ std::string TruthColorName(const SceneObject& object) {
   if (!object.color.empty()) return object.color;
   std::string best;
   double best_d = 1e300;
-  for (const char* name : {"red", "orange", "yellow", "green", "blue", "purple", "black", "white", "gray"}) {
+  for (const std::string& name : PaletteNames()) {
     const std::array<int, 3> c = *PaletteColor(name);
     double d = 0;
     for (int i = 0; i < 3; ++i) d += (c[i] - object.rgb[i]) * static_cast<double>(c[i] - object.rgb[i]);

@@ -72,6 +72,17 @@ struct FixtureOpening {
 };
 FixtureOpening OpeningOf(const FixtureConfig& fixture, const AssetLibrary& assets);
 
+/**
+ * Perception's category name for an object no asset of the library fits (no asset scores at
+ * least kCategoryMinScore); reserved, no asset may be called so.
+ */
+inline constexpr const char* kUnknownAsset = "unknown";
+/**
+ * Perception reports an asset's category score only from this likelihood, and grounding binds
+ * nothing below it: objects of no known model score about 0.
+ */
+inline constexpr double kCategoryMinScore = 0.02;
+
 /** Loads one asset file strictly. */
 Asset LoadAsset(const std::string& path);
 /** Loads every *.yaml of `dir` and checks cross references (insertable_into names an asset). */

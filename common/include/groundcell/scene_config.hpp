@@ -67,8 +67,11 @@ struct SceneConfig {
   const SceneObject* Object(const std::string& id) const;
 };
 
-/** The palette of formats.md: red, orange, yellow, green, blue, purple, black, white, gray. */
+/** The palette of formats.md: red, orange, yellow, green, blue, purple, pink, brown, black, white, gray. */
 std::optional<std::array<int, 3>> PaletteColor(const std::string& name);
+
+/** The palette's names, chromatic first, in the order above. */
+const std::vector<std::string>& PaletteNames();
 
 /** Loads <dir>/scene.yaml; the cell and assets it names must load too. Throws ConfigError. */
 SceneConfig LoadScene(const std::string& dir, const AssetLibrary& assets);

@@ -311,6 +311,49 @@ TEST(GroundingCore, CategoryIsTheBestReadingAboveAFloorNeverAWeakSecondOne) {
             "bracket_slotted");
 }
 
+TEST(GroundingCore, AColourPerceptionCouldNotSettleIsAskedNotContradicted) {
+  // perception: between orange and brown (docs/grounding.md, "Colour")
+  groundcell::SceneSnapshot s = Snapshot(kOneBracket);
+  auto& c = s.instances()[0].color();
+  c.name("orange");
+  c.ambiguous(true);
+  for (const auto& [name, score] : std::vector<std::pair<const char*, double>>{{"orange", 0.45}, {"brown", 0.38}, {"red", 0.1}}) {
+    groundcell::ColorScore cs;
+    cs.name(name);
+    cs.score(score);
+    c.top().push_back(cs);
+  }
+  for (const char* colour : {"brown", "orange"}) {
+    const groundcell::IntentRecord r = Intent(std::string("Insert the ") + colour + " bracket into socket A.");
+    const GroundingDecision d = Ground(r, s);
+    EXPECT_EQ(d.outcome, OUTCOME_CLARIFY) << colour << ": " << d.detail;
+    EXPECT_EQ(d.reason, REASON_OBJECT_AMBIGUOUS) << colour;
+    EXPECT_EQ(Candidates(d), (Strings{"inst-1"}));
+    EXPECT_NE(d.question.find("orange or brown"), std::string::npos) << d.question;
+    EXPECT_NE(d.question.find(std::string("not surely ") + colour), std::string::npos) << d.question;
+    // the operator's answer names the colour again: accepted
+    const GroundingDecision a = Ground(Answered(r, d, std::string("the ") + colour + " one"), s, 1);
+    ASSERT_TRUE(a.pass) << colour << ": " << a.detail;
+    EXPECT_EQ(Goals(a), (Strings{"inserted(inst-1, A)"}));
+  }
+  // a colour it is not ambiguous about is still a contradiction, and says what was seen
+  const GroundingDecision blue = Ground(Intent("Insert the blue bracket into socket A."), s);
+  EXPECT_EQ(blue.reason, REASON_CONTRADICTION);
+  EXPECT_NE(blue.detail.find("inst-1 is orange or brown"), std::string::npos) << blue.detail;
+  // and a settled colour binds at once
+  const GroundingDecision sure = Ground(Intent("Insert the blue bracket into socket A."), Snapshot(kOneBracket));
+  EXPECT_TRUE(sure.pass) << sure.detail;
+}
+
+TEST(GroundingCore, AnObjectOfNoKnownModelIsNeverBound) {
+  groundcell::SceneSnapshot s = Snapshot({{1, "unknown", "red", 0.45, 0.2}});
+  s.instances()[0].categories()[0].score(1.0);
+  const GroundingDecision d = Ground(Intent("Pick up the red block."), s);
+  EXPECT_EQ(d.outcome, OUTCOME_REJECT);
+  EXPECT_EQ(d.reason, REASON_OBJECT_NOT_FOUND);
+  EXPECT_NE(DescribeInstance(s.instances()[0], Core().assets()).find("object of no known model"), std::string::npos);
+}
+
 TEST(GroundingCore, NoObservationIsStale) {
   const groundcell::IntentRecord r = Intent("Pick up the blue bracket.");
   const GroundingDecision d = Core().Ground({&r, nullptr, 0.2, 0});

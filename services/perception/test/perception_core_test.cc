@@ -689,7 +689,10 @@ TEST_F(PerceptionSyntheticTest, BoxPoseSizeAndColourInBase) {
   EXPECT_NEAR(AxisDiffDeg(YawDeg(box->pose()), 30.0), 0.0, 5.0);
   EXPECT_EQ(box->color().name().to_string(), "blue");
   EXPECT_NEAR(box->color().hue_deg(), 225.9, 2.0);
-  EXPECT_GT(box->color().score(), 0.95);
+  EXPECT_GT(box->color().score(), 0.7);
+  EXPECT_FALSE(box->color().ambiguous());
+  ASSERT_EQ(box->color().top().size(), 3U);
+  EXPECT_EQ(box->color().top()[0].name().to_string(), "blue");
   EXPECT_TRUE(box->shape_estimated());
   // the camera-frame pose is the same point
   const Eigen::Vector3d pc = Position(box->pose_camera());
@@ -887,7 +890,7 @@ TEST(PerceptionAssetsTest, BracketsAreToldApartAtEveryYaw) {
         ASSERT_EQ(r.snapshot.instances().size(), 1U);
         const auto& inst = r.snapshot.instances()[0];
         EXPECT_LT((Position(inst.pose()) - Eigen::Vector3d(x, 0.1, 0.0225)).norm(), 0.015);
-        ASSERT_GE(inst.categories().size(), 2U);
+        ASSERT_FALSE(inst.categories().empty());
         EXPECT_EQ(inst.categories()[0].asset().to_string(), name);
         EXPECT_GE(inst.categories()[0].score(), 0.3);
         // x towards the flange, as in the asset frame: the yaw has a direction
