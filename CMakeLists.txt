@@ -27,7 +27,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus segmentation search kdtree filters)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus segmentation search kdtree filters features octree)
 find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 

@@ -1,6 +1,6 @@
 # perception: frames -> SceneSnapshot. The core is a plain library (OpenCV, PCL; no DDS); PCL
 # stays inside its .cpp files.
-add_library(gc_perception_core STATIC perception_core.cpp frame_reader.cpp color_naming.cpp)
+add_library(gc_perception_core STATIC perception_core.cpp frame_reader.cpp color_naming.cpp segment_split.cpp)
 target_include_directories(gc_perception_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gc_perception_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_include_directories(gc_perception_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

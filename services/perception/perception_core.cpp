@@ -7,6 +7,7 @@
 //   asset] -> socket occupancy -> categories, axes in the best asset's frame -> tracking ->
 //   relations. Uncalibrated recordings keep the reference parameters (1.5 cm, 500 points) and
 //   skip the bracketed steps, which rely on the cell's asset library.
+#include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
@@ -28,6 +29,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/spatial.hpp"
 #include "perception_core.hpp"
+#include "segment_split.hpp"
 
 namespace groundcell::perception {
 namespace {
@@ -36,6 +38,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPlaneThresholdM = 0.01;       // RANSAC inlier distance
 constexpr double kMaxHeightM = 0.60;            // points up to 60 cm above the plane
 constexpr double kClusterToleranceM = 0.02;     // Euclidean clustering distance
+constexpr double kSameColourDeltaE = 10.0;      // LCCP pieces of one cluster closer in a*b* than this join,
+constexpr double kCreaseDeg = 40.0;             // and so do pieces whose surfaces meet at less than this;
+constexpr double kStrongCreaseDeg = 60.0;       // pieces meeting at this or more stay apart whatever their colour
+constexpr double kCreaseReachM = 0.025;         // the surfaces compared: points within this of the border
 constexpr double kRecordingMinHeightM = 0.015;  // uncalibrated recordings: the reference parameters
 constexpr uint32_t kRecordingMinPoints = 500;
 constexpr double kCellMinHeightFloorM = 0.003;  // calibrated cell: clamp(3 sigma, 3 mm, 15 mm)
@@ -279,6 +285,7 @@ struct RankedRelation {
 
 struct Perceiver::Impl {
   FramesManifest manifest;
+  PerceiverOptions options;
   Eigen::Isometry3d base_T_cam = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d cam_T_base = Eigen::Isometry3d::Identity();
   std::vector<float> rx, ry;  // (u - cx) / fx, (v - cy) / fy
@@ -296,6 +303,7 @@ struct Perceiver::Impl {
   std::vector<int> queue;
   mutable std::vector<Eigen::Vector3d> scratch_pts;
   mutable std::vector<int> scratch_px;
+  double bright_ = 1.0;  // this frame's BrightLevel
 
   Impl(const FramesManifest& m, const CellConfig& cell, const AssetLibrary& assets);
   Result Run(const ManifestFrame& frame, const FrameImages& images, const cv::Mat* given = nullptr);
@@ -306,6 +314,9 @@ struct Perceiver::Impl {
   uint32_t FragmentPoints() const { return std::max<uint32_t>(10, min_points / 4); }
   Plane FitPlane(const cv::Mat& depth) const;
   void Cluster(const cv::Mat& depth, std::vector<Obs>& out, cv::Mat& labels);
+  void SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr) const;
+  double CreaseDeg(const std::vector<int>& a, const std::vector<int>& b, const std::vector<int>& border,
+                   const cv::Mat& depth) const;
   void TakeSegments(const cv::Mat& given, std::vector<Obs>& out, cv::Mat& labels) const;
   void Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl, double h_min, double bright) const;
   void GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const Plane& pl, double h_min) const;
@@ -582,6 +593,153 @@ void Perceiver::Impl::Cluster(const cv::Mat& depth, std::vector<Obs>& out, cv::M
     remap[c + 1] = static_cast<uint16_t>(out.size());
   }
   Remap(labels, remap);
+}
+
+/**
+ * The angle between the planes that fit two pieces near where they touch (their points within
+ * kCreaseReachM of a border point; the median over up to 8 border points): about 90 deg where a
+ * box stands on another, a few degrees where noise or a smooth bend made LCCP cut one surface.
+ */
+double Perceiver::Impl::CreaseDeg(const std::vector<int>& a, const std::vector<int>& b, const std::vector<int>& border,
+                                  const cv::Mat& depth) const {
+  const int w = depth.cols;
+  auto point = [&](int px) { return Point(px % w, px / w, depth.at<uint16_t>(px / w, px % w) * 0.001); };
+  // the normal of the plane through a piece's points within reach of c (false: too few of them)
+  auto normal = [&](const std::vector<int>& piece, const Eigen::Vector3d& c, Eigen::Vector3d& n) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+    int count = 0;
+    const size_t step = std::max<size_t>(1, piece.size() / 3000);
+    for (size_t i = 0; i < piece.size(); i += step) {
+      const Eigen::Vector3d p = point(piece[i]);
+      if ((p - c).squaredNorm() > kCreaseReachM * kCreaseReachM) continue;
+      sum += p;
+      sq += p * p.transpose();
+      ++count;
+    }
+    if (count < 10) return false;
+    const Eigen::Vector3d m = sum / count;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sq / count - m * m.transpose());
+    n = eig.eigenvectors().col(0);
+    return true;
+  };
+  // at up to 8 places along the border; the median angle
+  std::vector<double> angles;
+  const size_t step = std::max<size_t>(1, border.size() / 8);
+  for (size_t i = step / 2; i < border.size(); i += step) {
+    const Eigen::Vector3d c = point(border[i]);
+    Eigen::Vector3d na, nb;
+    if (!normal(a, c, na) || !normal(b, c, nb)) continue;
+    angles.push_back(std::acos(std::min(1.0, std::abs(na.dot(nb)))) * 180.0 / kPi);
+  }
+  if (angles.empty()) return 0;
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2), angles.end());
+  return angles[angles.size() / 2];
+}
+
+/** Each cluster split into LCCP's locally convex segments; pieces under min_points stay with the largest. */
+void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth,
+                                const cv::Mat& bgr) const {
+  const int w = depth.cols;
+  std::vector<Obs> out;
+  for (Obs& o : obs) {
+    std::vector<Eigen::Vector3f> pts;
+    std::vector<cv::Vec3b> col;
+    pts.reserve(o.pixels.size());
+    col.reserve(o.pixels.size());
+    for (int px : o.pixels) {
+      const int u = px % w, v = px / w;
+      pts.push_back(Point(u, v, depth.at<uint16_t>(v, u) * 0.001).cast<float>());
+      col.push_back(bgr.at<cv::Vec3b>(v, u));
+    }
+    const std::vector<uint32_t> lab = LccpLabels(pts, col);
+    std::map<uint32_t, std::vector<int>> parts;
+    for (size_t i = 0; i < lab.size(); ++i) parts[lab[i]].push_back(o.pixels[i]);
+    auto largest = parts.end();
+    for (auto it = parts.begin(); it != parts.end(); ++it) {
+      if (it->first != 0 && (largest == parts.end() || it->second.size() > largest->second.size())) largest = it;
+    }
+    if (largest == parts.end()) {
+      out.push_back(std::move(o));
+      continue;
+    }
+    // the pieces big enough to be objects; LCCP also cuts the smooth inside of a bowl or an open
+    // container from its wall, so touching pieces of one colour join again (differently coloured
+    // objects stacked or leaning stay apart; same-coloured ones are left to the may-hold-several check)
+    std::vector<std::vector<int>> pieces;
+    std::vector<int> rest;
+    for (auto& [label, px] : parts) {
+      if (label == 0 || (px.size() < min_points && label != largest->first)) {
+        rest.insert(rest.end(), px.begin(), px.end());
+      } else {
+        pieces.push_back(std::move(px));
+      }
+    }
+    std::vector<Lab> colour(pieces.size());
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      std::vector<cv::Vec3b> sample;
+      const size_t step = std::max<size_t>(1, pieces[k].size() / 2000);
+      for (size_t i = 0; i < pieces[k].size(); i += step) {
+        sample.push_back(bgr.at<cv::Vec3b>(pieces[k][i] / w, pieces[k][i] % w));
+      }
+      colour[k] = NameColor(sample, bright_).lab;
+    }
+    std::vector<size_t> root(pieces.size());
+    for (size_t k = 0; k < root.size(); ++k) root[k] = k;
+    const auto find = [&](size_t k) {
+      while (root[k] != k) k = root[k] = root[root[k]];
+      return k;
+    };
+    cv::Mat owner(depth.size(), CV_16UC1, cv::Scalar(0));
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      for (int px : pieces[k]) owner.at<uint16_t>(px / w, px % w) = static_cast<uint16_t>(k + 1);
+    }
+    // the pixels where two pieces touch, per pair
+    std::map<std::pair<size_t, size_t>, std::vector<int>> border;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      for (int px : pieces[k]) {
+        const int u = px % w, v = px / w;
+        for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 0}, std::pair{0, 2}}) {
+          if (u + du >= w || v + dv >= depth.rows) continue;
+          const uint16_t other = owner.at<uint16_t>(v + dv, u + du);
+          if (other == 0 || other == k + 1) continue;
+          border[{std::min<size_t>(k, other - 1), std::max<size_t>(k, other - 1)}].push_back(px);
+        }
+      }
+    }
+    // two touching pieces stay apart when they meet in a sharp crease (one object standing on or
+    // against another), or in a real crease and differ in colour (a cap on a bottle)
+    for (const auto& [pair, where] : border) {
+      const auto [a, b] = pair;
+      const Lab& ca = colour[a];
+      const Lab& cb = colour[b];
+      // chroma only: the inside of a mug is darker than its outside, not of another colour
+      const double de = std::hypot(ca.a - cb.a, ca.b - cb.b);
+      const double crease = CreaseDeg(pieces[a], pieces[b], where, depth);
+      if (crease >= kStrongCreaseDeg || (de >= kSameColourDeltaE && crease >= kCreaseDeg)) continue;
+      root[find(b)] = find(a);
+    }
+    std::map<size_t, Obs> joined;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      auto& px = joined[find(k)].pixels;
+      px.insert(px.end(), pieces[k].begin(), pieces[k].end());
+    }
+    Obs* biggest = nullptr;
+    for (auto& [k, o2] : joined) {
+      if (biggest == nullptr || o2.pixels.size() > biggest->pixels.size()) biggest = &o2;
+    }
+    biggest->pixels.insert(biggest->pixels.end(), rest.begin(), rest.end());
+    for (auto& [k, o2] : joined) out.push_back(std::move(o2));
+  }
+  if (out.size() > kMaxInstances) {
+    std::stable_sort(out.begin(), out.end(), [](const Obs& a, const Obs& b) { return a.pixels.size() > b.pixels.size(); });
+    out.resize(kMaxInstances);
+  }
+  labels.setTo(0);
+  for (size_t k = 0; k < out.size(); ++k) {
+    for (int px : out[k].pixels) labels.at<uint16_t>(px / w, px % w) = static_cast<uint16_t>(k + 1);
+  }
+  obs = std::move(out);
 }
 
 /** Instances from a given segmentation: each object number's pixels that pass the height cut. */
@@ -1261,6 +1419,10 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   const bool segment = given == nullptr;
   if (segment) {
     Cluster(depth, obs, res.labels);
+    if (options.segmentation == Segmentation::kLccp) {
+      bright_ = BrightLevel(bgr, depth);
+      SplitLccp(obs, res.labels, depth, bgr);
+    }
   } else {
     TakeSegments(*given, obs, res.labels);
   }
@@ -1432,8 +1594,11 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   return res;
 }
 
-Perceiver::Perceiver(const FramesManifest& manifest, const CellConfig& cell, const AssetLibrary& assets)
-    : impl_(std::make_unique<Impl>(manifest, cell, assets)) {}
+Perceiver::Perceiver(const FramesManifest& manifest, const CellConfig& cell, const AssetLibrary& assets,
+                     PerceiverOptions options)
+    : impl_(std::make_unique<Impl>(manifest, cell, assets)) {
+  impl_->options = options;
+}
 Perceiver::~Perceiver() = default;
 Perceiver::Perceiver(Perceiver&&) noexcept = default;
 Perceiver& Perceiver::operator=(Perceiver&&) noexcept = default;

@@ -33,11 +33,22 @@ namespace groundcell::perception {
 /** Fixture observations use instance IDs above every perceived instance's: kFixtureIdBase + 1 + k. */
 inline constexpr uint32_t kFixtureIdBase = 60000;
 
+/** How the points above the table are split into objects (docs/perception-eval.md measures each). */
+enum class Segmentation {
+  kEuclidean,  // connected within 2 cm: touching objects stay one
+  kLccp,       // each Euclidean cluster split at concave creases by PCL's supervoxels + LCCP (default)
+};
+
+struct PerceiverOptions {
+  Segmentation segmentation = Segmentation::kLccp;
+};
+
 /** The perception of one recording: frames in order, instance IDs stable across its frames. Not thread-safe. */
 class Perceiver {
  public:
   /** Throws Error when a calibrated manifest names a camera the cell does not have. */
-  Perceiver(const FramesManifest& manifest, const CellConfig& cell, const AssetLibrary& assets);
+  Perceiver(const FramesManifest& manifest, const CellConfig& cell, const AssetLibrary& assets,
+            PerceiverOptions options = {});
   ~Perceiver();
   Perceiver(Perceiver&&) noexcept;
   Perceiver& operator=(Perceiver&&) noexcept;

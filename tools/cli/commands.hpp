@@ -154,6 +154,7 @@ struct EvaluateCloudsOptions {
   std::string dir;          // the labelled .pcd clouds
   std::string labels_file;  // colours and kinds written down per cloud ("": none)
   std::string out_dir;      // "": print only; else evaluation.md, scores.json and overlays
+  std::string segmentation = "lccp";  // lccp or euclidean
 };
 /** Perceives every labelled cloud of a directory and scores it (docs/perception-eval.md). */
 int EvaluateClouds(const EvaluateCloudsOptions& o);

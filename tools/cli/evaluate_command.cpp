@@ -45,24 +45,32 @@ int EvaluateClouds(const EvaluateCloudsOptions& o) {
         if (!found) throw Error(o.labels_file + ": cloud " + name + " is not in " + o.dir);
       }
     }
-    if (!o.out_dir.empty()) {
-      fs::create_directories(o.out_dir, ec);
-      if (ec || !fs::is_directory(o.out_dir)) throw Error("cannot create the output directory " + o.out_dir);
-    }
     cell = LoadCell(DefaultCellFile());
     assets = LoadAssetLibrary(DefaultAssetDir());
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell evaluate-clouds: %s\n", e.what());
     return 2;
   }
+  perception::PerceiverOptions options;
+  options.segmentation =
+      o.segmentation == "euclidean" ? perception::Segmentation::kEuclidean : perception::Segmentation::kLccp;
   std::vector<render::CloudEval> results;
   try {
+    // every cloud is read before anything is written: an unusable one leaves no output behind
+    for (const std::string& c : clouds) {
+      if (perception::ReadCloudFile(c).labels.empty()) throw Error(c + ": no label field: not a labelled cloud");
+    }
+    if (!o.out_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(o.out_dir, ec);
+      if (ec || !fs::is_directory(o.out_dir)) throw Error("cannot create the output directory " + o.out_dir);
+    }
     for (const std::string& c : clouds) {
       const std::string name = fs::path(c).stem().string();
       const auto it = labels.find(name);
       const std::string overlay = o.out_dir.empty() ? "" : (fs::path(o.out_dir) / ("overlay_" + name + ".png")).string();
       results.push_back(
-          render::EvaluateLabelledCloud(c, cell, assets, it == labels.end() ? nullptr : &it->second, overlay));
+          render::EvaluateLabelledCloud(c, cell, assets, it == labels.end() ? nullptr : &it->second, overlay, options));
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell evaluate-clouds: %s\n", e.what());

@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
   evaluate_cmd->add_option("dir", evaluate.dir, "directory of labelled organised .pcd clouds")->required();
   evaluate_cmd->add_option("--labels", evaluate.labels_file, "what each cloud shows: kind, colour per object (YAML)");
   evaluate_cmd->add_option("--out", evaluate.out_dir, "write evaluation.md, scores.json and overlays here");
+  evaluate_cmd->add_option("--segmentation", evaluate.segmentation, "lccp or euclidean (to compare them)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lccp", "euclidean"}));
 
   groundcell::cli::ConsoleOptions console;
   CLI::App* console_cmd = app.add_subcommand("console", "serve the web approval console (localhost by default)");

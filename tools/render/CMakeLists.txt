@@ -17,6 +17,11 @@ target_include_directories(gc_perception_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gc_perception_eval PUBLIC gc_perception_core groundcell::config nlohmann_json::nlohmann_json
                       PRIVATE opencv_imgproc opencv_imgcodecs)
 
+add_executable(labelled_eval_test test/labelled_eval_test.cc)
+target_link_libraries(labelled_eval_test PRIVATE gc_perception_eval GTest::gtest_main)
+target_include_directories(labelled_eval_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(labelled_eval_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;eval")
+
 add_executable(render_test test/render_test.cc test/noise_test.cc test/score_test.cc)
 target_link_libraries(render_test PRIVATE gc_score GTest::gtest_main)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

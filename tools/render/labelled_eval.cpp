@@ -91,7 +91,8 @@ std::map<std::string, CloudLabels> LoadCloudLabels(const std::string& file) {
 }
 
 CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, const AssetLibrary& assets,
-                                const CloudLabels* labels, const std::string& overlay_png) {
+                                const CloudLabels* labels, const std::string& overlay_png,
+                                perception::PerceiverOptions options) {
   CloudEval out;
   out.file = pcd;
   out.name = fs::path(pcd).stem().string();
@@ -116,7 +117,7 @@ CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, 
   frame.cloud = pcd;
   m.frames.push_back(frame);
 
-  perception::Perceiver perceiver(m, cell, assets);
+  perception::Perceiver perceiver(m, cell, assets, options);
   const perception::Perceiver::Result res = perceiver.Process(frame, cloud.images);
   out.perceive_ms = res.elapsed_ms;
   // the same rules on the labelled objects' points
@@ -250,6 +251,8 @@ CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, 
       }
       e.colour_ambiguous = mine->color().ambiguous();
       e.category = BestCategory(*mine);
+      e.asset = mine->categories().empty() ? std::string(kUnknownAsset) : mine->categories().front().asset().to_string();
+      e.asset_score = mine->categories().empty() ? 1.0 : mine->categories().front().score();
       if (ref != nullptr) {
         e.centre_error_mm = (Centre(*mine) - Centre(*ref)).norm() * 1000.0;
         double worst = 0;

@@ -15,6 +15,7 @@
 
 #include "groundcell/asset_library.hpp"
 #include "groundcell/cell_config.hpp"
+#include "perception_core.hpp"
 
 namespace groundcell::render {
 
@@ -44,7 +45,9 @@ struct ObjectEval {
   std::string colour_of_labels;   // the colour rule applied to the labelled points
   std::string expected_colour;    // CloudLabels ("" = not written down, "ambiguous" = not judged)
   std::optional<bool> colour_right;  // only when an unambiguous colour is written down
-  std::string category;           // best category of the matched instance ("unknown" when none fits)
+  std::string category;           // best category of the matched instance with its score ("unknown 1.00" when none fits)
+  std::string asset;              // that category's asset name, or "unknown"
+  double asset_score = 0;
 };
 
 struct CloudEval {
@@ -63,7 +66,8 @@ struct CloudEval {
  * labels; `overlay_png`, when not empty, gets the frame with the instances drawn.
  */
 CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, const AssetLibrary& assets,
-                                const CloudLabels* labels, const std::string& overlay_png = "");
+                                const CloudLabels* labels, const std::string& overlay_png = "",
+                                perception::PerceiverOptions options = {});
 
 /** Totals over clouds: the targets as rates (docs/perception-eval.md). */
 struct EvalSummary {

@@ -125,6 +125,33 @@ TEST(RenderCliRunTest, PerceivesAShippedSceneAndScoresIt) {
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(out + "/snapshot_0001.json"))["instances"], snapshot["instances"]);
 }
 
+TEST(RenderCliRunTest, EvaluateCloudsOnBadInputNamesIt) {
+  testing::ScratchDir scratch("gc-render-cli");
+  auto run = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {testing::Bin("groundcell"), "evaluate-clouds"});
+    return testing::Run(args, {}, 60s);
+  };
+  auto r = run({scratch.path() + "/nope"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scratch.path() + "/nope: no such directory"), std::string::npos) << r.err;
+  fs::create_directories(scratch.path() + "/empty");
+  r = run({scratch.path() + "/empty"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no .pcd clouds"), std::string::npos) << r.err;
+  // a cloud without labels, and a labels file naming a cloud that is not there
+  const std::string mug = std::string(GC_SOURCE_DIR) + "/scenes/real-mug/table_scene_mug_stereo_textured.pcd";
+  fs::create_directories(scratch.path() + "/one");
+  fs::copy_file(mug, scratch.path() + "/one/mug.pcd");
+  r = run({scratch.path() + "/one", "--out", scratch.path() + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scratch.path() + "/one/mug.pcd: no label field"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch.path() + "/out"));
+  const std::string labels = scratch.Write("labels.yaml", "clouds:\n  other:\n    kind: boxes\n    objects: []\n");
+  r = run({scratch.path() + "/one", "--labels", labels});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(labels + ": cloud other is not in"), std::string::npos) << r.err;
+}
+
 TEST(RenderCliRunTest, AnUnusableCloudIsBadInputAndWritesNothing) {
   testing::ScratchDir scratch("gc-render-cli");
   const std::string cloud = scratch.Write("s/nan.pcd", testing::AllNanCloud());
