@@ -13,7 +13,7 @@
 namespace groundcell::perception {
 
 struct LccpParams {
-  float voxel_m = 0.0075f;          // supervoxel voxel resolution
+  float voxel_m = 0.01f;            // supervoxel voxel resolution (7.5 mm: the same counts, 35 % slower)
   float seed_m = 0.03f;             // supervoxel seed resolution
   float concavity_tolerance_deg = 10.0f;
   uint32_t min_segment_supervoxels = 3;

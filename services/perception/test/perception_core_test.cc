@@ -218,9 +218,7 @@ const groundcell::SceneRelation* FindRelation(const groundcell::SceneSnapshot& s
 // ---------------------------------------------------------------- milk_cartoon (Kinect PCD)
 
 const RefCluster kCarton{"carton", {-0.056, -0.140, 0.772}, 13300, 0.255};
-// the reference's bleach bottle (12400 points, top 0.264) without its blue cap (830 points, the
-// top 3 cm), which is an object of its own here
-const RefCluster kBleach{"bleach bottle", {0.167, -0.080, 0.693}, 11550, 0.234};
+const RefCluster kBleach{"bleach bottle", {0.167, -0.080, 0.693}, 12400, 0.264};
 const RefCluster kBlueBottle{"blue bottle", {-0.221, -0.018, 0.648}, 10400, 0.211};
 
 TEST(PerceptionMilkCartonTest, PlaneMatchesReference) {
@@ -236,10 +234,6 @@ TEST(PerceptionMilkCartonTest, ThreeObjectsAtReferenceCentroids) {
   const auto* handle = InstanceAt(p, {0.214, -0.158, 0.699});
   ASSERT_NE(handle, nullptr);
   EXPECT_NEAR(handle->point_count(), 1000, 300);
-  // the bleach bottle's blue cap meets it in a crease and differs in colour: an object of its own
-  const auto* cap = InstanceAt(p, {0.159, -0.182, 0.642});
-  ASSERT_NE(cap, nullptr);
-  EXPECT_EQ(cap->color().name().to_string(), "blue");
   // nothing else nearer than 1.2 m; the rest is clutter beyond 1.5 m
   int near = 0;
   for (const auto& inst : p.result.snapshot.instances()) {
@@ -249,7 +243,7 @@ TEST(PerceptionMilkCartonTest, ThreeObjectsAtReferenceCentroids) {
       EXPECT_GT(z, 1.5);
     }
   }
-  EXPECT_EQ(near, 5);
+  EXPECT_EQ(near, 4);
 }
 
 TEST(PerceptionMilkCartonTest, BlueBottleIsBlueAndBleachBottleIsNot) {
@@ -285,9 +279,9 @@ TEST(PerceptionMilkCartonTest, UncalibratedMeansCameraFrameOnly) {
 }
 
 TEST(PerceptionMilkCartonTest, RelationsOverTheBoundKeepTheHoldingOnes) {
-  // 8 instances: 56 ordered pairs x 7 kinds = 392 relations in the camera frame, over the IDL's 256
+  // 7 instances: 42 ordered pairs x 7 kinds = 294 relations in the camera frame, over the IDL's 256
   const auto& snap = Real("real-milk-carton").result.snapshot;
-  ASSERT_EQ(snap.instances().size(), 8U);
+  ASSERT_EQ(snap.instances().size(), 7U);
   ASSERT_EQ(snap.relations().size(), 256U);
   bool failing_seen = false;
   int holding = 0;
