@@ -100,7 +100,11 @@ enum class ColourMatch { kNo, kMaybe, kYes };
 ColourMatch MatchColour(const groundcell::SceneInstance& inst, const std::string& w) {
   const auto& c = inst.color();
   if (S(c.name()) == w) return c.ambiguous() ? ColourMatch::kMaybe : ColourMatch::kYes;
-  if (c.ambiguous() && c.top().size() > 1 && S(c.top()[1].name()) == w) return ColourMatch::kMaybe;
+  if (c.ambiguous()) {  // any listed name that scores within the ambiguity ratio of the best
+    for (size_t k = 1; k < c.top().size(); ++k) {
+      if (S(c.top()[k].name()) == w && c.top()[k].score() >= 0.6 * c.top()[0].score()) return ColourMatch::kMaybe;
+    }
+  }
   return ColourMatch::kNo;
 }
 
@@ -168,7 +172,7 @@ std::vector<Candidate> Grounder::CategoryCandidates(const groundcell::ObjectRef&
     const Asset* a = sc_.assets.Find(f.asset);
     const bool by_label = !label.empty() && f.label == label;
     const bool by_category = label.empty() && a != nullptr && !category.empty() && a->category == category;
-    if (by_label || by_category) out.push_back({nullptr, &f, sc_.SeenFixture(f.label), a, 1.0});
+    if (by_label || by_category) out.push_back({nullptr, &f, sc_.SeenFixture(f.label), a, 1.0, ""});
   }
   if (!label.empty()) return out;
   for (const auto& inst : sc_.snap.instances()) {
@@ -178,7 +182,7 @@ std::vector<Candidate> Grounder::CategoryCandidates(const groundcell::ObjectRef&
     for (const auto& c : inst.categories()) {
       if (S(c.asset()) == a->name) score = c.score();
     }
-    out.push_back({&inst, nullptr, nullptr, a, score});
+    out.push_back({&inst, nullptr, nullptr, a, score, ""});
   }
   return out;
 }

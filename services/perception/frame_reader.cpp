@@ -12,10 +12,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "groundcell/error.hpp"
 
@@ -180,30 +182,46 @@ bool CheckFields(const std::string& path, const pcl::PCLPointCloud2& blob) {
  * is checked here first (a number, or nan), and every line has the header's number of values.
  */
 void CheckAsciiData(const std::string& path, const pcl::PCLPointCloud2& blob, unsigned int data_idx) {
-  size_t values_per_point = 0;
-  for (const auto& f : blob.fields) values_per_point += std::max<uint32_t>(f.count, 1);
+  // the field of every value of a line (a field of COUNT n gives n values)
+  std::vector<const pcl::PCLPointField*> value_field;
+  for (const auto& f : blob.fields) {
+    for (uint32_t k = 0; k < std::max<uint32_t>(f.count, 1); ++k) value_field.push_back(&f);
+  }
+  const size_t values_per_point = value_field.size();
   std::ifstream in(path, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (data_idx > text.size()) throw Error(path + ": unreadable (the header's data offset is past the end)");
-  size_t header_lines = static_cast<size_t>(std::count(text.begin(), text.begin() + data_idx, '\n'));
-  std::istringstream data(text.substr(data_idx));
   std::string line;
-  size_t line_no = header_lines, points = 0;
-  const size_t expected = static_cast<size_t>(blob.width) * blob.height;
-  while (std::getline(data, line)) {
+  size_t line_no = 0;
+  while (static_cast<std::streamoff>(in.tellg()) < static_cast<std::streamoff>(data_idx) && std::getline(in, line)) {
     ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  }
+  if (!in) throw Error(path + ": unreadable (the header's data offset is past the end)");
+  size_t points = 0;
+  const size_t expected = static_cast<size_t>(blob.width) * blob.height;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;  // PCL skips only empty lines: a line of spaces would be a point of zeros
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      throw Error(path + ": line " + std::to_string(line_no) + " holds only white space, not a point");
+    }
     std::istringstream tokens(line);
     std::string token;
     size_t n = 0;
     while (tokens >> token) {
-      errno = 0;
-      char* end = nullptr;
-      std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0') {
-        const std::string field = n < blob.fields.size() ? " (" + blob.fields[n].name + ")" : "";
+      const pcl::PCLPointField* f = n < value_field.size() ? value_field[n] : nullptr;
+      const bool unsigned_field = f != nullptr && TypeLetter(f->datatype)[0] == 'U';
+      bool ok = false;
+      if (unsigned_field) {
+        // PCL reads U values as integers: a sign, an exponent or a fraction would change them
+        ok = token.find_first_not_of("0123456789") == std::string::npos && token.size() <= 10;
+      } else {
+        char* end = nullptr;
+        std::strtod(token.c_str(), &end);
+        ok = end != token.c_str() && *end == '\0';
+      }
+      if (!ok) {
+        const std::string field = f != nullptr ? " (" + f->name + ")" : "";
         throw Error(path + ": line " + std::to_string(line_no) + ": '" + token.substr(0, 32) + "' in value " +
-                    std::to_string(n + 1) + field + " is not a number");
+                    std::to_string(n + 1) + field + (unsigned_field ? " is not an unsigned integer" : " is not a number"));
       }
       ++n;
     }
@@ -215,6 +233,56 @@ void CheckAsciiData(const std::string& path, const pcl::PCLPointCloud2& blob, un
   }
   if (points != expected) {
     throw Error(path + ": " + std::to_string(points) + " points of data, the header says " + std::to_string(expected));
+  }
+}
+
+/**
+ * WIDTH, HEIGHT and POINTS read from the header text before PCL sees the file: PCL multiplies
+ * them in 32 bits and reserves POINTS x point size before checking anything, so a header of
+ * 65536 x 65537 or POINTS 200000000 in a short file would overflow or exhaust memory.
+ */
+void PreflightHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::map<std::string, uint64_t> sizes;
+  for (int i = 0; i < 64 && std::getline(in, line); ++i) {
+    std::istringstream words(line);
+    std::string key, value;
+    words >> key >> value;
+    if (key == "DATA") break;
+    if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      if (value.empty() || value.size() > 12 || value.find_first_not_of("0123456789") != std::string::npos) {
+        throw Error(path + ": header: " + key + " '" + value.substr(0, 16) + "' is not a count");
+      }
+      sizes[key] = std::stoull(value);
+    }
+  }
+  if (sizes.count("WIDTH") == 0 || sizes.count("HEIGHT") == 0) return;  // PCL's own message then
+  const uint64_t w = sizes["WIDTH"], h = sizes["HEIGHT"];
+  if (w > kMaxCloudSide || h > kMaxCloudSide) {
+    throw Error(path + ": header: WIDTH " + std::to_string(w) + " HEIGHT " + std::to_string(h) +
+                ": a frame cloud is at most " + std::to_string(kMaxCloudSide) + " points a side");
+  }
+  if (sizes.count("POINTS") != 0 && sizes["POINTS"] != w * h) {
+    throw Error(path + ": header: POINTS " + std::to_string(sizes["POINTS"]) + " is not WIDTH x HEIGHT = " +
+                std::to_string(w * h));
+  }
+}
+
+/** The fields must lie one after another inside a point, as COUNT and SIZE place them. */
+void CheckLayout(const std::string& path, const pcl::PCLPointCloud2& blob) {
+  std::vector<std::pair<uint32_t, uint32_t>> spans;
+  for (const auto& f : blob.fields) {
+    const uint32_t size = static_cast<uint32_t>(pcl::getFieldSize(f.datatype)) * std::max<uint32_t>(f.count, 1);
+    if (size == 0 || f.offset + size > blob.point_step) {
+      throw Error(path + ": field " + f.name + " does not fit in a point of " + std::to_string(blob.point_step) +
+                  " bytes (" + Describe(f) + ")");
+    }
+    spans.emplace_back(f.offset, f.offset + size);
+  }
+  std::sort(spans.begin(), spans.end());
+  for (size_t i = 1; i < spans.size(); ++i) {
+    if (spans[i].first < spans[i - 1].second) throw Error(path + ": the header's fields overlap (a COUNT of 0 or less?)");
   }
 }
 
@@ -295,14 +363,17 @@ CloudFrame ReadCloudFile(const std::string& path) {
   Eigen::Quaternionf orientation;
   int version = 0, data_type = 0;
   unsigned int data_idx = 0;
+  PreflightHeader(path);
   if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_idx) < 0 ||
       blob.fields.empty() || blob.width == 0 || blob.height == 0) {
     throw Error(path + ": unreadable (not a PCD file PCL can load)");
   }
   const bool has_label = CheckFields(path, blob);
   if (blob.height <= 1) throw Error(path + ": not an organised cloud (height " + std::to_string(blob.height) + ")");
+  CheckLayout(path, blob);
   if (data_type == 0) CheckAsciiData(path, blob, data_idx);
-  if (reader.read(path, blob) < 0 || blob.width * blob.height == 0) {
+  if (reader.read(path, blob) < 0 || blob.width * blob.height == 0 ||
+      blob.data.size() != static_cast<uint64_t>(blob.width) * blob.height * blob.point_step) {
     throw Error(path + ": unreadable (the point data does not match the header)");
   }
   pcl::PointCloud<pcl::PointXYZRGBA> cloud;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -58,5 +59,6 @@ FrameImages ReadFrame(const ManifestFrame& frame, const FramesManifest& manifest
 inline constexpr double kIntrinsicsFocalTolerance = 0.002;   // relative, of fx and fy (about 1 px at 525)
 inline constexpr double kIntrinsicsCentreTolerancePx = 0.5;  // cx, cy
 inline constexpr double kPinholeMaxRmsPx = 0.5;              // above it the cloud is not a pinhole projection
+inline constexpr uint64_t kMaxCloudSide = 8192;              // WIDTH and HEIGHT of a frame cloud, at most
 
 }  // namespace groundcell::perception

@@ -609,8 +609,7 @@ double Perceiver::Impl::CreaseDeg(const std::vector<int>& a, const std::vector<i
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
     int count = 0;
-    const size_t step = std::max<size_t>(1, piece.size() / 3000);
-    for (size_t i = 0; i < piece.size(); i += step) {
+    for (size_t i = 0; i < piece.size(); ++i) {
       const Eigen::Vector3d p = point(piece[i]);
       if ((p - c).squaredNorm() > kCreaseReachM * kCreaseReachM) continue;
       sum += p;
@@ -632,7 +631,7 @@ double Perceiver::Impl::CreaseDeg(const std::vector<int>& a, const std::vector<i
     if (!normal(a, c, na) || !normal(b, c, nb)) continue;
     angles.push_back(std::acos(std::min(1.0, std::abs(na.dot(nb)))) * 180.0 / kPi);
   }
-  if (angles.empty()) return 0;
+  if (angles.empty()) return 90;  // no plane to compare: not a reason to join what LCCP cut
   std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2), angles.end());
   return angles[angles.size() / 2];
 }

@@ -282,5 +282,8 @@ int main(int argc, char** argv) {
   } catch (const groundcell::Error& e) {
     std::fprintf(stderr, "groundcell: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {  // a library's own (filesystem, OpenCV, allocation): still a message
+    std::fprintf(stderr, "groundcell: %s\n", e.what());
+    return 1;
   }
 }

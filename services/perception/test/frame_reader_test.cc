@@ -236,7 +236,7 @@ TEST_F(FrameReaderTest, NonNumericAsciiIsNamedWithItsLine) {
   WritePcd(path, kXyzRgba, true, Plane, "abc");
   // 11 header lines, then point (u 5, v 2) is data line 2 * 64 + 5 + 1 = 134: file line 145.
   ExpectError(path, {"line 145", "'abc'", "(z)", "not a number"});
-  WritePcd(path, kXyzRgba, true, Plane, "1.0 2.0");
+  WritePcd(path, kXyzRgba, true, Plane, "1.0 2");
   ExpectError(path, {"line 145", "5 values", "make 4"});
 }
 
@@ -281,6 +281,47 @@ TEST_F(FrameReaderTest, ATruncatedOrEmptyCloudIsUnreadable) {
   }
   std::ofstream(path, std::ios::trunc) << text.substr(0, text.find('\n', text.size() / 2) + 1);
   ExpectError(path, {"points of data, the header says 3072"});
+}
+
+TEST_F(FrameReaderTest, AHeaderThatPromisesTooMuchIsRefusedBeforePclReadsIt) {
+  const std::string path = Path("huge.pcd");
+  const std::string head = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z rgba\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n";
+  // 65536 x 65537 wraps to 65536 in 32 bits: PCL's own check would pass and its copy overflow
+  std::ofstream(path, std::ios::binary) << head << "WIDTH 65536\nHEIGHT 65537\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 65536\n"
+                                        << "DATA binary\n" << std::string(1 << 20, '\0');
+  ExpectError(path, {"header: WIDTH 65536 HEIGHT 65537", "at most 8192"});
+  std::ofstream(path, std::ios::binary) << head << "WIDTH 64\nHEIGHT 48\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 200000000\n"
+                                        << "DATA binary\n" << std::string(200, '\0');
+  ExpectError(path, {"header: POINTS 200000000 is not WIDTH x HEIGHT = 3072"});
+  std::ofstream(path, std::ios::binary) << head << "WIDTH 64x\nHEIGHT 48\nPOINTS 3072\nDATA binary\n";
+  ExpectError(path, {"header: WIDTH '64x' is not a count"});
+}
+
+TEST_F(FrameReaderTest, AsciiBlankLinesAndNonIntegerLabelsAreNamed) {
+  const std::string path = Path("ascii.pcd");
+  WritePcd(path, kXyzRgba, true, Plane);
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const size_t data = text.find("DATA ascii\n") + 11;
+  std::ofstream(path, std::ios::trunc) << text.substr(0, data) << "  \r\n" << text.substr(data);
+  ExpectError(path, {"line 12 holds only white space"});
+  const std::vector<Field> labelled = {{"x", 'F', 4}, {"y", 'F', 4}, {"z", 'F', 4}, {"rgba", 'U', 4}, {"label", 'U', 4}};
+  WritePcd(path, labelled, true, [](int u, int v) {
+    std::vector<double> p = Plane(u, v);
+    p.push_back(21);
+    return p;
+  });
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const size_t first = text.find(" 21\n");
+  ASSERT_NE(first, std::string::npos);
+  std::ofstream(path, std::ios::trunc) << text.substr(0, first) << " 2e1\n" << text.substr(first + 4);
+  ExpectError(path, {"'2e1' in value 5 (label) is not an unsigned integer"});
 }
 
 }  // namespace
