@@ -303,7 +303,6 @@ struct Perceiver::Impl {
   std::vector<int> queue;
   mutable std::vector<Eigen::Vector3d> scratch_pts;
   mutable std::vector<int> scratch_px;
-  double bright_ = 1.0;  // this frame's BrightLevel
 
   Impl(const FramesManifest& m, const CellConfig& cell, const AssetLibrary& assets);
   Result Run(const ManifestFrame& frame, const FrameImages& images, const cv::Mat* given = nullptr);
@@ -314,7 +313,8 @@ struct Perceiver::Impl {
   uint32_t FragmentPoints() const { return std::max<uint32_t>(10, min_points / 4); }
   Plane FitPlane(const cv::Mat& depth) const;
   void Cluster(const cv::Mat& depth, std::vector<Obs>& out, cv::Mat& labels);
-  void SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr) const;
+  void SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr,
+                 double bright) const;
   double CreaseDeg(const std::vector<int>& a, const std::vector<int>& b, const std::vector<int>& border,
                    const cv::Mat& depth) const;
   void TakeSegments(const cv::Mat& given, std::vector<Obs>& out, cv::Mat& labels) const;
@@ -637,8 +637,8 @@ double Perceiver::Impl::CreaseDeg(const std::vector<int>& a, const std::vector<i
 }
 
 /** Each cluster split into LCCP's locally convex segments; pieces under min_points stay with the largest. */
-void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth,
-                                const cv::Mat& bgr) const {
+void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr,
+                                double bright) const {
   const int w = depth.cols;
   std::vector<Obs> out;
   for (Obs& o : obs) {
@@ -681,7 +681,7 @@ void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv
       for (size_t i = 0; i < pieces[k].size(); i += step) {
         sample.push_back(bgr.at<cv::Vec3b>(pieces[k][i] / w, pieces[k][i] % w));
       }
-      colour[k] = NameColor(sample, bright_).lab;
+      colour[k] = NameColor(sample, bright).lab;
     }
     std::vector<size_t> root(pieces.size());
     for (size_t k = 0; k < root.size(); ++k) root[k] = k;
@@ -1418,15 +1418,12 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   const bool segment = given == nullptr;
   if (segment) {
     Cluster(depth, obs, res.labels);
-    if (options.segmentation == Segmentation::kLccp) {
-      bright_ = BrightLevel(bgr, depth);
-      SplitLccp(obs, res.labels, depth, bgr);
-    }
   } else {
     TakeSegments(*given, obs, res.labels);
   }
-  if (segment && fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
   const double bright = obs.empty() ? 1.0 : BrightLevel(bgr, depth);
+  if (segment && options.segmentation == Segmentation::kLccp) SplitLccp(obs, res.labels, depth, bgr, bright);
+  if (segment && fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
   for (Obs& o : obs) Describe(o, depth, bgr, pl, h_min, bright);
   if (segment && fragments()) MergeFragments(obs, res.labels, depth, bgr, pl, h_min, bright);
   if (manifest.calibrated) {

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "commands.hpp"
 #include "groundcell/asset_library.hpp"
 #include "groundcell/cell_config.hpp"
@@ -54,23 +56,13 @@ int EvaluateClouds(const EvaluateCloudsOptions& o) {
   perception::PerceiverOptions options;
   options.segmentation =
       o.segmentation == "euclidean" ? perception::Segmentation::kEuclidean : perception::Segmentation::kLccp;
+  // every cloud perceived and scored before anything is written: an unusable one leaves no output
   std::vector<render::CloudEval> results;
   try {
-    // every cloud is read before anything is written: an unusable one leaves no output behind
     for (const std::string& c : clouds) {
-      if (perception::ReadCloudFile(c).labels.empty()) throw Error(c + ": no label field: not a labelled cloud");
-    }
-    if (!o.out_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(o.out_dir, ec);
-      if (ec || !fs::is_directory(o.out_dir)) throw Error("cannot create the output directory " + o.out_dir);
-    }
-    for (const std::string& c : clouds) {
-      const std::string name = fs::path(c).stem().string();
-      const auto it = labels.find(name);
-      const std::string overlay = o.out_dir.empty() ? "" : (fs::path(o.out_dir) / ("overlay_" + name + ".png")).string();
-      results.push_back(
-          render::EvaluateLabelledCloud(c, cell, assets, it == labels.end() ? nullptr : &it->second, overlay, options));
+      const auto it = labels.find(fs::path(c).stem().string());
+      results.push_back(render::EvaluateLabelledCloud(c, cell, assets, it == labels.end() ? nullptr : &it->second,
+                                                      !o.out_dir.empty(), options));
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "groundcell evaluate-clouds: %s\n", e.what());
@@ -78,13 +70,26 @@ int EvaluateClouds(const EvaluateCloudsOptions& o) {
   }
   const std::string md = render::EvalMarkdown(results);
   std::fputs(md.c_str(), stdout);
-  if (!o.out_dir.empty()) {
+  if (o.out_dir.empty()) return 0;
+  try {
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    if (ec || !fs::is_directory(o.out_dir)) throw Error("cannot create the output directory " + o.out_dir);
     nlohmann::json j;
     j["clouds"] = nlohmann::json::array();
-    for (const auto& r : results) j["clouds"].push_back(render::ToJson(r));
+    for (const auto& r : results) {
+      j["clouds"].push_back(render::ToJson(r));
+      const std::string png = (fs::path(o.out_dir) / ("overlay_" + r.name + ".png")).string();
+      std::vector<uchar> buf;
+      if (!cv::imencode(".png", r.overlay, buf)) throw Error("cannot encode " + png + " as PNG");
+      WriteFileAtomic(png, std::string(buf.begin(), buf.end()));
+    }
     j["summary"] = render::ToJson(render::Summarise(results));
     WriteFileAtomic((fs::path(o.out_dir) / "scores.json").string(), j.dump(2) + "\n");
     WriteFileAtomic((fs::path(o.out_dir) / "evaluation.md").string(), md);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "groundcell evaluate-clouds: %s\n", e.what());
+    return 2;
   }
   return 0;
 }

@@ -8,11 +8,9 @@
 #include <set>
 
 #include <Eigen/Dense>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "groundcell/error.hpp"
-#include "groundcell/files.hpp"
 #include "groundcell/frames_manifest.hpp"
 #include "groundcell/scene_config.hpp"
 #include "groundcell/yaml_config.hpp"
@@ -91,7 +89,7 @@ std::map<std::string, CloudLabels> LoadCloudLabels(const std::string& file) {
 }
 
 CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, const AssetLibrary& assets,
-                                const CloudLabels* labels, const std::string& overlay_png,
+                                const CloudLabels* labels, bool overlay,
                                 perception::PerceiverOptions options) {
   CloudEval out;
   out.file = pcd;
@@ -269,7 +267,7 @@ CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, 
     }
     out.objects.push_back(e);
   }
-  if (!overlay_png.empty()) {
+  if (overlay) {
     // the overlay, and beside it the plain colour image with each labelled object's number, to
     // write down what colour a person sees
     cv::Mat plain = cloud.images.bgr.clone();
@@ -286,11 +284,7 @@ CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, 
       cv::putText(plain, std::to_string(o), at, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3);
       cv::putText(plain, std::to_string(o), at, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
     }
-    cv::Mat both;
-    cv::hconcat(PerceptionOverlay(cloud.images.bgr, res, cell, m), plain, both);
-    std::vector<uchar> buf;
-    if (!cv::imencode(".png", both, buf)) throw Error("cannot encode " + overlay_png + " as PNG");
-    WriteFileAtomic(overlay_png, std::string(buf.begin(), buf.end()));
+    cv::hconcat(PerceptionOverlay(cloud.images.bgr, res, cell, m), plain, out.overlay);
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include "groundcell/asset_library.hpp"
 #include "groundcell/cell_config.hpp"
@@ -58,15 +59,17 @@ struct CloudEval {
   int false_instances = 0;  // instances mostly on the table or on no labelled point
   std::vector<ObjectEval> objects;
   double read_ms = 0, perceive_ms = 0;
+  cv::Mat overlay;  // BGR, when asked for
 };
 
 /**
  * Reads and perceives one labelled cloud (uncalibrated: camera-frame results, intrinsics fitted
  * from the cloud) and scores it. Throws Error naming the file when it cannot be read or has no
- * labels; `overlay_png`, when not empty, gets the frame with the instances drawn.
+ * labels. With `overlay`, CloudEval::overlay gets the frame with the instances drawn beside the
+ * plain image with each labelled object's number. Writes nothing.
  */
 CloudEval EvaluateLabelledCloud(const std::string& pcd, const CellConfig& cell, const AssetLibrary& assets,
-                                const CloudLabels* labels, const std::string& overlay_png = "",
+                                const CloudLabels* labels, bool overlay = false,
                                 perception::PerceiverOptions options = {});
 
 /** Totals over clouds: the targets as rates (docs/perception-eval.md). */
