@@ -412,3 +412,42 @@ cases:
     approve: approve
     expect: {outcome: proposal, goal: ["inserted(peg-1, C)"], skills: [grasp, transport, precontact, insert]}
 
+
+  # ---- touching parts: objects that touch, stand against or rest on each other are perceived
+  # apart; a segment that may be several objects is never bound as one
+  - id: TOUCH-1
+    class: touching_parts
+    scene: ../scenes/peg-against-crate
+    say: "Insert the green peg into socket C."
+    # perceived apart and bound, but no top-down grasp of a peg pressed against an 18 cm crate
+    # keeps the palm out of the crate
+    expect: {outcome: reject, reason: collision}
+  - id: TOUCH-2
+    class: touching_parts
+    scene: ../scenes/peg-against-crate
+    say: "Pick up the red cap."
+    approve: approve
+    expect: {outcome: proposal, goal: ["grasped(cap-1)"]}
+  - id: TOUCH-3
+    class: touching_parts
+    scene: ../scenes/cap-on-block
+    say: "Pick up the red cap."
+    approve: approve
+    expect: {outcome: proposal, goal: ["grasped(cap-1)"]}
+  - id: TOUCH-4
+    class: touching_parts
+    scene: ../scenes/cap-on-block
+    say: "Pick up the cap on the block."
+    approve: approve
+    expect: {outcome: proposal, goal: ["grasped(cap-1)"]}
+  - id: TOUCH-5
+    class: touching_parts
+    scene: ../scenes/brackets-side-by-side
+    say: "Pick up the blue bracket."
+    expect: {outcome: inspect, reason: precondition_unknown}
+  - id: TOUCH-6
+    class: touching_parts
+    scene: ../scenes/brackets-side-by-side
+    say: "Pick up the red cap."
+    approve: approve
+    expect: {outcome: proposal, goal: ["grasped(cap-1)"]}

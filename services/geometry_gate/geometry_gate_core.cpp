@@ -47,6 +47,8 @@ class Projector {
       : core_(core), assets_(assets), p_(p), snap_(snap), scene_(core.arm()) {}
 
   GeometryDecision Run();
+  /** The perceived object `t` rests on: one whose top as seen is within 1.5 cm of t's bottom, under t's centre. */
+  const Thing* SupportOf(const Thing& t) const;
 
  private:
   /** The arm starts at the cell's home configuration, when it declares one. */
@@ -321,6 +323,22 @@ bool Projector::MoveTo(const groundcell::SkillCall& c, const Eigen::Isometry3d& 
               tcp, pair);
 }
 
+const Thing* Projector::SupportOf(const Thing& t) const {
+  const Eigen::Vector3d foot = t.center * Eigen::Vector3d(0, 0, -t.inst->size()[2] / 2);
+  const Thing* best = nullptr;
+  double best_gap = 0.015;
+  for (const Thing& s : things_) {
+    if (&s == &t) continue;
+    const Eigen::Vector3d local = s.center.inverse() * foot;
+    const double gap = std::abs(local.z() - s.inst->size()[2] / 2);
+    if (std::abs(local.x()) <= s.inst->size()[0] / 2 && std::abs(local.y()) <= s.inst->size()[1] / 2 && gap <= best_gap) {
+      best = &s;
+      best_gap = gap;
+    }
+  }
+  return best;
+}
+
 GeometryDecision Projector::Run() {
   if (!CheckContact()) return d_;
   BuildScene();
@@ -348,26 +366,44 @@ GeometryDecision Projector::Run() {
         if (const AssetPart* part = named != nullptr ? named : t->asset->FirstPart(AssetPart::Kind::kGrasp))
           at = t->frame * part->pose.xyz;
       }
-      at.z() = std::max(at.z(), kTcpAboveTips_m + kTableMargin_m);  // finger tips above the table
+      // what the object stands on: the table, or another object (a cap on a block), whose top as seen
+      // is where the finger tips and the lifted object must stay above
+      const Thing* support = SupportOf(*t);
+      const double bottom = (t->center * Eigen::Vector3d(0, 0, -t->inst->size()[2] / 2)).z();
+      const double floor =
+          support == nullptr
+              ? 0.0
+              : std::max(bottom, (support->center * Eigen::Vector3d(0, 0, support->inst->size()[2] / 2)).z());
+      at.z() = std::max(at.z(), floor + kTcpAboveTips_m + kTableMargin_m);
       const double yaw = std::atan2(t->center.rotation()(1, 0), t->center.rotation()(0, 0));
       Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
       tcp.linear() = TopDown(yaw);
       tcp.translation() = at;
       Eigen::Isometry3d approach = tcp;
       approach.translation().z() += kApproach_m;
+      // a support counts at its size as seen (its inflated box would cover the object on it) until lifted off
       ignored_ = {t->name};
+      if (support != nullptr) {
+        ignored_.push_back(support->name);
+        scene_.Add({support->name + " as seen", Obstacle::Shape::kBox,
+                    Eigen::Vector3d(support->inst->size()[0], support->inst->size()[1], support->inst->size()[2]),
+                    support->center});
+      }
       scene_.SetIgnored(ignored_);
       if (!MoveTo(c, approach, what + " approach", false) || !MoveTo(c, tcp, what, false)) break;
       held_ = t;
       object_in_tcp_ = tcp.inverse() * t->frame;
       // Held, the object is registered to the fingers: its box is its estimated size, not inflated by the
-      // perception covariance. It rests on the table at the grasp, so its bottom is raised by the margin and
-      // lifting it off (or setting it down) is not a collision with the surface it stands on.
-      const Eigen::Isometry3d box = t->center * Eigen::Translation3d(0, 0, kTableMargin_m / 2);
-      const Eigen::Vector3d size =
-          Eigen::Vector3d(t->inst->size()[0], t->inst->size()[1], t->inst->size()[2] - kTableMargin_m);
+      // perception covariance. It rests on its support at the grasp, so its bottom is raised to the margin above
+      // it and lifting it off (or setting it down) is not a collision with the surface it stands on.
+      const double top = (t->center * Eigen::Vector3d(0, 0, t->inst->size()[2] / 2)).z();
+      const double raised = support == nullptr ? bottom + kTableMargin_m : std::min(top - 0.002, floor + kTableMargin_m);
+      const Eigen::Isometry3d box = t->center * Eigen::Translation3d(0, 0, (raised - bottom) / 2);
+      const Eigen::Vector3d size = Eigen::Vector3d(t->inst->size()[0], t->inst->size()[1], top - raised);
       scene_.SetHeld(Obstacle{t->name, Obstacle::Shape::kBox, size, tcp.inverse() * box});
       if (!MoveTo(c, approach, what + " lift", false)) break;
+      ignored_ = {t->name};
+      scene_.SetIgnored(ignored_);
       // the grasp itself stands for the step, not its approach and lift
       d_.solutions.pop_back();
       d_.solutions.erase(d_.solutions.end() - 2);

@@ -148,6 +148,7 @@ class Grounder {
 
  private:
   std::vector<Candidate> CategoryCandidates(const groundcell::ObjectRef& o) const;
+  const groundcell::SceneInstance* MayHold(const groundcell::ObjectRef& o) const;
   void ApplyAttributes(const groundcell::ObjectRef& o, Resolution& r) const;
   void ApplyAnchoredRelations();
   void ApplyBetween(const groundcell::RelationRef& rel);
@@ -176,6 +177,7 @@ std::vector<Candidate> Grounder::CategoryCandidates(const groundcell::ObjectRef&
   }
   if (!label.empty()) return out;
   for (const auto& inst : sc_.snap.instances()) {
+    if (inst.may_be_several()) continue;  // never bound as one object: MayHold
     const Asset* a = BestAsset(inst, sc_.assets, category);
     if (a == nullptr) continue;
     double score = 0;
@@ -185,6 +187,28 @@ std::vector<Candidate> Grounder::CategoryCandidates(const groundcell::ObjectRef&
     out.push_back({&inst, nullptr, nullptr, a, score, ""});
   }
   return out;
+}
+
+/**
+ * An instance perception marked as maybe several touching objects that could hold what `o`
+ * refers to: `o` is an object (not a fixture) and none of its colours is contradicted by the
+ * instance's. Its category cannot be told, so any object reference can be in it.
+ */
+const groundcell::SceneInstance* Grounder::MayHold(const groundcell::ObjectRef& o) const {
+  if (!S(o.fixture_label()).empty()) return nullptr;
+  for (const FixtureConfig& f : sc_.cell.fixtures) {
+    const Asset* a = sc_.assets.Find(f.asset);
+    if (a != nullptr && a->category == S(o.category())) return nullptr;
+  }
+  for (const auto& inst : sc_.snap.instances()) {
+    if (!inst.may_be_several()) continue;
+    bool fits = true;
+    for (const auto& a : o.attributes()) {
+      if (a.kind() == ATTRIBUTE_KIND_COLOR && MatchColour(inst, AttrText(a)) == ColourMatch::kNo) fits = false;
+    }
+    if (fits) return &inst;
+  }
+  return nullptr;
 }
 
 void Grounder::ApplyAttributes(const groundcell::ObjectRef& o, Resolution& r) const {
@@ -465,6 +489,18 @@ GroundingDecision Grounder::Run() {
                      "From which viewpoint do you mean " + what + ": the robot base, the operator or the camera?",
                      r.frame_detail);
     }
+    // one fitting instance or none, but a segment that may be several objects could hold the one
+    // meant (or another like it): another look, not a guess
+    if (r.fitting.size() <= 1) {
+      if (const groundcell::SceneInstance* several = MayHold(o)) {
+        GroundingDecision d;
+        d.outcome = OUTCOME_INSPECT;
+        d.reason = REASON_PRECONDITION_UNKNOWN;
+        d.detail = DescribeInstance(*several, sc_.assets) + " may hold several touching objects, so whether it holds " +
+                   what + " cannot be told from this view: separate them or observe the scene from another viewpoint";
+        return d;
+      }
+    }
     if (r.of_category.empty()) {
       const std::string label = S(o.fixture_label());
       return Reject(REASON_OBJECT_NOT_FOUND, label.empty() ? "nothing in the scene is a " + what
@@ -689,7 +725,10 @@ std::string ColourText(const groundcell::SceneInstance& inst) {
 
 std::string DescribeInstance(const groundcell::SceneInstance& inst, const AssetLibrary& assets) {
   const Asset* a = BestAsset(inst, assets, "");
-  std::string s = S(inst.label()) + " (" + ColourText(inst) + " " + (a != nullptr ? a->name : "object of no known model");
+  std::string s = S(inst.label()) + " (" + ColourText(inst) + " " +
+                  (inst.may_be_several() ? "segment that may be several objects"
+                   : a != nullptr        ? a->name
+                                         : "object of no known model");
   if (inst.pose().valid()) {
     s += Fmt(" at x %.2f y %.2f in base)", inst.pose().position()[0], inst.pose().position()[1]);
   } else {

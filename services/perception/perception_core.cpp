@@ -36,6 +36,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPlaneThresholdM = 0.01;       // RANSAC inlier distance
+constexpr double kTableSearchM = 0.15;          // a calibrated cell's table: within this of the workspace floor
 constexpr double kMaxHeightM = 0.60;            // points up to 60 cm above the plane
 constexpr double kClusterToleranceM = 0.02;     // Euclidean clustering distance
 constexpr double kSameColourDeltaE = 10.0;      // LCCP pieces of one cluster closer in a*b* than this join,
@@ -252,6 +253,8 @@ struct Obs {
   ColorName color;
   double visibility = 0;
   std::vector<std::pair<std::string, double>> categories;
+  bool two_colours = false;     // SplitColours found two chroma modes it could not part
+  bool may_be_several = false;  // MarkSeveral
   uint32_t id = 0;
 
   Eigen::Matrix3d Rotation(const Eigen::Vector3d& n) const {
@@ -267,6 +270,32 @@ struct Obs {
                : "";
   }
 };
+
+/** Whether instances a and b (labels a + 1, b + 1) come within 3 pixels of each other in the image. */
+bool Touch(const std::vector<Obs>& obs, size_t a, size_t b, const cv::Mat& labels) {
+  const Obs& A = obs[a];
+  const Obs& B = obs[b];
+  constexpr int kTouch = 3;  // pixels
+  if (A.x1 + kTouch < B.x0 || B.x1 + kTouch < A.x0 || A.y1 + kTouch < B.y0 || B.y1 + kTouch < A.y0) return false;
+  const int w = labels.cols, h = labels.rows;
+  const Obs& small = A.pixels.size() <= B.pixels.size() ? A : B;
+  const uint16_t other = static_cast<uint16_t>(&small == &A ? b + 1 : a + 1);
+  for (int px : small.pixels) {
+    const int u = px % w, v = px / w;
+    for (int dv = -kTouch; dv <= kTouch; ++dv) {
+      for (int du = -kTouch; du <= kTouch; ++du) {
+        const int uu = u + du, vv = v + dv;
+        if (uu >= 0 && vv >= 0 && uu < w && vv < h && labels.at<uint16_t>(vv, uu) == other) return true;
+      }
+    }
+  }
+  return false;
+}
+
+/** The score of an instance's best asset; 0 when it is unknown. */
+double BestScore(const Obs& o) {
+  return o.categories.empty() || o.categories.front().first == kUnknownAsset ? 0.0 : o.categories.front().second;
+}
 
 void Remap(cv::Mat& labels, const std::vector<uint16_t>& lut) {
   for (int v = 0; v < labels.rows; ++v) {
@@ -289,6 +318,7 @@ struct Perceiver::Impl {
   Eigen::Isometry3d base_T_cam = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d cam_T_base = Eigen::Isometry3d::Identity();
   std::vector<float> rx, ry;  // (u - cx) / fx, (v - cy) / fy
+  WorkspaceBounds workspace;  // the cell's
   std::vector<FixtureModel> fixtures;
   std::vector<AssetShape> shapes;
   uint32_t min_points = kRecordingMinPoints;
@@ -322,6 +352,9 @@ struct Perceiver::Impl {
   void GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const Plane& pl, double h_min) const;
   void Categorise(Obs& o) const;
   void AlignToAsset(Obs& o) const;
+  void MarkSeveral(std::vector<Obs>& obs, const cv::Mat& labels) const;
+  void SplitColours(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
+                    double h_min, double bright) const;
   void MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
                       double h_min, double bright) const;
   void AssignIds(std::vector<Obs>& obs);
@@ -341,6 +374,7 @@ Perceiver::Impl::Impl(const FramesManifest& m, const CellConfig& cell, const Ass
   for (const Asset& a : assets.assets) {
     if (!a.fixture && !a.primitives.empty()) shapes.push_back(ShapeOf(a));
   }
+  workspace = cell.workspace;
   if (!m.calibrated) return;
   const CameraConfig* cam = cell.Camera(m.camera);
   if (cam == nullptr) {
@@ -396,23 +430,38 @@ Perceiver::Impl::Impl(const FramesManifest& m, const CellConfig& cell, const Ass
 }
 
 Plane Perceiver::Impl::FitPlane(const cv::Mat& depth) const {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(static_cast<size_t>(depth.rows / kPlaneStep + 1) * (depth.cols / kPlaneStep + 1));
+  pcl::PointCloud<pcl::PointXYZ>::Ptr all(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr near(new pcl::PointCloud<pcl::PointXYZ>);
+  all->reserve(static_cast<size_t>(depth.rows / kPlaneStep + 1) * (depth.cols / kPlaneStep + 1));
+  const WorkspaceBounds& ws = workspace;
+  auto near_floor = [&](const Eigen::Vector3d& p) {  // within kTableSearchM of the workspace floor
+    const Eigen::Vector3d b = base_T_cam * p;
+    return b.x() >= ws.x_min - kTableSearchM && b.x() <= ws.x_max + kTableSearchM && b.y() >= ws.y_min - kTableSearchM &&
+           b.y() <= ws.y_max + kTableSearchM && std::abs(b.z() - ws.z_min) <= kTableSearchM;
+  };
   for (int v = kPlaneStep / 2; v < depth.rows; v += kPlaneStep) {
     const auto* row = depth.ptr<uint16_t>(v);
     for (int u = kPlaneStep / 2; u < depth.cols; u += kPlaneStep) {
       if (row[u] == 0) continue;
       const float z = row[u] * 0.001f;
-      cloud->push_back(pcl::PointXYZ(z * rx[u], z * ry[v], z));
+      const pcl::PointXYZ p(z * rx[u], z * ry[v], z);
+      all->push_back(p);
+      if (manifest.calibrated && near_floor(Eigen::Vector3d(p.x, p.y, p.z))) near->push_back(p);
     }
   }
   Plane pl;
-  if (cloud->size() < 100) return pl;
+  if (all->size() < 100) return pl;
   pcl::ModelCoefficients coef;
   pcl::PointIndices inliers;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    // A calibrated cell knows where "up" is: the plane must face it within 15 degrees.
-    const bool prior = manifest.calibrated && attempt == 0;
+  // A calibrated cell knows where "up" is: the plane must face it within 15 degrees; and where the
+  // table is: a plane whose inliers lie mostly away from the workspace floor (the room's floor,
+  // when it fills more of the view than the table) is sought again among the points near it.
+  // Without calibration, or when that fails too, any plane of the whole view.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr fitted;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const bool prior = manifest.calibrated && attempt < 2;
+    const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = attempt == 1 ? near : all;
+    if (cloud->size() < 100) continue;
     pcl::SACSegmentation<pcl::PointXYZ> seg;
     seg.setOptimizeCoefficients(true);
     seg.setModelType(prior ? pcl::SACMODEL_PERPENDICULAR_PLANE : pcl::SACMODEL_PLANE);
@@ -425,10 +474,22 @@ Plane Perceiver::Impl::FitPlane(const cv::Mat& depth) const {
     seg.setMaxIterations(500);
     seg.setInputCloud(cloud);
     seg.segment(inliers, coef);
-    if (inliers.indices.size() >= 50 && coef.values.size() == 4) break;
-    if (!manifest.calibrated) return pl;
+    if (inliers.indices.size() < 50 || coef.values.size() != 4) {
+      if (!manifest.calibrated) return pl;
+      continue;
+    }
+    if (manifest.calibrated && attempt == 0) {
+      size_t on_floor = 0;
+      for (int i : inliers.indices) {
+        const auto& p = (*cloud)[i];
+        on_floor += near_floor(Eigen::Vector3d(p.x, p.y, p.z)) ? 1 : 0;
+      }
+      if (2 * on_floor < inliers.indices.size()) continue;
+    }
+    fitted = cloud;
+    break;
   }
-  if (inliers.indices.size() < 50 || coef.values.size() != 4) return pl;
+  if (fitted == nullptr) return pl;
   Eigen::Vector3d n(coef.values[0], coef.values[1], coef.values[2]);
   double e = coef.values[3];
   const double norm = n.norm();
@@ -445,7 +506,7 @@ Plane Perceiver::Impl::FitPlane(const cv::Mat& depth) const {
   std::vector<float> res;
   res.reserve(inliers.indices.size());
   for (int i : inliers.indices) {
-    const auto& p = (*cloud)[i];
+    const auto& p = (*fitted)[i];
     res.push_back(static_cast<float>(n.dot(Eigen::Vector3d(p.x, p.y, p.z)) - pl.d));
   }
   const double med = Quantile(res, 0.5);
@@ -1074,9 +1135,7 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
                                      const Plane& pl, double h_min, double bright) const {
   if (shapes.empty()) return;
   const int w = labels.cols, h = labels.rows;
-  auto best = [](const Obs& o) {
-    return o.categories.empty() || o.categories.front().first == kUnknownAsset ? 0.0 : o.categories.front().second;
-  };
+  const auto best = BestScore;
   for (Obs& o : obs) Categorise(o);
   bool merged = true;
   while (merged) {
@@ -1086,21 +1145,7 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
         const Obs& A = obs[a];
         const Obs& B = obs[b];
         if (A.color.name != B.color.name) continue;
-        constexpr int kTouch = 3;  // pixels
-        if (A.x1 + kTouch < B.x0 || B.x1 + kTouch < A.x0 || A.y1 + kTouch < B.y0 || B.y1 + kTouch < A.y0) continue;
-        const Obs& small = A.pixels.size() <= B.pixels.size() ? A : B;
-        const uint16_t other = static_cast<uint16_t>(&small == &A ? b + 1 : a + 1);
-        bool touch = false;
-        for (size_t i = 0; i < small.pixels.size() && !touch; ++i) {
-          const int u = small.pixels[i] % w, v = small.pixels[i] / w;
-          for (int dv = -kTouch; dv <= kTouch && !touch; ++dv) {
-            for (int du = -kTouch; du <= kTouch && !touch; ++du) {
-              const int uu = u + du, vv = v + dv;
-              touch = uu >= 0 && vv >= 0 && uu < w && vv < h && labels.at<uint16_t>(vv, uu) == other;
-            }
-          }
-        }
-        if (!touch) continue;
+        if (!Touch(obs, a, b, labels)) continue;
         Obs u;
         u.pixels = A.pixels;
         u.pixels.insert(u.pixels.end(), B.pixels.begin(), B.pixels.end());
@@ -1138,6 +1183,101 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
   }
   Remap(labels, remap);
   obs = std::move(kept);
+}
+
+/**
+ * An instance that fits no asset well but shows two colours is parted by colour when the parts fit
+ * the library better: a cap resting on a block is too small for LCCP's supervoxels to cut from
+ * the block's top. Two-means over the pixels' a*b* (seeded with the two pixels farthest apart, so
+ * the same frame always gives the same parts); the modes must differ by 2 x kSameColourDeltaE,
+ * have different colour names (a yellow peg's lit and shaded sides are far apart in a*b*) and
+ * each hold min_points. Modes that do not part well mark the instance two_colours.
+ */
+void Perceiver::Impl::SplitColours(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr,
+                                   const Plane& pl, double h_min, double bright) const {
+  const int w = labels.cols;
+  const size_t n = obs.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (BestScore(obs[i]) >= 0.3 || obs[i].pixels.size() < 2 * min_points) continue;
+    if (obs.size() >= kMaxInstances) {  // no room for another instance: say so instead
+      obs[i].two_colours = true;
+      continue;
+    }
+    const std::vector<int>& px = obs[i].pixels;
+    cv::Mat ab(static_cast<int>(px.size()), 2, CV_32F);
+    for (size_t k = 0; k < px.size(); ++k) {
+      const Lab lab = ToLab(bgr.at<cv::Vec3b>(px[k] / w, px[k] % w), bright);
+      ab.at<float>(static_cast<int>(k), 0) = static_cast<float>(lab.a);
+      ab.at<float>(static_cast<int>(k), 1) = static_cast<float>(lab.b);
+    }
+    // seeds: the pixel farthest from the mean, then the one farthest from that
+    cv::Mat mean;
+    cv::reduce(ab, mean, 0, cv::REDUCE_AVG);
+    auto farthest = [&](const cv::Mat& from) {
+      int at = 0;
+      double far = -1;
+      for (int k = 0; k < ab.rows; ++k) {
+        const double d = cv::norm(ab.row(k), from, cv::NORM_L2SQR);
+        if (d > far) {
+          far = d;
+          at = k;
+        }
+      }
+      return at;
+    };
+    const int s1 = farthest(mean);
+    const int s2 = farthest(ab.row(s1));
+    cv::Mat assign(ab.rows, 1, CV_32S);
+    for (int k = 0; k < ab.rows; ++k) {
+      assign.at<int>(k) = cv::norm(ab.row(k), ab.row(s1), cv::NORM_L2SQR) <= cv::norm(ab.row(k), ab.row(s2), cv::NORM_L2SQR) ? 0 : 1;
+    }
+    cv::Mat centres;
+    cv::kmeans(ab, 2, assign, cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 20, 0.1), 1,
+               cv::KMEANS_USE_INITIAL_LABELS, centres);
+    if (cv::norm(centres.row(0), centres.row(1)) < 2 * kSameColourDeltaE) continue;
+    Obs part[2];
+    for (int k = 0; k < ab.rows; ++k) part[assign.at<int>(k)].pixels.push_back(px[static_cast<size_t>(k)]);
+    if (part[0].pixels.size() < min_points || part[1].pixels.size() < min_points) continue;
+    for (Obs& p : part) {
+      Describe(p, depth, bgr, pl, h_min, bright);
+      Categorise(p);
+    }
+    if (part[0].color.name == part[1].color.name) continue;  // one colour, lit and in shade
+    const double parted = std::max(BestScore(part[0]), BestScore(part[1]));
+    if (parted < 0.3 || parted <= BestScore(obs[i])) {
+      obs[i].two_colours = true;
+      continue;
+    }
+    const uint16_t label = static_cast<uint16_t>(obs.size() + 1);
+    for (int p : part[1].pixels) labels.at<uint16_t>(p / w, p % w) = label;
+    obs[i] = std::move(part[0]);
+    obs.push_back(std::move(part[1]));
+  }
+}
+
+/**
+ * An instance that fits no asset well (its best score under 0.3) may be several objects that
+ * segmentation could not part: one that touches another of the same colour name it could not be
+ * joined with (two brackets side by side come out as their two flanges and their two plates), one
+ * of two colours SplitColours could not part, or one larger than any asset of the library by 30 %. Grounding never binds such an instance as
+ * one object. Only in a calibrated cell with an asset library, as MergeFragments.
+ */
+void Perceiver::Impl::MarkSeveral(std::vector<Obs>& obs, const cv::Mat& labels) const {
+  if (shapes.empty()) return;
+  double longest = 0, tallest = 0;
+  for (const AssetShape& s : shapes) {
+    longest = std::max({longest, s.length, s.width});
+    tallest = std::max(tallest, s.height);
+  }
+  for (size_t a = 0; a < obs.size(); ++a) {
+    Obs& o = obs[a];
+    if (!o.BestCategory().empty()) continue;
+    bool several = o.two_colours || std::max(o.length, o.width) > 1.3 * longest || o.top - o.bottom > 1.3 * tallest;
+    for (size_t b = 0; b < obs.size() && !several; ++b) {
+      several = b != a && obs[b].color.name == o.color.name && Touch(obs, a, b, labels);
+    }
+    o.may_be_several = several;
+  }
 }
 
 /**
@@ -1426,6 +1566,7 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   if (segment && fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
   for (Obs& o : obs) Describe(o, depth, bgr, pl, h_min, bright);
   if (segment && fragments()) MergeFragments(obs, res.labels, depth, bgr, pl, h_min, bright);
+  if (segment && fragments()) SplitColours(obs, res.labels, depth, bgr, pl, h_min, bright);
   if (manifest.calibrated) {
     for (const FixtureModel& f : fixtures)
       snap.fixtures().push_back(ObserveFixture(f, depth, res.labels, pl.sigma, obs));
@@ -1434,6 +1575,7 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
     Categorise(o);
     AlignToAsset(o);
   }
+  if (segment && fragments()) MarkSeveral(obs, res.labels);
   AssignIds(obs);
   {
     std::vector<uint16_t> remap(obs.size() + 1, 0);
@@ -1504,6 +1646,7 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
       cs.score(score);
       si.categories().push_back(cs);
     }
+    si.may_be_several(o.may_be_several);
     si.visibility(o.visibility);
     si.point_count(static_cast<uint32_t>(o.pixels.size()));
     si.source_sensor(manifest.camera);

@@ -15,7 +15,7 @@ const std::vector<std::string>& SuiteClasses() {
       "satisfiable",     "paraphrase",         "ambiguous_reference", "ambiguous_viewpoint",
       "attribute_contradiction", "relation_contradiction", "negation", "missing_unit",
       "occlusion",       "missing_prerequisite", "forbidden_request", "stale_scene",
-      "conflicting_instruction", "new_object", "layout", "fault", "approval"};
+      "conflicting_instruction", "new_object", "layout", "touching_parts", "fault", "approval"};
   return c;
 }
 

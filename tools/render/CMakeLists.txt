@@ -34,3 +34,9 @@ target_link_libraries(render_cli_test PRIVATE gc_test_support GTest::gtest_main 
 target_compile_definitions(render_cli_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(render_cli_test groundcell)
 gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_input TIMEOUT 120)
+
+add_executable(touching_test test/touching_test.cc)
+target_link_libraries(touching_test PRIVATE gc_perception_eval gc_score GTest::gtest_main)
+target_include_directories(touching_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(touching_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(touching_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -51,7 +51,8 @@ cv::Mat PerceptionOverlay(const cv::Mat& bgr, const perception::Perceiver::Resul
     const std::string category = in.categories().empty() ? kUnknownAsset : in.categories().front().asset().to_string();
     std::string name = in.color().name().to_string();
     if (in.color().ambiguous() && in.color().top().size() > 1) name += "/" + in.color().top()[1].name().to_string();
-    Label(out, "#" + std::to_string(in.instance_id()) + " " + name + " " + category, {box.x, box.y - 2}, colour);
+    Label(out, "#" + std::to_string(in.instance_id()) + " " + name + " " + category + (in.may_be_several() ? " several?" : ""),
+          {box.x, box.y - 2}, colour);
   }
   // fixtures at their place in the cell, seen through the cell's camera
   const CameraConfig* cam = cell.Camera(m.camera);

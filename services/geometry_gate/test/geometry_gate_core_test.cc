@@ -184,6 +184,26 @@ TEST(GeometryCore, AnObstacleAtTheTargetIsACollisionWithItsPair) {
   EXPECT_TRUE(Core().Evaluate(InsertProposal(kBracket, kSocketA, "A"), snap).pass);
 }
 
+TEST(GeometryCore, ACapRestingOnABlockIsGraspedAboveTheBlock) {
+  // the cap's bottom is the block's top (4 cm): the fingers stop above the block, not inside its
+  // inflated box, and lifting the cap off is not a collision with it
+  constexpr uint32_t kBlock = 4;
+  groundcell::SceneInstance cap = Inst(kCap, "cap", 0.45, -0.10, 0, kCapSize);
+  cap.pose().position()[2] = 0.040 + kCapSize.z() / 2;
+  const auto snap = Scene({Inst(kBlock, "block", 0.45, -0.10, 10, {0.042, 0.040, 0.041}), cap});
+  groundcell::Proposal pick;
+  pick.skills().push_back(Call(1, "grasp", "2.1", {EntityArg("object", kCap)}));
+  const GeometryDecision d = Core().Evaluate(pick, snap);
+  EXPECT_TRUE(d.pass) << d.detail;
+  // and carried to a socket
+  EXPECT_TRUE(Core().Evaluate(InsertProposal(kCap, kSocketA, "A"), snap).reason != REASON_COLLISION)
+      << Core().Evaluate(InsertProposal(kCap, kSocketA, "A"), snap).detail;
+  // the block is still an obstacle for anything else: a bracket put down through it collides
+  const auto blocked = Scene({Inst(kBracket, "bracket_slotted", 0.40, 0.12, 30, kBracketSize),
+                              Inst(kBlock, "block", 0.60, -0.045, 0, {0.042, 0.040, 0.041})});
+  EXPECT_EQ(Core().Evaluate(InsertProposal(kBracket, kSocketB, "B"), blocked).reason, REASON_COLLISION);
+}
+
 TEST(GeometryCore, AnAvoidedEntityKeepsItsClearance) {
   // a cap 7 cm from socket B: no contact, but inside a 5 cm keep-away
   const auto snap = Scene({Inst(kBracket, "bracket_slotted", 0.40, 0.12, 30, kBracketSize),

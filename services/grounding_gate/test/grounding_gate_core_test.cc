@@ -354,6 +354,36 @@ TEST(GroundingCore, AnObjectOfNoKnownModelIsNeverBound) {
   EXPECT_NE(DescribeInstance(s.instances()[0], Core().assets()).find("object of no known model"), std::string::npos);
 }
 
+TEST(GroundingCore, ASegmentThatMayBeSeveralObjectsIsNeverBoundAsOne) {
+  // perception: a blue segment that fits a bracket weakly and may be two brackets side by side
+  std::vector<Thing> things = kOneBracket;
+  things[0].x = 0.40;
+  things.push_back({3, "bracket_plain", "blue", 0.45, -0.20});
+  groundcell::SceneSnapshot s = Snapshot(things);
+  s.instances()[2].categories()[0].score(0.1);
+  s.instances()[2].may_be_several(true);
+  // the one clear blue bracket is not "the blue bracket": another may be in the segment
+  for (const char* text : {"Pick up the blue bracket.", "Pick up the bracket.", "Insert the blue bracket into socket A."}) {
+    SCOPED_TRACE(text);
+    const GroundingDecision d = Ground(Intent(text), s);
+    EXPECT_FALSE(d.pass);
+    EXPECT_EQ(d.outcome, OUTCOME_INSPECT);
+    EXPECT_EQ(d.reason, REASON_PRECONDITION_UNKNOWN);
+    EXPECT_NE(d.detail.find("inst-3 (blue segment that may be several objects"), std::string::npos) << d.detail;
+  }
+  // without the clear bracket: still not bound, and not "nothing found"
+  s.instances().erase(s.instances().begin());
+  const GroundingDecision alone = Ground(Intent("Pick up the blue bracket."), s);
+  EXPECT_EQ(alone.outcome, OUTCOME_INSPECT) << alone.detail;
+  // what its colour rules out it cannot hold: the red cap binds
+  const GroundingDecision cap = Ground(Intent("Pick up the red cap."), s);
+  ASSERT_TRUE(cap.pass) << cap.detail;
+  EXPECT_EQ(Goals(cap), (Strings{"grasped(inst-2)"}));
+  // a socket is a fixture: a segment on the table is never one
+  const GroundingDecision socket = Ground(Intent("Insert the red cap into socket A."), s);
+  EXPECT_NE(socket.outcome, OUTCOME_INSPECT) << socket.detail;
+}
+
 TEST(GroundingCore, NoObservationIsStale) {
   const groundcell::IntentRecord r = Intent("Pick up the blue bracket.");
   const GroundingDecision d = Core().Ground({&r, nullptr, 0.2, 0});
