@@ -36,6 +36,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPlaneThresholdM = 0.01;       // RANSAC inlier distance
+constexpr size_t kLccpMaxPoints = 32000;          // a larger cluster goes to LCCP thinned (SplitLccp)
 constexpr double kTableSearchM = 0.15;          // a calibrated cell's table: within this of the workspace floor
 constexpr double kMaxHeightM = 0.60;            // points up to 60 cm above the plane
 constexpr double kClusterToleranceM = 0.02;     // Euclidean clustering distance
@@ -703,18 +704,22 @@ void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv
   const int w = depth.cols;
   std::vector<Obs> out;
   for (Obs& o : obs) {
+    // a cluster over kLccpMaxPoints goes in every stride-th pixel (row-major: the pixels between take
+    // the label of the one before them, their neighbour in the row), which keeps a frame's time
+    // within budget and changes nothing on smaller clusters
+    const size_t stride = (o.pixels.size() + kLccpMaxPoints - 1) / kLccpMaxPoints;
     std::vector<Eigen::Vector3f> pts;
     std::vector<cv::Vec3b> col;
-    pts.reserve(o.pixels.size());
-    col.reserve(o.pixels.size());
-    for (int px : o.pixels) {
-      const int u = px % w, v = px / w;
+    pts.reserve(o.pixels.size() / stride + 1);
+    col.reserve(pts.capacity());
+    for (size_t i = 0; i < o.pixels.size(); i += stride) {
+      const int u = o.pixels[i] % w, v = o.pixels[i] / w;
       pts.push_back(Point(u, v, depth.at<uint16_t>(v, u) * 0.001).cast<float>());
       col.push_back(bgr.at<cv::Vec3b>(v, u));
     }
     const std::vector<uint32_t> lab = LccpLabels(pts, col);
     std::map<uint32_t, std::vector<int>> parts;
-    for (size_t i = 0; i < lab.size(); ++i) parts[lab[i]].push_back(o.pixels[i]);
+    for (size_t i = 0; i < o.pixels.size(); ++i) parts[lab[i / stride]].push_back(o.pixels[i]);
     auto largest = parts.end();
     for (auto it = parts.begin(); it != parts.end(); ++it) {
       if (it->first != 0 && (largest == parts.end() || it->second.size() > largest->second.size())) largest = it;
