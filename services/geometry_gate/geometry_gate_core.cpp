@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "planner.hpp"
 
@@ -29,6 +30,9 @@ const groundcell::SkillArg* Arg(const groundcell::SkillCall& c, const std::strin
   }
   return nullptr;
 }
+
+/** The suffix of a support's obstacle at its size as seen (the grasp of an object resting on it). */
+constexpr const char* kAsSeen = " as seen";
 
 /** A perceived instance as the arm sees it: its asset, its asset frame in base, its (inflated) box. */
 struct Thing {
@@ -91,6 +95,7 @@ class Projector {
   const Thing* held_ = nullptr;
   Eigen::Isometry3d object_in_tcp_ = Eigen::Isometry3d::Identity();  // held asset frame in the TCP frame
   std::vector<std::string> ignored_;
+  std::set<std::string> as_seen_;  // supports added at their size as seen (SupportOf)
   double min_clearance_ = 1e9;
 };
 
@@ -382,12 +387,15 @@ GeometryDecision Projector::Run() {
       Eigen::Isometry3d approach = tcp;
       approach.translation().z() += kApproach_m;
       // a support counts at its size as seen (its inflated box would cover the object on it) until lifted off
-      ignored_ = {t->name};
+      // (a support added so earlier is this object too: ignored with it)
+      ignored_ = {t->name, t->name + kAsSeen};
       if (support != nullptr) {
         ignored_.push_back(support->name);
-        scene_.Add({support->name + " as seen", Obstacle::Shape::kBox,
-                    Eigen::Vector3d(support->inst->size()[0], support->inst->size()[1], support->inst->size()[2]),
-                    support->center});
+        if (as_seen_.insert(support->name).second) {
+          scene_.Add({support->name + kAsSeen, Obstacle::Shape::kBox,
+                      Eigen::Vector3d(support->inst->size()[0], support->inst->size()[1], support->inst->size()[2]),
+                      support->center});
+        }
       }
       scene_.SetIgnored(ignored_);
       if (!MoveTo(c, approach, what + " approach", false) || !MoveTo(c, tcp, what, false)) break;
@@ -402,7 +410,7 @@ GeometryDecision Projector::Run() {
       const Eigen::Vector3d size = Eigen::Vector3d(t->inst->size()[0], t->inst->size()[1], top - raised);
       scene_.SetHeld(Obstacle{t->name, Obstacle::Shape::kBox, size, tcp.inverse() * box});
       if (!MoveTo(c, approach, what + " lift", false)) break;
-      ignored_ = {t->name};
+      ignored_ = {t->name, t->name + kAsSeen};
       scene_.SetIgnored(ignored_);
       // the grasp itself stands for the step, not its approach and lift
       d_.solutions.pop_back();

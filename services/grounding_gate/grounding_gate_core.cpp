@@ -191,8 +191,8 @@ std::vector<Candidate> Grounder::CategoryCandidates(const groundcell::ObjectRef&
 
 /**
  * An instance perception marked as maybe several touching objects that could hold what `o`
- * refers to: `o` is an object (not a fixture) and none of its colours is contradicted by the
- * instance's. Its category cannot be told, so any object reference can be in it.
+ * refers to: `o` is an object (not a fixture) and each of its colours is the instance's, or one of
+ * its listed names scoring at least a quarter of the best. Its category cannot be told, so any object reference can be in it.
  */
 const groundcell::SceneInstance* Grounder::MayHold(const groundcell::ObjectRef& o) const {
   if (!S(o.fixture_label()).empty()) return nullptr;
@@ -202,9 +202,15 @@ const groundcell::SceneInstance* Grounder::MayHold(const groundcell::ObjectRef& 
   }
   for (const auto& inst : sc_.snap.instances()) {
     if (!inst.may_be_several()) continue;
+    // several objects may be of several colours: any of the segment's listed colour names
+    // scoring a quarter of the best can be one of them
     bool fits = true;
     for (const auto& a : o.attributes()) {
-      if (a.kind() == ATTRIBUTE_KIND_COLOR && MatchColour(inst, AttrText(a)) == ColourMatch::kNo) fits = false;
+      if (a.kind() != ATTRIBUTE_KIND_COLOR || MatchColour(inst, AttrText(a)) != ColourMatch::kNo) continue;
+      const auto& top = inst.color().top();
+      fits = fits && std::any_of(top.begin(), top.end(), [&](const groundcell::ColorScore& c) {
+               return S(c.name()) == AttrText(a) && !top.empty() && c.score() >= 0.25 * top[0].score();
+             });
     }
     if (fits) return &inst;
   }

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -254,6 +255,7 @@ struct Obs {
   ColorName color;
   double visibility = 0;
   std::vector<std::pair<std::string, double>> categories;
+  bool fill_measured = false;   // Describe measures the fill only where an asset could fit (MayFitAnAsset)
   bool two_colours = false;     // SplitColours found two chroma modes it could not part
   bool may_be_several = false;  // MarkSeveral
   uint32_t id = 0;
@@ -352,8 +354,12 @@ struct Perceiver::Impl {
   void Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl, double h_min, double bright) const;
   void GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const Plane& pl, double h_min) const;
   void Categorise(Obs& o) const;
+  bool MayFitAnAsset(const Obs& o) const;
+  void MeasureFill(Obs& o, const cv::Mat& depth, const Plane& pl, double z, double f) const;
   void AlignToAsset(Obs& o) const;
   void MarkSeveral(std::vector<Obs>& obs, const cv::Mat& labels) const;
+  void JoinContainers(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
+                      double bright) const;
   void SplitColours(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
                     double h_min, double bright) const;
   void MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr, const Plane& pl,
@@ -698,6 +704,119 @@ double Perceiver::Impl::CreaseDeg(const std::vector<int>& a, const std::vector<i
   return angles[angles.size() / 2];
 }
 
+/**
+ * An open container seen from above and in front comes out of the Euclidean stage as its front
+ * wall and its inside: the rim gives no depth, so they are more than the clustering tolerance
+ * apart. The front wall's footprint on the table is a thin arc (90 % of its points within 0.12
+ * radii of the circle fitted to them, the circle 3-60 cm across);
+ * a segment whose footprint lies inside that circle (90 % of its points within 1.1 radii) and
+ * whose chroma is close (a*b* within 1.5 x kSameColourDeltaE: the inside is lit differently)
+ * and whose median height is below the wall's top (not an object standing on a can) is its inside. After LCCP, which would otherwise cut the two apart again. A can's
+ * footprint fills its circle, not an arc, and what stands behind it lies outside the circle.
+ */
+void Perceiver::Impl::JoinContainers(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth,
+                                     const cv::Mat& bgr, const Plane& pl, double bright) const {
+  if (obs.size() < 2) return;
+  const int w = depth.cols;
+  const Eigen::Vector3d e1 = pl.n.unitOrthogonal(), e2 = pl.n.cross(e1);
+  struct Piece {
+    std::vector<Eigen::Vector2d> foot;
+    std::vector<cv::Vec3b> sample;
+    std::vector<float> height;  // above the plane
+    cv::Rect box;
+    std::optional<Lab> colour;  // when first needed
+    double top = 0, middle = 0;  // 90th and 50th percentile of height
+    bool arc = false;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double radius = 0;
+  };
+  std::vector<Piece> pieces(obs.size());
+  for (size_t k = 0; k < obs.size(); ++k) {
+    Piece& pc = pieces[k];
+    const std::vector<int>& px = obs[k].pixels;
+    std::vector<cv::Point> image;
+    const size_t step = std::max<size_t>(1, px.size() / 2000);
+    for (size_t i = 0; i < px.size(); i += step) {
+      const int u = px[i] % w, v = px[i] / w;
+      const Eigen::Vector3d p = Point(u, v, depth.at<uint16_t>(v, u) * 0.001);
+      pc.foot.emplace_back(p.dot(e1), p.dot(e2));
+      pc.height.push_back(static_cast<float>(pl.n.dot(p) - pl.d));
+      pc.sample.push_back(bgr.at<cv::Vec3b>(v, u));
+      image.emplace_back(u, v);
+    }
+    pc.box = cv::boundingRect(image);
+    if (pc.height.empty()) continue;
+    std::vector<float> h = pc.height;
+    pc.top = Quantile(h, 0.9);
+    pc.middle = Quantile(h, 0.5);
+    if (pc.foot.size() < 20) continue;
+    // circle through the footprint (algebraic fit: x^2 + y^2 + D x + E y + F = 0)
+    Eigen::MatrixXd a(pc.foot.size(), 3);
+    Eigen::VectorXd b(pc.foot.size());
+    for (size_t i = 0; i < pc.foot.size(); ++i) {
+      a.row(static_cast<Eigen::Index>(i)) << pc.foot[i].x(), pc.foot[i].y(), 1.0;
+      b(static_cast<Eigen::Index>(i)) = -pc.foot[i].squaredNorm();
+    }
+    const Eigen::Vector3d def = a.colPivHouseholderQr().solve(b);
+    pc.centre = Eigen::Vector2d(-def(0) / 2, -def(1) / 2);
+    const double r2 = pc.centre.squaredNorm() - def(2);
+    if (!(r2 > 0)) continue;
+    pc.radius = std::sqrt(r2);
+    std::vector<float> off;
+    for (const Eigen::Vector2d& f : pc.foot) off.push_back(static_cast<float>(std::abs((f - pc.centre).norm() - pc.radius)));
+    pc.arc = pc.radius >= 0.015 && pc.radius <= 0.30 && Quantile(off, 0.9) <= 0.12 * pc.radius;
+  }
+  auto colour = [&](Piece& pc) -> const Lab& {
+    if (!pc.colour) pc.colour = NameColor(pc.sample, bright).lab;
+    return *pc.colour;
+  };
+  std::vector<size_t> root(obs.size());
+  for (size_t k = 0; k < root.size(); ++k) root[k] = k;
+  const auto find = [&](size_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  constexpr int kTouch = 3;  // pixels
+  bool any = false;
+  for (size_t a = 0; a < obs.size(); ++a) {
+    Piece& wall = pieces[a];
+    if (!wall.arc) continue;
+    for (size_t b = 0; b < obs.size(); ++b) {
+      if (b == a || find(a) == find(b)) continue;
+      Piece& inside = pieces[b];
+      const cv::Rect grown(wall.box.x - kTouch, wall.box.y - kTouch, wall.box.width + 2 * kTouch,
+                           wall.box.height + 2 * kTouch);
+      if ((grown & inside.box).area() == 0) continue;
+      if (inside.middle >= wall.top) continue;  // a container's inside lies below its rim, not on top of it
+      size_t in = 0;
+      for (const Eigen::Vector2d& f : inside.foot) in += (f - wall.centre).norm() <= 1.1 * wall.radius ? 1 : 0;
+      if (inside.foot.empty() || in < 0.9 * static_cast<double>(inside.foot.size())) continue;
+      const Lab& cw = colour(wall);
+      const Lab& ci = colour(inside);
+      if (std::hypot(cw.a - ci.a, cw.b - ci.b) >= 1.5 * kSameColourDeltaE) continue;
+      root[find(b)] = find(a);
+      any = true;
+    }
+  }
+  if (!any) return;
+  std::vector<Obs> out;
+  std::map<size_t, size_t> slot;
+  for (size_t k = 0; k < obs.size(); ++k) {
+    auto it = slot.find(find(k));
+    if (it == slot.end()) {
+      it = slot.emplace(find(k), out.size()).first;
+      out.emplace_back();
+    }
+    auto& px = out[it->second].pixels;
+    px.insert(px.end(), obs[k].pixels.begin(), obs[k].pixels.end());
+  }
+  labels.setTo(0);
+  for (size_t k = 0; k < out.size(); ++k) {
+    for (int px : out[k].pixels) labels.at<uint16_t>(px / w, px % w) = static_cast<uint16_t>(k + 1);
+  }
+  obs = std::move(out);
+}
+
 /** Each cluster split into LCCP's locally convex segments; pieces under min_points stay with the largest. */
 void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv::Mat& depth, const cv::Mat& bgr,
                                 double bright) const {
@@ -705,8 +824,8 @@ void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv
   std::vector<Obs> out;
   for (Obs& o : obs) {
     // a cluster over kLccpMaxPoints goes in every stride-th pixel (row-major: the pixels between take
-    // the label of the one before them, their neighbour in the row), which keeps a frame's time
-    // within budget and changes nothing on smaller clusters
+    // the label of a sample next to them in their row, or none), which keeps a frame's time within
+    // budget and changes nothing on smaller clusters
     const size_t stride = (o.pixels.size() + kLccpMaxPoints - 1) / kLccpMaxPoints;
     std::vector<Eigen::Vector3f> pts;
     std::vector<cv::Vec3b> col;
@@ -719,7 +838,18 @@ void Perceiver::Impl::SplitLccp(std::vector<Obs>& obs, cv::Mat& labels, const cv
     }
     const std::vector<uint32_t> lab = LccpLabels(pts, col);
     std::map<uint32_t, std::vector<int>> parts;
-    for (size_t i = 0; i < o.pixels.size(); ++i) parts[lab[i / stride]].push_back(o.pixels[i]);
+    for (size_t i = 0; i < o.pixels.size(); ++i) {
+      // the sample before it, else the one after it, in its row and within stride pixels; else none
+      uint32_t l = 0;
+      for (const size_t j : {i - i % stride, i - i % stride + stride}) {
+        if (j < o.pixels.size() && o.pixels[j] / w == o.pixels[i] / w &&
+            std::abs(o.pixels[j] - o.pixels[i]) <= static_cast<int>(stride)) {
+          l = lab[j / stride];
+          break;
+        }
+      }
+      parts[l].push_back(o.pixels[i]);
+    }
     auto largest = parts.end();
     for (auto it = parts.begin(); it != parts.end(); ++it) {
       if (it->first != 0 && (largest == parts.end() || it->second.size() > largest->second.size())) largest = it;
@@ -991,55 +1121,16 @@ void Perceiver::Impl::Describe(Obs& o, const cv::Mat& depth, const cv::Mat& bgr,
   const double tilt = sd / std::max(0.01, std::min(o.length, o.width));
   o.var_tilt = tilt * tilt;
 
-  // fill of the footprint rectangle, from every pixel around the cluster (also those below the
-  // height cut, so a thin plate and the table seen through its slot both count): the mean over
-  // the cells of the fraction of their points that clear the noise
-  const double cell = std::max(0.004, 2.5 * z / f);
-  o.fill_nx = std::clamp(static_cast<int>(std::ceil(o.length / cell)), 1, 256);
-  o.fill_ny = std::clamp(static_cast<int>(std::ceil(o.width / cell)), 1, 256);
-  const int nx = o.fill_nx, ny = o.fill_ny;
-  std::vector<int> high(static_cast<size_t>(nx) * ny, 0), all(high.size(), 0);
-  o.fill_top.assign(high.size(), 0.f);
-  const int margin = static_cast<int>(std::ceil(0.03 * f / std::max(z, 0.1)));
-  const int u0 = std::max(0, o.x0 - margin), u1 = std::min(w, o.x1 + margin);
-  const int v0 = std::max(0, o.y0 - margin), v1 = std::min(depth.rows, o.y1 + margin);
-  const double lim = o.top + 0.02;
-  const double solid_h = std::max(0.0025, 2.0 * pl.sigma);
-  o.fill_solid_h = solid_h;
-  o.fill_sigma = pl.sigma;
-  for (int v = v0; v < v1; ++v) {
-    const auto* row = depth.ptr<uint16_t>(v);
-    for (int u = u0; u < u1; ++u) {
-      if (row[u] == 0) continue;
-      const Eigen::Vector3d p = Point(u, v, row[u] * 0.001);
-      double ht = n.dot(p) - pl.d;
-      // a fixture's surface is no part of the object: the column above it is empty
-      if (!on_fixture.empty() && on_fixture[static_cast<size_t>(v) * w + u] != 0) ht = 0;
-      if (ht < -0.01 || ht > lim) continue;
-      const int i = static_cast<int>(std::floor((p.dot(o.a1) - o.lo1) / o.length * nx));
-      const int j = static_cast<int>(std::floor((p.dot(o.a2) - o.lo2) / o.width * ny));
-      if (i < 0 || i >= nx || j < 0 || j >= ny) continue;
-      const size_t c = static_cast<size_t>(i) * ny + j;
-      all[c] += 1;
-      high[c] += ht >= solid_h ? 1 : 0;
-      o.fill_top[c] = std::max(o.fill_top[c], static_cast<float>(ht));
-    }
+  // the fill, where an asset could fit at all
+  o.fill_measured = MayFitAnAsset(o);
+  if (o.fill_measured) {
+    MeasureFill(o, depth, pl, z, f);
+  } else {  // no asset could score: the fill would change nothing (a laptop, a floor)
+    o.fill = 1;
+    o.fill_nx = o.fill_ny = 1;
+    o.fill_seen.clear();
+    o.fill_top.clear();
   }
-  // inner cells only: the rim is where the view and the cell size blur any shape (ExpectedFill)
-  int seen = 0;
-  double solid = 0;
-  o.fill_seen.assign(all.size(), 0);
-  for (size_t c = 0; c < all.size(); ++c) o.fill_seen[c] = all[c] > 0 ? 1 : 0;
-  const int ri = nx >= 3 ? 1 : 0, rj = ny >= 3 ? 1 : 0;
-  for (int i = ri; i < nx - ri; ++i) {
-    for (int j = rj; j < ny - rj; ++j) {
-      const size_t c = static_cast<size_t>(i) * ny + j;
-      if (all[c] == 0) continue;
-      ++seen;
-      solid += static_cast<double>(high[c]) / all[c];
-    }
-  }
-  o.fill = seen > 0 ? solid / seen : 1.0;
 
   std::vector<cv::Vec3b> colours(ns);
   for (size_t i = 0; i < ns; ++i) colours[i] = bgr.at<cv::Vec3b>(sample[i] / w, sample[i] % w);
@@ -1104,11 +1195,84 @@ void Perceiver::Impl::GrowLow(std::vector<Obs>& obs, cv::Mat& labels, const cv::
   }
 }
 
+/**
+ * The fill of an instance's footprint rectangle, from every pixel around it (also those below the
+ * height cut, so a thin plate and the table seen through its slot both count): the mean over the
+ * cells of the fraction of their points that clear the noise. z: its mean depth; f: the focal length.
+ */
+void Perceiver::Impl::MeasureFill(Obs& o, const cv::Mat& depth, const Plane& pl, double z, double f) const {
+  const int w = depth.cols;
+  const Eigen::Vector3d& n = pl.n;
+  const double cell = std::max(0.004, 2.5 * z / f);
+  o.fill_nx = std::clamp(static_cast<int>(std::ceil(o.length / cell)), 1, 256);
+  o.fill_ny = std::clamp(static_cast<int>(std::ceil(o.width / cell)), 1, 256);
+  const int nx = o.fill_nx, ny = o.fill_ny;
+  std::vector<int> high(static_cast<size_t>(nx) * ny, 0), all(high.size(), 0);
+  o.fill_top.assign(high.size(), 0.f);
+  const int margin = static_cast<int>(std::ceil(0.03 * f / std::max(z, 0.1)));
+  const int u0 = std::max(0, o.x0 - margin), u1 = std::min(w, o.x1 + margin);
+  const int v0 = std::max(0, o.y0 - margin), v1 = std::min(depth.rows, o.y1 + margin);
+  const double lim = o.top + 0.02;
+  const double solid_h = std::max(0.0025, 2.0 * pl.sigma);
+  o.fill_solid_h = solid_h;
+  o.fill_sigma = pl.sigma;
+  for (int v = v0; v < v1; ++v) {
+    const auto* row = depth.ptr<uint16_t>(v);
+    for (int u = u0; u < u1; ++u) {
+      if (row[u] == 0) continue;
+      const Eigen::Vector3d p = Point(u, v, row[u] * 0.001);
+      double ht = n.dot(p) - pl.d;
+      // a fixture's surface is no part of the object: the column above it is empty
+      if (!on_fixture.empty() && on_fixture[static_cast<size_t>(v) * w + u] != 0) ht = 0;
+      if (ht < -0.01 || ht > lim) continue;
+      const int i = static_cast<int>(std::floor((p.dot(o.a1) - o.lo1) / o.length * nx));
+      const int j = static_cast<int>(std::floor((p.dot(o.a2) - o.lo2) / o.width * ny));
+      if (i < 0 || i >= nx || j < 0 || j >= ny) continue;
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      all[c] += 1;
+      high[c] += ht >= solid_h ? 1 : 0;
+      o.fill_top[c] = std::max(o.fill_top[c], static_cast<float>(ht));
+    }
+  }
+  // inner cells only: the rim is where the view and the cell size blur any shape (ExpectedFill)
+  int seen = 0;
+  double solid = 0;
+  o.fill_seen.assign(all.size(), 0);
+  for (size_t c = 0; c < all.size(); ++c) o.fill_seen[c] = all[c] > 0 ? 1 : 0;
+  const int ri = nx >= 3 ? 1 : 0, rj = ny >= 3 ? 1 : 0;
+  for (int i = ri; i < nx - ri; ++i) {
+    for (int j = rj; j < ny - rj; ++j) {
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      if (all[c] == 0) continue;
+      ++seen;
+      solid += static_cast<double>(high[c]) / all[c];
+    }
+  }
+  o.fill = seen > 0 ? solid / seen : 1.0;
+}
+
+/**
+ * Whether any asset could reach kCategoryMinScore on height, length and width alone (the fill
+ * factor of its score is at most 1): else its fill need not be measured.
+ */
+bool Perceiver::Impl::MayFitAnAsset(const Obs& o) const {
+  const double limit = -2.0 * std::log(kCategoryMinScore);
+  const double height = o.top - o.bottom;
+  for (const AssetShape& s : shapes) {
+    const double zh = (height - s.height) / std::max(0.005, 0.15 * s.height);
+    const double zl = (o.length - s.length) / std::max(0.008, 0.2 * s.length);
+    const double zw = (o.width - s.width) / std::max(0.008, 0.2 * s.width);
+    if (zh * zh + zl * zl + zw * zw <= limit) return true;
+  }
+  return false;
+}
+
 void Perceiver::Impl::Categorise(Obs& o) const {
   // category candidates: height, footprint length and width, and fill against every asset
   o.categories.clear();
   const double height = o.top - o.bottom;
   for (const AssetShape& s : shapes) {
+    if (!o.fill_measured) break;
     const double zh = (height - s.height) / std::max(0.005, 0.15 * s.height);
     const double zl = (o.length - s.length) / std::max(0.008, 0.2 * s.length);
     const double zw = (o.width - s.width) / std::max(0.008, 0.2 * s.width);
@@ -1191,8 +1355,8 @@ void Perceiver::Impl::MergeFragments(std::vector<Obs>& obs, cv::Mat& labels, con
 }
 
 /**
- * An instance that fits no asset well but shows two colours is parted by colour when the parts fit
- * the library better: a cap resting on a block is too small for LCCP's supervoxels to cut from
+ * An instance that fits no asset well but shows two colours is parted by colour when both parts
+ * fit an asset of the library (best score 0.3 or more): a cap resting on a block is too small for LCCP's supervoxels to cut from
  * the block's top. Two-means over the pixels' a*b* (seeded with the two pixels farthest apart, so
  * the same frame always gives the same parts); the modes must differ by 2 x kSameColourDeltaE,
  * have different colour names (a yellow peg's lit and shaded sides are far apart in a*b*) and
@@ -1204,10 +1368,6 @@ void Perceiver::Impl::SplitColours(std::vector<Obs>& obs, cv::Mat& labels, const
   const size_t n = obs.size();
   for (size_t i = 0; i < n; ++i) {
     if (BestScore(obs[i]) >= 0.3 || obs[i].pixels.size() < 2 * min_points) continue;
-    if (obs.size() >= kMaxInstances) {  // no room for another instance: say so instead
-      obs[i].two_colours = true;
-      continue;
-    }
     const std::vector<int>& px = obs[i].pixels;
     cv::Mat ab(static_cast<int>(px.size()), 2, CV_32F);
     for (size_t k = 0; k < px.size(); ++k) {
@@ -1248,8 +1408,10 @@ void Perceiver::Impl::SplitColours(std::vector<Obs>& obs, cv::Mat& labels, const
       Categorise(p);
     }
     if (part[0].color.name == part[1].color.name) continue;  // one colour, lit and in shade
-    const double parted = std::max(BestScore(part[0]), BestScore(part[1]));
-    if (parted < 0.3 || parted <= BestScore(obs[i])) {
+    // both parts must fit an asset (a part of scattered shaded pixels fits nothing), and there
+    // must be room for another instance; else two colours stay in one instance, which says so
+    const double parted = std::min(BestScore(part[0]), BestScore(part[1]));
+    if (parted < 0.3 || obs.size() >= kMaxInstances) {
       obs[i].two_colours = true;
       continue;
     }
@@ -1568,6 +1730,7 @@ Perceiver::Result Perceiver::Impl::Run(const ManifestFrame& frame, const FrameIm
   }
   const double bright = obs.empty() ? 1.0 : BrightLevel(bgr, depth);
   if (segment && options.segmentation == Segmentation::kLccp) SplitLccp(obs, res.labels, depth, bgr, bright);
+  if (segment) JoinContainers(obs, res.labels, depth, bgr, pl, bright);
   if (segment && fragments()) GrowLow(obs, res.labels, depth, pl, h_min);
   for (Obs& o : obs) Describe(o, depth, bgr, pl, h_min, bright);
   if (segment && fragments()) MergeFragments(obs, res.labels, depth, bgr, pl, h_min, bright);

@@ -80,8 +80,8 @@ TEST(LabelledEvalTest, TheTwelveMosdCloudsMeetTheMeasuredFigures) {
   ASSERT_EQ(clouds.size(), 12U);
   const EvalSummary s = Summarise(clouds);
   EXPECT_EQ(s.objects, 27);
-  // docs/perception-eval.md: 25 of 27 objects (the two open containers come out as 2 and 3 pieces)
-  EXPECT_GE(s.count_right, 25) << EvalMarkdown(clouds);
+  // docs/perception-eval.md: 26 of 27 objects, the 95 % (the open yellow container comes out in 3 pieces)
+  EXPECT_GE(s.count_right, 26) << EvalMarkdown(clouds);
   EXPECT_EQ(s.merged, 0) << EvalMarkdown(clouds);
   EXPECT_EQ(s.centre_within_10mm, s.centres) << EvalMarkdown(clouds);
   EXPECT_EQ(s.planes_within_half_deg, 12);
