@@ -183,6 +183,10 @@ void LanguageProposer::OnVerdict(const groundcell::GateVerdict& v) {
   if (it->second.question_id == v.id()) return;  // a transient-local repeat of a question already answered
   it->second.open = v.dialogue_state().open_question();
   it->second.ref = v.dialogue_state().ref();
+  // the question's ref names an object of the reading it was asked about (the grounding gate asks
+  // about the canonical intent, whose refs are not the parse's): the answer applies to that reading
+  const groundcell::TypedIntent& reading = v.dialogue_state().reading();
+  if (!reading.objects().empty() || !reading.goals().empty()) it->second.last = reading;
   it->second.question_id = v.id();
   it->second.asked = std::max(it->second.asked, v.dialogue_state().questions_asked());
 }

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include "groundcell/units.hpp"
 
@@ -797,7 +798,47 @@ class Parser {
     groundcell::ObjectRef r;
     r.deictic(true);
     r.selector(SELECTOR_KIND_NONE);
-    return NewRef(r);
+    const std::string ref = NewRef(r);
+    unnamed_held_.insert(ref);
+    return ref;
+  }
+
+  /**
+   * A clause without an object that acts on what is held ("Pause 12 mm above socket B, then insert
+   * the peg") refers forward: its object is the subject the next goal names. Without one it stays
+   * "that one", which grounding asks about.
+   */
+  void BindForward() {
+    for (const std::string& held : unnamed_held_) {
+      std::string named;
+      bool after = false;
+      for (const auto& g : goals_) {
+        const std::string subject = g.subject().to_string();
+        if (subject == held) {
+          after = true;
+        } else if (after && !subject.empty() && unnamed_held_.count(subject) == 0) {
+          named = subject;
+          break;
+        }
+      }
+      if (named.empty()) continue;
+      auto swap = [&](auto&& get, auto&& set) {
+        if (get().to_string() == held) set(named);
+      };
+      for (auto& g : goals_) {
+        swap([&] { return g.subject(); }, [&](const std::string& r) { g.subject(r); });
+        swap([&] { return g.target(); }, [&](const std::string& r) { g.target(r); });
+      }
+      for (auto& r : relations_) {
+        swap([&] { return r.subject(); }, [&](const std::string& x) { r.subject(x); });
+        swap([&] { return r.anchor(); }, [&](const std::string& x) { r.anchor(x); });
+        swap([&] { return r.anchor2(); }, [&](const std::string& x) { r.anchor2(x); });
+      }
+      for (auto& p : prohibitions_) swap([&] { return p.entity(); }, [&](const std::string& x) { p.entity(x); });
+      objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
+                                    [&](const groundcell::ObjectRef& o) { return o.ref().to_string() == held; }),
+                     objects_.end());
+    }
   }
 
   void Goal(GoalKind kind, size_t pos, size_t end) {
@@ -1082,6 +1123,7 @@ class Parser {
       }
       o.selector_frame(f);
     }
+    BindForward();
     groundcell::TypedIntent& in = out.intent;
     FrameRef vp;
     vp.kind(viewpoint_);
@@ -1136,6 +1178,7 @@ class Parser {
   bool incomplete_ = false;
   bool no_verb_ = false;
   std::string last_subject_;
+  std::set<std::string> unnamed_held_;  // "that one" made by Held() with nothing held before it
   std::string last_target_;
   std::string note_;
 };

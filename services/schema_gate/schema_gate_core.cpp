@@ -127,6 +127,25 @@ std::string Describe(const TypedIntent& in, const std::string& ref) {
   return s;
 }
 
+/**
+ * A quantity in the SI unit of its dimension (metre, radian, second, newton; counts as they are),
+ * rounded to 1e-12 of that unit, so that every spelling of one quantity ("1.2 cm", "12 mm",
+ * "0.012 m") is the same value bit for bit. A value without a unit stays as it is: unit_missing.
+ */
+QuantityValue SiQuantity(const QuantityValue& q) {
+  if (!q.has_value() || q.unit() == UNIT_NONE || DimensionOf(q.unit()) == Dimension::kCount) return q;
+  static const std::map<Dimension, Unit> kSi{{Dimension::kLength, UNIT_METRE},
+                                             {Dimension::kAngle, UNIT_RADIAN},
+                                             {Dimension::kTime, UNIT_SECOND},
+                                             {Dimension::kForce, UNIT_NEWTON}};
+  const auto si = kSi.find(DimensionOf(q.unit()));
+  if (si == kSi.end()) return q;
+  QuantityValue out = q;
+  out.value(std::round(q.value() * SiFactor(q.unit()) * 1e12) / 1e12);
+  out.unit(si->second);
+  return out;
+}
+
 TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
   // 1. the order in which references are renamed
   std::vector<std::string> order;
@@ -196,16 +215,22 @@ TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
     r.anchor(rn(r.anchor()));
     r.anchor2(rn(r.anchor2()));
   }
+  for (auto& r : relations) r.margin(SiQuantity(r.margin()));
   out.relations(relations);
   std::vector<GoalPredicate> goals = in.goals();
   for (auto& g : goals) {
     g.subject(rn(g.subject()));
     g.target(rn(g.target()));
+    g.offset(SiQuantity(g.offset()));
   }
   out.goals(goals);
-  for (auto& p : prohibitions) p.entity(rn(p.entity()));
+  for (auto& p : prohibitions) {
+    p.entity(rn(p.entity()));
+    p.distance(SiQuantity(p.distance()));
+  }
   out.prohibitions(prohibitions);
   std::vector<QuantitySlot> quantities = in.quantities();
+  for (auto& q : quantities) q.quantity(SiQuantity(q.quantity()));
   std::sort(quantities.begin(), quantities.end(), [](const QuantitySlot& a, const QuantitySlot& b) {
     return std::make_tuple(a.role().to_string(), a.quantity().value(), a.quantity().unit()) <
            std::make_tuple(b.role().to_string(), b.quantity().value(), b.quantity().unit());

@@ -163,6 +163,19 @@ TEST(ParserGoalTest, AssembleIntoTakesTheHeldObject) {
   EXPECT_EQ(Obj(out.intent, "o2").fixture_label().to_string(), "A");
 }
 
+TEST(ParserGoalTest, AClauseWithoutAnObjectActsOnTheNextClausesObject) {
+  // "pause above B" names no object: it is what the next clause inserts, not another "that one"
+  const ParseOutput out = Ok("Pause 12 mm above socket B, then insert the peg.");
+  ASSERT_EQ(out.intent.goals().size(), 2u);
+  EXPECT_EQ(out.intent.goals()[0].subject(), out.intent.goals()[1].subject());
+  EXPECT_EQ(Describe(out.intent, out.intent.goals()[0].subject().to_string()), Describe(out.intent, out.intent.goals()[1].subject().to_string()));
+  for (const auto& o : out.intent.objects()) EXPECT_FALSE(o.deictic()) << o.ref();
+  // with nothing named after it, it stays the object held, which grounding asks about
+  const ParseOutput alone = Ok("Pause 12 mm above socket B, then insert it.");
+  ASSERT_EQ(alone.intent.goals().size(), 2u);
+  EXPECT_TRUE(Obj(alone.intent, alone.intent.goals()[0].subject().to_string()).deictic());
+}
+
 TEST(ParserGoalTest, MoveVerbsMeanAt) {
   for (const char* text : {"Move the block to position C", "Bring the block to position C",
                            "Transport the block to position C", "Carry the block to position C"}) {
@@ -1129,6 +1142,24 @@ TEST(ParserParaphraseTest, PleaseDoesNotEatTheNegation) {
   EXPECT_EQ(Prohibitions(Ok("Grasp the peg and make sure to not touch the cap").intent), "avoid_contact(o2)");
   EXPECT_EQ(Contract("DON'T GRASP THE RED CAP; GRASP THE BLUE BRACKET."),
             Contract("Don't grasp the red cap; grasp the blue bracket."));
+}
+
+TEST(ParserParaphraseTest, EverySpellingOfAQuantityIsOneContract) {
+  // the contract holds quantities in SI units: the unit as said does not change it
+  const char* groups[][4] = {
+      {"Stop 1.2 cm above socket B.", "Stop 12 mm above socket B.", "Stop 0.012 m above socket B.",
+       "Stop twelve millimetres above socket B."},
+      {"Grasp the peg and keep 5 cm away from the cap.", "Grasp the peg and keep 50 mm away from the cap.",
+       "Grasp the peg and keep 0.05 metres away from the cap.", "Grasp the peg and keep fifty millimetres away from the cap."},
+  };
+  for (const auto& g : groups) {
+    for (const char* text : g) EXPECT_EQ(Contract(text), Contract(g[0])) << text << " vs " << g[0];
+  }
+  // and the canonical value is in metres
+  const auto c = schema::Canonicalize(Ok("Stop 1.2 cm above socket B.").intent, Lex());
+  ASSERT_FALSE(c.goals().empty());
+  EXPECT_EQ(c.goals()[0].offset().unit(), UNIT_METRE);
+  EXPECT_EQ(c.goals()[0].offset().value(), 0.012);
 }
 
 TEST(ParserParaphraseTest, MinimalPairsDiffer) {

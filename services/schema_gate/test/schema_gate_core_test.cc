@@ -140,7 +140,9 @@ TEST(SchemaGateCoreTest, ThroughTaskPasses) {
   ASSERT_EQ(in.goals().size(), 3u);
   EXPECT_EQ(in.goals()[1].kind(), GOAL_KIND_ABOVE);
   EXPECT_EQ(in.goals()[1].target().to_string(), "o2");
-  EXPECT_EQ(in.goals()[1].offset().unit(), UNIT_MILLIMETRE);
+  // 15 mm, in the contract's SI unit
+  EXPECT_EQ(in.goals()[1].offset().unit(), UNIT_METRE);
+  EXPECT_EQ(in.goals()[1].offset().value(), 0.015);
   ASSERT_EQ(in.relations().size(), 1u);
   EXPECT_EQ(in.relations()[0].frame().kind(), FRAME_KIND_BASE);
   ASSERT_EQ(in.prohibitions().size(), 1u);

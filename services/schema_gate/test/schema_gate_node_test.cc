@@ -187,8 +187,8 @@ TEST_F(SchemaGateNodeTest, ClarifyThenAnswerResolves) {
   EXPECT_EQ(r.prov().dialogue().to_string(), "d-unit");
   ASSERT_EQ(r.lineage().size(), 2u);
   ASSERT_EQ(r.intent().goals().size(), 2u);
-  EXPECT_EQ(r.intent().goals()[0].offset().unit(), UNIT_MILLIMETRE);
-  EXPECT_DOUBLE_EQ(r.intent().goals()[0].offset().value(), 15.0);
+  EXPECT_EQ(r.intent().goals()[0].offset().unit(), UNIT_METRE);  // the answer's 15 mm, in the contract's SI unit
+  EXPECT_DOUBLE_EQ(r.intent().goals()[0].offset().value(), 0.015);
 }
 
 TEST_F(SchemaGateNodeTest, ViewpointQuestionAndAnswer) {

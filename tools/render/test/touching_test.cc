@@ -61,7 +61,9 @@ TEST(TouchingPartsTest, ACapRestingOnABlockIsItsOwnObject) {
   for (const auto& [id, truth] : p.scores.instance_to_truth) {
     if (truth != "cap-1") continue;
     for (const auto& inst : p.result.snapshot.instances()) {
-      if (inst.instance_id() == id) EXPECT_NEAR(inst.pose().position()[2] - 0.5 * inst.size()[2], 0.040, 0.006);
+      if (inst.instance_id() == id) {
+        EXPECT_NEAR(inst.pose().position()[2] - 0.5 * inst.size()[2], 0.040, 0.006);
+      }
     }
   }
 }
