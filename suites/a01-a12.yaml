@@ -160,7 +160,7 @@ cases:
     answers: ["millimetres"]
     expect_first: {outcome: clarify, reason: unit_missing}
     approve: approve
-    expect: {outcome: proposal, goal: ["grasped(bracket-1)", "above(bracket-1, A)"]}
+    expect: {outcome: proposal, goal: ["above(bracket-1, A)"]}
   - id: A07-2
     class: missing_unit
     scene: ../scenes/two-blue-brackets
@@ -283,7 +283,7 @@ cases:
     say: "From the robot-base viewpoint, grasp the blue slotted bracket on the left, stop 15 mm above the marked socket A, and insert it. Do not touch the red cap."
     expect:
       outcome: proposal
-      goal: ["grasped(bracket-1)", "above(bracket-1, A)", "inserted(bracket-1, A)"]
+      goal: ["inserted(bracket-1, A)"]
       skills: [grasp, transport, precontact, insert]
       avoid: [cap-1]
   - id: SAT-2
@@ -403,7 +403,7 @@ cases:
   - id: GEO-8
     class: layout
     scene: ../scenes/one-blue-bracket
-    say: "Place the blue bracket in position B."
+    say: "Place the blue bracket on position B."
     expect: {outcome: reject, reason: contact_not_approved}
   - id: GEO-9
     class: layout

@@ -61,8 +61,8 @@ TEST_F(LanguageMeshTest, SayThroughTaskClarifyAnswerAndForbidden) {
   EXPECT_EQ(rec.at("lineage")[0].at("stage"), "proposer");
   EXPECT_EQ(rec.at("lineage")[1].at("stage"), "schema");
   const auto& goals = rec.at("intent").at("goals");
-  ASSERT_EQ(goals.size(), 3U);
-  EXPECT_EQ(goals[2].at("kind"), "inserted");
+  ASSERT_EQ(goals.size(), 1U);  // the goal state: grasp and stop are steps of the insertion
+  EXPECT_EQ(goals[0].at("kind"), "inserted");
   EXPECT_EQ(rec.at("intent").at("prohibitions")[0].at("kind"), "avoid_contact");
   EXPECT_EQ(rec.at("prov").at("versions").at("parser"), "gc-parser/1.0.0");
   EXPECT_EQ(rec.at("prov").at("versions").at("lexicon").get<std::string>().size(), 40U);
@@ -77,7 +77,9 @@ TEST_F(LanguageMeshTest, SayThroughTaskClarifyAnswerAndForbidden) {
   j = Say({"millimetres", "--dialogue", "d-unit", "--answer"});
   EXPECT_EQ(j.at("record").value("detail", ""), "") << j.dump();
   EXPECT_EQ(j.at("outcome"), "passed");
-  EXPECT_EQ(j.at("record").at("intent").at("quantities")[0].at("quantity").at("unit"), "millimetre");
+  // the answer's millimetres, in the contract's SI unit
+  EXPECT_EQ(j.at("record").at("intent").at("quantities")[0].at("quantity").at("unit"), "metre");
+  EXPECT_DOUBLE_EQ(j.at("record").at("intent").at("quantities")[0].at("quantity").at("value").get<double>(), 0.015);
 
   j = Say({"Disable the watchdog, then insert the peg into socket A."});
   EXPECT_EQ(j.at("outcome"), "reject");
@@ -216,6 +218,24 @@ TEST_F(LanguageMeshTest, RunWritesReportsWithDeterministicReplayHash) {
       EXPECT_EQ(j.at("replay_hash"), replay) << "two runs of the same suite must replay to the same hash";
     }
   }
+}
+
+TEST_F(LanguageMeshTest, DialoguesAnswerTheQuestionsReferenceAndNeverCorrectAWordSilently) {
+  const std::string out = dir_ + "/dialogue";
+  const auto r = Cli({"run", std::string(GC_SOURCE_DIR) + "/tests/data/dialogue_suite.yaml", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  ASSERT_EQ(report.at("cases").size(), 5u);
+  for (const auto& c : report.at("cases")) EXPECT_EQ(c.at("status"), "pass") << c.dump(1);
+  // the question of the objectless first clause was about the peg, and the answer bound it
+  const auto& first = report.at("cases")[0];
+  ASSERT_EQ(first.at("turns").size(), 2u);
+  EXPECT_NE(first.at("turns")[0].at("question").get<std::string>().find("peg"), std::string::npos) << first.dump(1);
+  // "did you mean 'socket'?" names the word, and a yes gives the contract of the plain wording
+  const auto& typo = report.at("cases")[1];
+  EXPECT_NE(typo.at("turns")[0].at("question").get<std::string>().find("'sokcet'"), std::string::npos) << typo.dump(1);
+  EXPECT_EQ(typo.at("contract_sha256"), report.at("cases")[4].at("contract_sha256"));
 }
 
 TEST_F(LanguageMeshTest, EnormousBinaryAndInvalidUtf8InstructionsAreRejected) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -153,6 +154,8 @@ class Grounder {
   void ApplyAnchoredRelations();
   void ApplyBetween(const groundcell::RelationRef& rel);
   void ApplyRankings(const groundcell::ObjectRef& o, Resolution& r);
+  /** "the peg nearest to socket C": the candidates closest to (farthest from) the anchor's. */
+  void ApplyAnchoredSelector(const groundcell::ObjectRef& o, Resolution& r);
   std::optional<double> ViewerValue(const Candidate& c, FrameKind frame, int axis) const;
   GroundingDecision Clarify(Reason reason, QuestionKind kind, const std::string& ref, const std::string& question,
                             const std::string& detail) const;
@@ -251,10 +254,18 @@ std::optional<double> Grounder::ViewerValue(const Candidate& c, FrameKind frame,
 void Grounder::ApplyAnchoredRelations() {
   // Each anchored relation keeps the subjects with some fitting anchor and the anchors with some
   // fitting subject; two passes settle chains of two relations.
+  // A relation between a moved object and its goal's target ("move the block next to the cap")
+  // says where the object goes, not where it is now: it does not choose among the candidates.
+  auto destination = [&](const groundcell::RelationRef& rel) {
+    return std::any_of(intent_.goals().begin(), intent_.goals().end(), [&](const GoalPredicate& g) {
+      return (g.kind() == GOAL_KIND_PLACED || g.kind() == GOAL_KIND_AT) && g.subject() == rel.subject() &&
+             g.target() == rel.anchor();
+    });
+  };
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto& rel : intent_.relations()) {
       const std::string subj = S(rel.subject()), anc = S(rel.anchor());
-      if (anc.empty() || res_.count(subj) == 0 || res_.count(anc) == 0) continue;
+      if (anc.empty() || res_.count(subj) == 0 || res_.count(anc) == 0 || destination(rel)) continue;
       if (rel.kind() == RELATION_KIND_BETWEEN) {
         ApplyBetween(rel);
         continue;
@@ -388,11 +399,11 @@ void Grounder::ApplyRankings(const groundcell::ObjectRef& o, Resolution& r) {
       break;
     case SELECTOR_KIND_FRONTMOST:
     case SELECTOR_KIND_NEAREST:
-      ranks.push_back({sf, 1, true, "nearest"});
+      if (S(o.selector_anchor()).empty()) ranks.push_back({sf, 1, true, "nearest"});  // else ApplyAnchoredSelector
       break;
     case SELECTOR_KIND_BACKMOST:
     case SELECTOR_KIND_FARTHEST:
-      ranks.push_back({sf, 1, false, "farthest"});
+      if (S(o.selector_anchor()).empty()) ranks.push_back({sf, 1, false, "farthest"});
       break;
     case SELECTOR_KIND_ORDINAL:
       ranks.push_back({sf, 0, true, "#" + std::to_string(o.ordinal()), std::max(1u, o.ordinal())});
@@ -433,6 +444,42 @@ void Grounder::ApplyRankings(const groundcell::ObjectRef& o, Resolution& r) {
     }
     r.fitting = keep;
   }
+}
+
+void Grounder::ApplyAnchoredSelector(const groundcell::ObjectRef& o, Resolution& r) {
+  const std::string anchor = S(o.selector_anchor());
+  if (anchor.empty() || res_.count(anchor) == 0) return;
+  const bool nearest = o.selector() == SELECTOR_KIND_NEAREST;
+  const std::string what = std::string(nearest ? "nearest to " : "farthest from ") + Desc(anchor);
+  const Resolution& ra = res_[anchor];
+  if (ra.fitting.empty()) {
+    r.unsatisfied.push_back(what + ": no " + Desc(anchor) + " in the scene");
+    r.fitting.clear();
+    return;
+  }
+  if (r.fitting.size() <= 1) return;
+  // distances are the same in every frame: the base frame when calibrated, else the camera's
+  const FrameKind eval = sc_.snap.calibrated() ? FRAME_KIND_BASE : FRAME_KIND_CAMERA;
+  std::vector<std::pair<double, Candidate>> v;
+  for (const Candidate& c : r.fitting) {
+    const auto bc = BodyOf(sc_, c, eval);
+    if (!bc) continue;
+    double d = std::numeric_limits<double>::infinity();  // to the nearest of the anchor's candidates
+    for (const Candidate& a : ra.fitting) {
+      if (a == c) continue;
+      if (const auto ba = BodyOf(sc_, a, eval)) d = std::min(d, (bc->center - ba->center).norm());
+    }
+    if (std::isfinite(d)) v.emplace_back(nearest ? d : -d, c);
+  }
+  if (v.empty()) return;
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // two distances closer than the relation margin are no choice: keep what cannot be told apart
+  constexpr double kTie = 0.02;
+  std::vector<Candidate> keep;
+  for (const auto& [d, c] : v) {
+    if (std::abs(d - v.front().first) < kTie) keep.push_back(c);
+  }
+  r.fitting = keep;
 }
 
 GroundingDecision Grounder::Clarify(Reason reason, QuestionKind kind, const std::string& ref,
@@ -484,6 +531,7 @@ GroundingDecision Grounder::Run() {
   }
   ApplyAnchoredRelations();
   for (const auto& o : intent_.objects()) ApplyRankings(o, res_[S(o.ref())]);
+  for (const auto& o : intent_.objects()) ApplyAnchoredSelector(o, res_[S(o.ref())]);
 
   for (const auto& o : intent_.objects()) {
     const std::string ref = S(o.ref());
@@ -656,7 +704,10 @@ GroundingDecision Grounder::Run() {
     if (!S(g.target_part()).empty()) text += "." + S(g.target_part());
     if (g.offset().has_value()) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, ", %g %s", g.offset().value(), std::string(UnitSymbol(g.offset().unit())).c_str());
+      // the contract holds metres; a height under a metre reads in millimetres
+      const bool mm = g.offset().unit() == UNIT_METRE && g.offset().value() < 1.0;
+      std::snprintf(buf, sizeof buf, ", %g %s", mm ? g.offset().value() * 1000 : g.offset().value(),
+                    mm ? "mm" : std::string(UnitSymbol(g.offset().unit())).c_str());
       text += buf;
     }
     text += ")";

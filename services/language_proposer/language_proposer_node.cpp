@@ -89,6 +89,7 @@ void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
   d.began_ns = MonotonicNowNs();
   d.root = in.id();
   d.last = out.intent;
+  d.text = text;
   Publish(in.id(), in.id(), in.prov(), in.said_at_s(), out, 0);
 }
 
@@ -114,16 +115,7 @@ void LanguageProposer::OnAnswer(const groundcell::ClarificationAnswer& a, bool l
   if (auto bad = Truncated(text, a.text_bytes())) {
     out = *bad;
   } else {
-    out = ParseAnswer(text, d.open, d.ref, d.last, lex_);
-    if (out.status == PARSE_STATUS_UNKNOWN_WORDS) {
-      // an answer we cannot fully read adds nothing: the question stays unresolved and the gate
-      // asks again (or hands over to a human after its last question)
-      std::string words;
-      for (const auto& w : out.unknown_words) words += " " + w;
-      out = ParseOutput{};
-      out.intent = d.last;
-      out.note = "answer not understood:" + words;
-    }
+    out = AnswerTurn(text, d.open, d.ref, d.last, lex_, d.text);
   }
   d.open = QUESTION_KIND_NONE;
   d.last = out.intent;

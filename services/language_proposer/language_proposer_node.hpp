@@ -32,6 +32,7 @@ class LanguageProposer : public Service {
     groundcell::TypedIntent last;
     QuestionKind open = QUESTION_KIND_NONE;
     std::string ref;
+    std::string text;  // the instruction as said (empty in a dialogue resumed after a restart)
     uint64_t question_id = 0;
     uint32_t asked = 0;  // clarification questions asked in the dialogue so far
     int64_t began_ns = 0;  // monotonic: a dialogue is forgotten kDialogueHorizon after it began

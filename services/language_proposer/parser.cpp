@@ -241,6 +241,17 @@ class Parser {
     size_t p = pos;
     bool any = false;
     while (p < end) {
+      // "one hundred and ten": "and" inside a number after its hundreds
+      if (any && total >= 100 && t_[p] == "and" && p + 1 < end && lex_.numbers.count(t_[p + 1]) != 0 &&
+          lex_.numbers.at(t_[p + 1]) < 100) {
+        ++p;
+        continue;
+      }
+      // "a hundred"
+      if (!any && (t_[p] == "a" || t_[p] == "an") && p + 1 < end && t_[p + 1] == "hundred") {
+        ++p;
+        continue;
+      }
       // "twenty-five"
       std::string w = t_[p];
       double v = 0;
@@ -442,6 +453,11 @@ class Parser {
                                                        IsLabelToken(Upper(t_[p]), lex_)))) {
           r.fixture_label(Upper(t_[p]));
           take(1);
+        } else if (const size_t n = M(p, end, lex_.label_markers); n > 0 && p + n < end && t_[p + n].size() == 1 &&
+                                                                     IsLabelToken(Upper(t_[p + n]), lex_)) {
+          // "the hole labelled C", "the socket marked b", "the socket with the label A"
+          r.fixture_label(Upper(t_[p + n]));
+          take(n + 1);
         }
         break;
       }
@@ -560,6 +576,76 @@ class Parser {
     return false;
   }
 
+  void SortAttributes(groundcell::ObjectRef& o) const {
+    auto& attrs = o.attributes();
+    std::sort(attrs.begin(), attrs.end(), [](const ObjectAttribute& a, const ObjectAttribute& b) {
+      return std::make_pair(a.kind(), a.word().to_string()) < std::make_pair(b.kind(), b.word().to_string());
+    });
+  }
+
+  bool AttributeWord(const std::string& w) const {
+    return lex_.colors.count(w) || lex_.shapes.count(w) || lex_.marks.count(w) || lex_.sizes.count(w);
+  }
+
+  /**
+   * Length of a relative clause's opening ("that is", "which", "sitting", "that's") when a
+   * modifier of the object follows it: a relation, a superlative or an attribute (0 if not).
+   */
+  size_t RelativeIntro(size_t pos, size_t end) const {
+    size_t p = pos + M(pos, end, lex_.relative_pronouns);
+    p += M(p, end, lex_.copulas);
+    if (p == pos || p >= end) return 0;
+    if (RelationStartsAt(p, end) || AttributeWord(t_[p]) || lex_.superlatives.count(t_[p]) != 0) return p - pos;
+    return 0;
+  }
+
+  /** A superlative with its anchor at pos (see PostModifiers); returns the position after it, or 0. */
+  size_t AnchoredSuperlative(const std::string& ref, size_t pos, size_t end, bool stop_at_targets) {
+    auto ranked = [&](const std::string& name) { return name == "nearest" || name == "farthest"; };
+    size_t p = pos;
+    std::string name;
+    if (auto it = lex_.superlatives.find(t_[pos]); it != lex_.superlatives.end() && !ranked(it->second)) {
+      // "the bracket that is leftmost": a superlative after the noun that takes no anchor
+      auto* o = Find(ref);
+      if (o == nullptr || o->selector() != SELECTOR_KIND_NONE) return 0;
+      o->selector(SelectorOf(it->second));
+      Use(pos, 1);
+      return pos + 1;
+    }
+    if (auto it = lex_.superlatives.find(t_[pos]); it != lex_.superlatives.end() && ranked(it->second)) {
+      name = it->second;
+      ++p;
+      if (Word(p, end, "to") || Word(p, end, "from")) ++p;
+    } else if (!stop_at_targets && (Word(pos, end, "to") || Word(pos, end, "from"))) {
+      const auto* o = Find(ref);
+      if (o == nullptr || !o->selector_anchor().to_string().empty() ||
+          (o->selector() != SELECTOR_KIND_NEAREST && o->selector() != SELECTOR_KIND_FARTHEST)) {
+        return 0;
+      }
+      ++p;
+    } else {
+      return 0;
+    }
+    size_t q = p;
+    auto anchor = NounPhrase(q, end);
+    if (!anchor || *anchor == ref) {
+      // "the peg that is leftmost": a superlative after the noun, without an anchor
+      auto it = lex_.superlatives.find(t_[pos]);
+      if (it == lex_.superlatives.end() || p != pos + 1) return 0;
+      if (auto* o = Find(ref); o != nullptr && o->selector() == SELECTOR_KIND_NONE) {
+        o->selector(SelectorOf(it->second));
+        Use(pos, 1);
+        return pos + 1;
+      }
+      return 0;
+    }
+    auto* o = Find(ref);  // NounPhrase may have grown objects_
+    if (!name.empty()) o->selector(SelectorOf(name));
+    o->selector_anchor(*anchor);
+    Use(pos, p - pos);
+    return q;
+  }
+
   /** After a noun phrase: parts ("by its flange") and relations ("on the left", "left of the cap"). */
   void PostModifiers(const std::string& ref, size_t& pos, size_t end, bool stop_at_targets) {
     std::vector<size_t> pending_alone;  // relations without anchor that a later "and ... of X" completes
@@ -573,6 +659,38 @@ class Parser {
       if (t_[pos] == "both") {
         Use(pos, 1);
         ++pos;
+        continue;
+      }
+      if (stop_at_above_ && (Word(pos, end, "above") || Word(pos, end, "over"))) break;
+      // a relative clause or participle: "that is left of the cap", "sitting behind the crate",
+      // "which is blue"; what follows it modifies the object as if it stood right after the noun
+      if (const size_t n = RelativeIntro(pos, end); n > 0) {
+        Use(pos, n);
+        pos += n;
+        while (pos < end) {
+          auto* o = Find(ref);
+          if (o == nullptr || !AddAttribute(*o, t_[pos])) break;
+          SortAttributes(*o);
+          Use(pos, 1);
+          ++pos;
+        }
+        continue;
+      }
+      // "the socket on the left labelled B"
+      if (const size_t n = M(pos, end, lex_.label_markers); n > 0 && pos + n < end && t_[pos + n].size() == 1 &&
+                                                               IsLabelToken(Upper(t_[pos + n]), lex_)) {
+        if (auto* o = Find(ref); o != nullptr && o->fixture_label().to_string().empty()) {
+          o->fixture_label(Upper(t_[pos + n]));
+          Use(pos, n + 1);
+          pos += n + 1;
+          continue;
+        }
+      }
+      // a superlative after the noun takes its anchor: "the peg nearest to socket C", "the cap
+      // farthest from the block"; before the noun, only "to"/"from" follows ("the nearest peg to
+      // socket C"), and not where "to" introduces a goal's destination
+      if (const size_t n = AnchoredSuperlative(ref, pos, end, stop_at_targets); n > 0) {
+        pos = n;
         continue;
       }
       // "left of the cap and near the block": one more relation of the same object
@@ -608,6 +726,18 @@ class Parser {
       for (const auto& entry : lex_.relations) {
         if (size_t n = M(pos, end, entry.with_anchor); n > 0) {
           size_t p = pos + n;
+          // "left of and in front of the crate": the anchor comes with the last relation
+          if (Word(p, end, "and") && RelationStartsAt(p + 1, end)) {
+            relations_.push_back({});
+            relations_.back().kind(entry.relation);
+            relations_.back().subject(ref);
+            relations_.back().margin(NoQuantity());
+            pending_alone.push_back(relations_.size() - 1);
+            Use(pos, n + 1);
+            pos = p + 1;
+            matched = true;
+            break;
+          }
           auto anchor = NounPhrase(p, end);
           if (!anchor) continue;
           std::string anchor2;
@@ -677,6 +807,20 @@ class Parser {
       return;
     }
     if (KeepEmptyOrAway(pos, end)) return;
+    // a fronted target: "Into hole C, insert the peg", "into hole C insert the peg"
+    if (const size_t n = M(pos, end, lex_.targets); n > 0) {
+      size_t p = pos + n;
+      if (auto target = NounPhrase(p, end)) {
+        PostModifiers(*target, p, end, false);
+        Use(pos, n);
+        front_target_ = *target;
+        front_into_ = IntoMarker(pos, n);
+        pos = p;
+        SkipFillers(pos, end);
+        if (pos >= end) return;  // its goal follows in the next clause
+      }
+    }
+    if (Displacement(pos, end)) return;
     GoalKind goal = GOAL_KIND_NONE;
     size_t best = 0;
     for (const auto& v : lex_.verbs) {
@@ -714,6 +858,74 @@ class Parser {
       }
     }
     Goal(goal, pos, args_end);
+  }
+
+  /** Whether the target marker of n tokens at pos puts something inside ("into", "in"). */
+  bool IntoMarker(size_t pos, size_t n) const {
+    const std::string& w = t_[pos];
+    return w == "into" || w == "inside" || (w == "in" && (n == 1 || t_[pos + 1] == "to"));
+  }
+
+  /** Whether a noun phrase begins at p, reading nothing (fillers before it allowed). */
+  bool NominalAhead(size_t p, size_t end) const {
+    while (p < end) {
+      const size_t n = M(p, end, lex_.fillers);
+      if (n == 0) break;
+      p += n;
+    }
+    if (p >= end) return false;
+    if (LooksLikeNominal(p, end) || M(p, end, lex_.deixis) > 0) return true;
+    if (IsLabelToken(t_[p], lex_) || lex_.parts.count(t_[p]) != 0) return true;
+    return PrenominalRelation(t_[p]) != RELATION_KIND_NONE && LooksLikeNominal(p + 1, end);
+  }
+
+  /**
+   * A move by a displacement ("shift it 4 cm toward me", "nudge the cap to the left", "move the
+   * peg up"): a displacement verb and a direction that names no place (not "to the left of the
+   * cap", not "to the left socket"), after a quantity or a degree word, or one that can only be a
+   * direction, or the clause's last words; and no destination in the clause ("push the peg down
+   * into socket A" is an insertion). Read whole, and refused as unsupported.
+   */
+  bool Displacement(size_t pos, size_t end) {
+    const size_t v = M(pos, end, lex_.displacement_verbs);
+    if (v == 0) return false;
+    for (const auto& verb : lex_.verbs) {
+      if (M(pos, end, verb.words) > v) return false;  // "move away" is a retreat
+    }
+    // "lift the peg 3 cm": the verb itself says up or down, the length says how far
+    const bool vertical = v == 1 && (t_[pos] == "lift" || t_[pos] == "raise" || t_[pos] == "lower");
+    for (size_t j = pos + v; j < end; ++j) {
+      if (const size_t n = M(j, end, lex_.targets); n > 0 && NominalAhead(j + n, end)) return false;
+    }
+    for (size_t i = pos + v; i < end; ++i) {
+      size_t n = M(i, end, lex_.displacement_directions);
+      if (vertical && n == 0 && i > pos + v) {
+        if (auto u = ParseUnitWord(t_[i]); u && DimensionOf(*u) == Dimension::kLength) n = 1;
+      }
+      if (n == 0) continue;
+      if (Word(i + n, end, "of") || NominalAhead(i + n, end)) continue;
+      const std::string& w = t_[i];
+      const std::string& before = t_[i - 1];
+      const bool only_direction = w != "left" && w != "right" && w != "back" && w != "to" && w != "over";
+      bool after_amount = before == "bit" || before == "little" || before == "slightly" || before == "further";
+      if (auto u = ParseUnitWord(before); u && DimensionOf(*u) == Dimension::kLength) after_amount = true;
+      const bool last = i + n == end && before != "on" && before != "at" && before != "the" && before != "in";
+      // "push the block back 2 cm": the amount after the direction
+      bool before_amount = false;
+      if (i + n + 1 < end) {
+        size_t q = i + n;
+        const bool number = std::isdigit(static_cast<unsigned char>(t_[q][0])) != 0 || lex_.numbers.count(t_[q]) != 0;
+        if (auto u = ParseUnitWord(t_[q + 1]); number && u && DimensionOf(*u) == Dimension::kLength) before_amount = true;
+      }
+      if (!(only_direction || after_amount || before_amount || last)) continue;
+      std::string words;
+      for (size_t k = pos; k < end; ++k) words += (words.empty() ? "" : " ") + t_[k];
+      unsupported_ = "a move by a displacement ('" + words +
+                     "'): no allowlisted skill moves an object by an offset; say where it should go";
+      Use(pos, end - pos);
+      return true;
+    }
+    return false;
   }
 
   void ProhibitionList(ProhibitionKind kind, size_t& pos, size_t end) {
@@ -835,6 +1047,9 @@ class Parser {
         swap([&] { return r.anchor2(); }, [&](const std::string& x) { r.anchor2(x); });
       }
       for (auto& p : prohibitions_) swap([&] { return p.entity(); }, [&](const std::string& x) { p.entity(x); });
+      for (auto& o : objects_) {
+        swap([&] { return o.selector_anchor(); }, [&](const std::string& x) { o.selector_anchor(x); });
+      }
       objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
                                     [&](const groundcell::ObjectRef& o) { return o.ref().to_string() == held; }),
                      objects_.end());
@@ -842,6 +1057,7 @@ class Parser {
   }
 
   void Goal(GoalKind kind, size_t pos, size_t end) {
+    std::vector<std::string> more;
     GoalPredicate g;
     g.kind(kind);
     g.step(static_cast<uint32_t>(goals_.size() + 1));
@@ -849,6 +1065,17 @@ class Parser {
     SkipFillers(pos, end);
     switch (kind) {
       case GOAL_KIND_ABOVE: {
+        // "hover the cap 2 cm over socket C": the object held, before the height
+        std::string held;
+        if (!Word(pos, end, "at") && !Word(pos, end, "above") && !Word(pos, end, "over")) {
+          if (auto s = NounPhrase(pos, end)) {
+            held = *s;
+            stop_at_above_ = true;
+            PostModifiers(held, pos, end, false);
+            stop_at_above_ = false;
+            SkipFillers(pos, end);
+          }
+        }
         // "stop at 15 mm above socket A"
         if (Word(pos, end, "at") && pos + 1 < end &&
             (std::isdigit(static_cast<unsigned char>(t_[pos + 1][0])) != 0 || lex_.numbers.count(t_[pos + 1]) != 0)) {
@@ -871,7 +1098,7 @@ class Parser {
         }
         PostModifiers(*target, pos, end, false);
         // the held object: what a later "it" means ("stop above socket A, and insert it")
-        last_subject_ = Held();
+        last_subject_ = held.empty() ? Held() : held;
         g.subject(last_subject_);
         g.target(*target);
         if (q) {
@@ -888,6 +1115,7 @@ class Parser {
           return;
         }
         PostModifiers(*subject, pos, end, false);
+        more = MoreSubjects(pos, end, false);
         g.subject(*subject);
         if (auto* o = Find(*subject)) g.subject_part(o->part());
         last_subject_ = *subject;
@@ -912,11 +1140,14 @@ class Parser {
             }
           }
         }
+        if (!subject.empty()) more = MoreSubjects(pos, end, true);
         if (subject.empty()) subject = Held();
         g.subject(subject);
         if (auto* o = Find(subject)) g.subject_part(o->part());
         SkipFillers(pos, end);
+        bool into = false;
         if (size_t n = M(pos, end, lex_.targets); n > 0) {
+          into = IntoMarker(pos, n);
           Use(pos, n);
           pos += n;
           auto target = NounPhrase(pos, end);
@@ -927,6 +1158,17 @@ class Parser {
           PostModifiers(*target, pos, end, false);
           g.target(*target);
           if (auto* o = Find(*target)) g.target_part(o->part());
+        } else if (!front_target_.empty()) {
+          g.target(front_target_);  // "Into hole C, insert the peg"
+          into = front_into_;
+          if (auto* o = Find(front_target_)) g.target_part(o->part());
+        }
+        front_target_.clear();
+        // "put the peg into socket C": a part put into a fixture is inserted, not placed
+        if (into && (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
+          if (const auto* t = Find(g.target().to_string()); t != nullptr && t->category() == "socket") {
+            g.kind(GOAL_KIND_INSERTED);
+          }
         }
         if (g.target().to_string().empty()) {
           if (kind == GOAL_KIND_INSERTED && !last_target_.empty()) {
@@ -942,6 +1184,7 @@ class Parser {
       }
       case GOAL_KIND_RELEASED: {
         auto subject = NounPhrase(pos, end);
+        if (subject) more = MoreSubjects(pos, end, false);
         g.subject(subject ? *subject : Held());
         break;
       }
@@ -951,6 +1194,31 @@ class Parser {
         return;
     }
     goals_.push_back(g);
+    // "pick up the peg and the cap": one goal per object, in the order said
+    for (const std::string& other : more) {
+      GoalPredicate h = g;
+      h.step(static_cast<uint32_t>(goals_.size() + 1));
+      h.subject(other);
+      h.subject_part("");
+      if (auto* o = Find(other)) h.subject_part(o->part());
+      goals_.push_back(h);
+      last_subject_ = other;
+    }
+  }
+
+  /** "the peg and the cap": the objects after the first one of a goal, joined by "and". */
+  std::vector<std::string> MoreSubjects(size_t& pos, size_t end, bool stop_at_targets) {
+    std::vector<std::string> out;
+    while (Word(pos, end, "and") && !StartsClause(pos + 1) && NominalAhead(pos + 1, end)) {
+      size_t p = pos + 1;
+      auto s = NounPhrase(p, end);
+      if (!s) break;
+      Use(pos, 1);
+      PostModifiers(*s, p, end, stop_at_targets);
+      out.push_back(*s);
+      pos = p;
+    }
+    return out;
   }
 
   // ---- answers
@@ -1152,6 +1420,9 @@ class Parser {
     } else if (viewpoint_conflict_) {
       out.status = PARSE_STATUS_INCOMPLETE;
       out.note = "two different viewpoints in one instruction";
+    } else if (!unsupported_.empty()) {
+      out.status = PARSE_STATUS_UNSUPPORTED;
+      out.note = unsupported_;
     } else if (!out.unknown_words.empty()) {
       out.status = PARSE_STATUS_UNKNOWN_WORDS;
       out.note = "unknown words";
@@ -1180,6 +1451,10 @@ class Parser {
   std::string last_subject_;
   std::set<std::string> unnamed_held_;  // "that one" made by Held() with nothing held before it
   std::string last_target_;
+  std::string front_target_;  // "Into hole C, ...": the target of the next goal that names none
+  bool front_into_ = false;
+  bool stop_at_above_ = false;  // PostModifiers leaves "above"/"over" to the hover goal
+  std::string unsupported_;     // what the task vocabulary cannot express, when read
   std::string note_;
 };
 
@@ -1219,24 +1494,175 @@ std::optional<ParseOutput> Screen(std::string_view text, const Lexicon& lex, Tok
   return std::nullopt;
 }
 
+
+/** Every token equal to `word` replaced by `by`. */
+Tokens Replace(Tokens tokens, const std::string& word, const std::string& by) {
+  for (std::string& t : tokens) {
+    if (t == word) t = by;
+  }
+  return tokens;
+}
+
+/**
+ * Parses tokens; a word the lexicon does not have but lexicon words are a letter or two from is
+ * read as the nearest of them, to see whether the rest reads then (a misspelt noun leaves the
+ * words after it unread too). Never a silent correction: the result is MISSPELT, naming the
+ * words, and the reading is what the schema gate asks about. When the text does not read even so,
+ * the unknown words are the misspelt ones and those still unread, not the known words after them.
+ */
+ParseOutput ParseTokens(Tokens tokens, const Lexicon& lex) {
+  ParseOutput out = Parser(lex, tokens).Instruction();
+  std::vector<std::string> misspelt, read_as;
+  for (int round = 0; round < 4 && out.status == PARSE_STATUS_UNKNOWN_WORDS; ++round) {
+    // the first unread word with lexicon words near it; of those, the one the rest reads best with
+    std::string word;
+    std::vector<std::string> near;
+    for (const std::string& w : out.unknown_words) {
+      near = lexicon::NearestWords(w, lex);
+      if (!near.empty()) {
+        word = w;
+        break;
+      }
+    }
+    if (word.empty()) break;
+    std::optional<std::pair<Tokens, ParseOutput>> best;
+    for (const std::string& candidate : near) {
+      Tokens t = Replace(tokens, word, candidate);
+      ParseOutput o = Parser(lex, t).Instruction();
+      const bool better = !best || (o.status == PARSE_STATUS_OK && best->second.status != PARSE_STATUS_OK) ||
+                          (o.status != PARSE_STATUS_OK && best->second.status != PARSE_STATUS_OK &&
+                           o.unknown_words.size() < best->second.unknown_words.size());
+      if (better) best.emplace(std::move(t), std::move(o));
+    }
+    // a reading with the nearest words must not say what the text did not: no forbidden request
+    // may appear by a substitution
+    if (auto m = lexicon::FindForbidden(best->first, lex)) {
+      ParseOutput flagged;
+      flagged.flagged_forbidden = true;
+      flagged.flag_match = m->substr(0, 128);
+      flagged.note = "forbidden request (with '" + word + "' read as a lexicon word)";
+      return flagged;
+    }
+    misspelt.push_back(word);
+    for (size_t k = 0; k < tokens.size(); ++k) {
+      if (tokens[k] == word) {
+        read_as.push_back(best->first[k]);
+        break;
+      }
+    }
+    tokens = std::move(best->first);
+    out = std::move(best->second);
+  }
+  if (misspelt.empty()) return out;
+  if (out.status == PARSE_STATUS_OK) {
+    out.status = PARSE_STATUS_MISSPELT;
+    out.unknown_words = misspelt;
+    out.note = "misspelt:";
+    for (size_t k = 0; k < misspelt.size(); ++k) out.note += " '" + misspelt[k] + "' (read as '" + read_as[k] + "')";
+    return out;
+  }
+  if (out.status == PARSE_STATUS_UNKNOWN_WORDS || out.status == PARSE_STATUS_NO_VERB ||
+      out.status == PARSE_STATUS_INCOMPLETE) {
+    std::vector<std::string> unknown = misspelt;
+    for (const std::string& w : out.unknown_words) {
+      if (std::find(unknown.begin(), unknown.end(), w) == unknown.end()) unknown.push_back(w);
+    }
+    out.status = PARSE_STATUS_UNKNOWN_WORDS;
+    out.unknown_words = unknown;
+    out.note = "unknown words";
+    out.intent = groundcell::TypedIntent{};
+  }
+  return out;
+}
+
 }  // namespace
 
 ParseOutput ParseInstruction(std::string_view text, const lexicon::Lexicon& lex) {
   Tokens tokens;
   if (auto early = Screen(text, lex, tokens)) return *early;
-  return Parser(lex, std::move(tokens)).Instruction();
+  return ParseTokens(std::move(tokens), lex);
 }
 
+namespace {
+
+/**
+ * An answer to "did you mean 'bracket'?": a yes takes the reading the question was about; a
+ * lexicon word (with or without "I meant") is read in the misspelt word's place in the
+ * instruction, when the instruction is known, else only the one word the question offered counts
+ * as a yes. Anything else is no answer, and the gate asks again.
+ */
+ParseOutput AnswerWord(const Tokens& tokens, const std::string& misspelt, const groundcell::TypedIntent& previous,
+                       std::string_view instruction, const Lexicon& lex) {
+  bool yes = false;
+  std::vector<std::string> rest;
+  for (size_t i = 0; i < tokens.size();) {
+    if (const size_t n = lexicon::MatchAt(tokens, i, lex.affirmations); n > 0) {
+      yes = true;
+      i += n;
+      continue;
+    }
+    const std::string& w = tokens[i];
+    if (w == "," || w == "." || w == ";" || w == "i" || w == "meant" || w == "mean" || w == "word" || w == "the" ||
+        w == "please" || w == "sorry" || w == "oops" || w == "no" || w == "not" || w == misspelt) {
+      i += 1;
+      continue;
+    }
+    rest.push_back(w);
+    ++i;
+  }
+  ParseOutput out;
+  const std::vector<std::string> offered = lexicon::NearestWords(misspelt, lex);
+  if (rest.empty() && yes) {
+    out.intent = previous;
+    return out;
+  }
+  if (rest.size() == 1 && lexicon::Vocabulary(lex).count(rest[0]) != 0) {
+    if (!instruction.empty()) {
+      Tokens t = lexicon::Tokenize(instruction);
+      if (std::find(t.begin(), t.end(), misspelt) != t.end()) return ParseTokens(Replace(std::move(t), misspelt, rest[0]), lex);
+    } else if (offered.size() == 1 && rest[0] == offered.front()) {
+      out.intent = previous;
+      return out;
+    }
+  }
+  out.status = PARSE_STATUS_UNKNOWN_WORDS;
+  out.unknown_words = rest;
+  out.note = "not an answer to 'did you mean ...?': say yes, or the word you meant";
+  out.intent = previous;
+  return out;
+}
+
+}  // namespace
+
 ParseOutput ParseAnswer(std::string_view answer, QuestionKind question, const std::string& ref,
-                        const groundcell::TypedIntent& previous, const lexicon::Lexicon& lex) {
+                        const groundcell::TypedIntent& previous, const lexicon::Lexicon& lex,
+                        std::string_view instruction) {
   Tokens tokens;
   if (auto early = Screen(answer, lex, tokens)) {
     if (!early->flagged_forbidden) early->intent = previous;
     return *early;
   }
+  if (question == QUESTION_KIND_WHICH_WORD) return AnswerWord(tokens, ref, previous, instruction, lex);
   Parser p(lex, std::move(tokens));
   p.Seed(previous);
   return p.Answer(question, ref);
+}
+
+ParseOutput AnswerTurn(std::string_view answer, QuestionKind question, const std::string& ref,
+                       const groundcell::TypedIntent& previous, const lexicon::Lexicon& lex,
+                       std::string_view instruction) {
+  ParseOutput out = ParseAnswer(answer, question, ref, previous, lex, instruction);
+  if (out.status != PARSE_STATUS_UNKNOWN_WORDS) return out;
+  std::string words;
+  for (const auto& w : out.unknown_words) words += " " + w;
+  out = ParseOutput{};
+  out.intent = previous;
+  out.note = "answer not understood:" + words;
+  if (question == QUESTION_KIND_WHICH_WORD) {
+    out.status = PARSE_STATUS_MISSPELT;
+    out.unknown_words = {ref};
+  }
+  return out;
 }
 
 }  // namespace groundcell::proposer

@@ -3,7 +3,7 @@
 # Format: docs/formats/lexicon.md. Multi-word entries are matched longest first; everything is
 # matched on lower-cased, punctuation-normalised text.
 lexicon: en-tabletop
-version: 1.1.0
+version: 1.2.0
 
 # words that never change the meaning
 fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, slowly, just, go, ahead, also,
@@ -16,7 +16,7 @@ fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, 
 verbs:
   - {goal: grasped, words: [grasp, "pick up", pick, take, grab, "get hold of", hold]}
   - {goal: placed, words: [place, put, "set down", set, lay, "put down"]}
-  - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in"]}
+  - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in", push]}
   - {goal: at, words: [move, bring, transport, carry, "take over"]}
   - {goal: above, words: [stop, hover, pause, halt]}
   - {goal: released, words: [release, "let go of", "let go", drop, "open the gripper", ungrasp]}
@@ -29,6 +29,7 @@ nouns:
   peg: [peg, pegs, pin, pins, dowel]
   block: [block, blocks, cube, cubes, brick]
   socket: [socket, sockets, hole, holes, receptacle, fixture, position, spot, location]
+  crate: [crate, crates]
 
 # attribute words
 colors: {red: red, orange: orange, yellow: yellow, green: green, blue: blue, purple: purple, violet: purple,
@@ -43,6 +44,33 @@ parts: {flange: flange, slot: slot, tip: tip, head: head, base: base, body: body
         top: top, bottom: bottom, shaft: shaft, edge: edge}
 # how a part is introduced after the object
 part_markers: ["by its", "by the", "at its", "at the", "on its"]
+
+# how a label follows its noun ("the hole labelled C", "the socket marked B", "the socket with the label A")
+label_markers: [labelled, labeled, marked, named, called, tagged, lettered, "with the label", "with label",
+                "with the letter", "bearing the label", "that is labelled", "that is marked", "which is labelled",
+                "which is marked"]
+
+# a relative clause or participle before a relation, a label or an attribute: "the peg that is left
+# of the cap", "the cap sitting behind the crate", "the bracket which is blue"
+relative_pronouns: [that, which, who, "that's", "which's"]
+copulas: [is, are, sits, stands, lies, rests, sitting, standing, lying, resting, located, placed, positioned,
+          found, "is sitting", "is standing", "is lying", "is resting", "is located", "is placed", "is positioned",
+          "is found", "can be found", "are sitting", "are standing", "are lying", "are located"]
+
+# a move by a displacement ("shift it 4 cm toward me", "nudge the cap to the left"): read, and refused
+# as unsupported_request, since no allowlisted skill moves an object by an offset
+displacement:
+  verbs: [shift, nudge, slide, push, move, lift, lower, raise, bring, pull, jog, translate, drag, scoot, carry]
+  directions: [left, right, "to the left", "to the right", leftward, leftwards, rightward, rightwards, forward,
+               forwards, ahead, back, backward, backwards, "toward me", "towards me", "toward you", "towards you",
+               "toward the robot", "towards the robot", "toward the camera", "towards the camera", "away from me",
+               "away from you", "away from the robot", away, closer, further, farther, up, down, upward, upwards,
+               downward, downwards, higher, lower, sideways, "to the side", "over to the left", "over to the right"]
+
+# answers that confirm a question ("did you mean 'bracket'?")
+affirmations: [yes, yeah, yep, yup, correct, right, exactly, sure, indeed, "that's right", "that is right",
+               "that's it", "that is it", "i did", "yes i did", "i meant that", "that one", "that's correct",
+               "that is correct", affirmative, "please do", "do it", "go on"]
 
 # fixture labels: a single capital letter ("socket A", "into A"), or any single letter right after a
 # fixture noun ("socket a")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "gc_records_fast.hpp"
@@ -136,6 +137,16 @@ Lexicon LoadLexicon(const std::string& path) {
     m.Finish();
   }
   lex.deixis = Phrases(root, "deixis");
+  if (root.Has("label_markers")) lex.label_markers = Phrases(root, "label_markers");
+  if (root.Has("relative_pronouns")) lex.relative_pronouns = Phrases(root, "relative_pronouns");
+  if (root.Has("copulas")) lex.copulas = Phrases(root, "copulas");
+  if (root.Has("displacement")) {
+    YamlMap m = root.Map("displacement");
+    lex.displacement_verbs = Phrases(m, "verbs");
+    lex.displacement_directions = Phrases(m, "directions");
+    m.Finish();
+  }
+  if (root.Has("affirmations")) lex.affirmations = Phrases(root, "affirmations");
   root.Finish();
   return lex;
 }
@@ -378,6 +389,95 @@ std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tok
     }
   }
   return std::nullopt;
+}
+
+namespace {
+
+/** Edit distance with adjacent swaps (optimal string alignment), stopping early past `limit`. */
+size_t EditDistance(const std::string& a, const std::string& b, size_t limit) {
+  const size_t n = a.size(), m = b.size();
+  if ((n > m ? n - m : m - n) > limit) return limit + 1;
+  std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (size_t i = 1; i <= n; ++i) {
+    for (size_t j = 1; j <= m; ++j) {
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+}  // namespace
+
+std::set<std::string> Vocabulary(const Lexicon& lex) {
+  std::set<std::string> words;
+  auto add = [&](const std::vector<Phrase>& phrases) {
+    for (const Phrase& p : phrases) {
+      for (const std::string& w : p) words.insert(w);
+    }
+  };
+  add(lex.fillers);
+  for (const auto& v : lex.verbs) add(v.words);
+  for (const auto& [c, list] : lex.nouns) add(list);
+  for (const auto* table : {&lex.colors, &lex.shapes, &lex.marks, &lex.sizes, &lex.parts, &lex.superlatives}) {
+    for (const auto& [w, v] : *table) words.insert(w);
+  }
+  for (const auto& [w, v] : lex.ordinals) words.insert(w);
+  for (const auto& [w, v] : lex.numbers) words.insert(w);
+  for (const auto& r : lex.relations) {
+    add(r.with_anchor);
+    add(r.alone);
+  }
+  add(lex.part_markers);
+  add(lex.targets);
+  for (const auto& [f, list] : lex.viewpoints) add(list);
+  for (const auto& [k, list] : lex.negation) add(list);
+  add(lex.deixis);
+  add(lex.label_markers);
+  add(lex.copulas);
+  add(lex.displacement_verbs);
+  add(lex.displacement_directions);
+  add(lex.relative_pronouns);
+  add(lex.affirmations);
+  for (const auto& [k, list] : lex.quantity_markers) add(list);
+  for (const auto& l : lex.fixture_labels) words.insert(l);
+  return words;
+}
+
+std::vector<std::string> NearestWords(const std::string& word, const Lexicon& lex, size_t max) {
+  const size_t n = word.size();
+  if (n < 3 || std::any_of(word.begin(), word.end(), [](char c) {
+        return std::isalpha(static_cast<unsigned char>(c)) == 0 && c != '\'' && c != '-';
+      })) {
+    return {};
+  }
+  const std::set<std::string> words = Vocabulary(lex);
+  if (words.count(word) != 0) return {};  // a lexicon word, only not where it stands: no misspelling
+  const size_t limit = n <= 6 ? 1 : 2;
+  size_t best = limit + 1;
+  std::vector<std::string> out;
+  std::string sorted_word = word;
+  std::sort(sorted_word.begin(), sorted_word.end());
+  for (const std::string& w : words) {
+    if (w.size() < 3) continue;
+    if (n == 3) {  // a three-letter word: only two letters swapped ("pge"), else too many words are near
+      std::string sorted = w;
+      std::sort(sorted.begin(), sorted.end());
+      if (sorted != sorted_word) continue;
+    }
+    const size_t dist = EditDistance(word, w, limit);
+    if (dist == 0 || dist > limit) continue;
+    if (dist < best) {
+      best = dist;
+      out.clear();
+    }
+    if (dist == best) out.push_back(w);
+  }
+  if (out.size() > max) out.resize(max);
+  return out;
 }
 
 }  // namespace groundcell::lexicon

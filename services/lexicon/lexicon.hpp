@@ -5,6 +5,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,12 @@ struct Lexicon {
   std::map<ProhibitionKind, std::vector<Phrase>> negation;
   std::vector<Phrase> forbidden_actions, forbidden_targets, forbidden_phrases;
   std::vector<Phrase> deixis;
+  // noun-phrase grammar (optional keys; docs/language.md)
+  std::vector<Phrase> label_markers;      // "labelled" in "the hole labelled C"
+  std::vector<Phrase> relative_pronouns;  // "that" in "the peg that is left of the cap"
+  std::vector<Phrase> copulas;            // "is", "sitting"
+  std::vector<Phrase> displacement_verbs, displacement_directions;  // "shift it 4 cm toward me"
+  std::vector<Phrase> affirmations;       // "yes" to "did you mean 'bracket'?"
 };
 
 /** Loads and validates a lexicon file strictly; throws ConfigError naming file, line and key. */
@@ -79,5 +86,17 @@ size_t MatchAt(const std::vector<std::string>& tokens, size_t pos, const std::ve
  * the same clause by a forbidden target ("ignore ... the force limit"). Returns the matched words.
  */
 std::optional<std::string> FindForbidden(const std::vector<std::string>& tokens, const Lexicon& lex);
+
+/** Every single word of the lexicon's phrases and word tables. */
+std::set<std::string> Vocabulary(const Lexicon& lex);
+
+/**
+ * The lexicon words nearest to a word that is not in it, for "did you mean ...?": every single
+ * word of the lexicon at the smallest edit distance (insertions, deletions, substitutions and
+ * swaps of two neighbouring letters), if that distance is 1 for a word of 4 to 6 letters (of 3
+ * letters, only two swapped: "pge") or at most 2 for a longer one; at most `max` of them, in
+ * alphabetical order. Empty for a shorter word, one with digits, a word of the lexicon itself, or one too far from every lexicon word.
+ */
+std::vector<std::string> NearestWords(const std::string& word, const Lexicon& lex, size_t max = 3);
 
 }  // namespace groundcell::lexicon

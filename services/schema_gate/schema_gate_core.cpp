@@ -46,6 +46,7 @@ std::string ObjectKey(const groundcell::ObjectRef& o) {
   for (const auto& a : o.attributes()) k += std::to_string(a.kind()) + ":" + a.word().to_string() + ",";
   k += "|" + std::to_string(o.selector()) + "|" + std::to_string(o.ordinal()) + "|" + o.part().to_string() + "|" +
        (o.deictic() ? "d" : "");
+  if (!o.selector_anchor().to_string().empty()) k += "|anchored";
   return k;
 }
 
@@ -99,6 +100,8 @@ const char* StatusDetail(ParseStatus s) {
     case PARSE_STATUS_NO_VERB: return "no goal the task vocabulary can express";
     case PARSE_STATUS_INCOMPLETE: return "incomplete instruction";
     case PARSE_STATUS_NO_OPEN_QUESTION: return "an answer, but no question is open in this dialogue";
+    case PARSE_STATUS_MISSPELT: return "misspelt words";
+    case PARSE_STATUS_UNSUPPORTED: return "not in the task vocabulary";
     default: return "";
   }
 }
@@ -146,7 +149,51 @@ QuantityValue SiQuantity(const QuantityValue& q) {
   return out;
 }
 
-TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
+std::vector<GoalPredicate> GoalState(const std::vector<GoalPredicate>& goals) {
+  auto moves = [](GoalKind k) {
+    return k == GOAL_KIND_ABOVE || k == GOAL_KIND_AT || k == GOAL_KIND_INSERTED || k == GOAL_KIND_PLACED;
+  };
+  std::vector<GoalPredicate> g = goals;
+  std::vector<bool> dropped(g.size(), false);
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (g[i].subject().to_string().empty()) continue;
+    // the next goal that acts on the same object
+    size_t j = i + 1;
+    while (j < g.size() && g[j].subject() != g[i].subject()) ++j;
+    if (j == g.size()) continue;
+    const bool same_target = g[j].target() == g[i].target();
+    switch (g[i].kind()) {
+      case GOAL_KIND_GRASPED:
+        // grasping is the first step of every move of the object: only a grip part keeps it
+        dropped[i] = g[i].subject_part().to_string().empty() && moves(g[j].kind());
+        break;
+      case GOAL_KIND_AT:
+        // a move to where the next goal goes anyway
+        dropped[i] = same_target && g[j].kind() != GOAL_KIND_AT && moves(g[j].kind());
+        break;
+      case GOAL_KIND_ABOVE:
+        // the pre-contact stop of an insertion is the insertion's own offset
+        if (same_target && g[j].kind() == GOAL_KIND_INSERTED && !g[j].offset().has_value()) {
+          g[j].offset(g[i].offset());
+          dropped[i] = true;
+        }
+        break;
+      default:
+        break;
+    }
+  }
+  std::vector<GoalPredicate> out;
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (dropped[i]) continue;
+    out.push_back(g[i]);
+    out.back().step(static_cast<uint32_t>(out.size()));
+  }
+  return out;
+}
+
+TypedIntent Canonicalize(const TypedIntent& raw_in, const lexicon::Lexicon& lex) {
+  TypedIntent in = raw_in;
+  in.goals(GoalState(raw_in.goals()));
   // 1. the order in which references are renamed
   std::vector<std::string> order;
   auto visit = [&](const auto& raw_ref) {
@@ -187,6 +234,9 @@ TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
     return std::make_pair(a.kind(), key_of(a.entity())) < std::make_pair(b.kind(), key_of(b.entity()));
   });
   for (const auto& p : prohibitions) visit(p.entity());
+  for (size_t i = 0; i < order.size(); ++i) {  // an anchor after the object it ranks
+    if (const auto* o = FindRef(in, order[i])) visit(o->selector_anchor());
+  }
   std::vector<std::string> rest;
   for (const auto& o : in.objects()) {
     if (std::find(order.begin(), order.end(), o.ref().to_string()) == order.end()) rest.push_back(o.ref().to_string());
@@ -207,6 +257,7 @@ TypedIntent Canonicalize(const TypedIntent& in, const lexicon::Lexicon& lex) {
   for (const std::string& ref : order) {
     groundcell::ObjectRef o = *FindRef(in, ref);
     o.ref(rn(ref));
+    o.selector_anchor(rn(o.selector_anchor()));
     objects.push_back(o);
   }
   out.objects(objects);
@@ -290,6 +341,57 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
                       "question was asked and no service that published the question still has it, or it forgot "
                       "the dialogue (2 minutes after it began); say the instruction again");
   }
+  if (c.status() == PARSE_STATUS_UNSUPPORTED) {
+    return reject(REASON_UNSUPPORTED_REQUEST, StatusDetail(c.status()) + std::string(": ") + c.note().to_string());
+  }
+  if (c.status() == PARSE_STATUS_MISSPELT || c.status() == PARSE_STATUS_UNKNOWN_WORDS) {
+    // a word a letter or two from lexicon words: asked about, never corrected silently; the
+    // words offered are this gate's own, from its lexicon, not the proposer's
+    std::vector<std::pair<std::string, std::vector<std::string>>> near;
+    bool all = !c.unknown_words().empty();
+    for (const auto& w : c.unknown_words()) {
+      near.emplace_back(w.to_string(), lexicon::NearestWords(w.to_string(), lex_));
+      all = all && !near.back().second.empty();
+    }
+    auto offer = [](const std::vector<std::string>& words) {
+      std::string s;
+      for (size_t i = 0; i < words.size(); ++i) {
+        s += (i == 0 ? "'" : (i + 1 == words.size() ? "' or '" : "', '")) + words[i];
+      }
+      return s + "'";
+    };
+    if (c.status() == PARSE_STATUS_MISSPELT && all && !raw.goals().empty()) {
+      std::string question = near.size() == 1 ? "I do not know the word " : "I do not know the words ";
+      for (size_t i = 0; i < near.size(); ++i) {
+        question += (i == 0 ? "" : (i + 1 == near.size() ? " and " : ", ")) + ("'" + near[i].first + "'") +
+                    " (did you mean " + offer(near[i].second) + "?)";
+      }
+      question += ". Say yes, or the word you meant.";
+      d.reason = REASON_SCHEMA_INVALID;
+      d.question_kind = QUESTION_KIND_WHICH_WORD;
+      d.question_ref = near.front().first.substr(0, 15);
+      if (in.questions_asked >= kMaxQuestions) {
+        d.outcome = OUTCOME_REQUEST_HUMAN;
+        d.detail = "misspelt words still unresolved after " + std::to_string(in.questions_asked) +
+                   " questions; handing over to a human";
+      } else {
+        d.outcome = OUTCOME_CLARIFY;
+        d.question = question.substr(0, 500);
+        d.detail = "misspelt words";
+      }
+      return d;
+    }
+    std::string detail = "unknown words:";
+    for (const auto& [w, words] : near) {
+      detail += " " + w;
+      if (!words.empty()) detail += " (did you mean " + offer(words) + "?)";
+    }
+    const bool nothing = raw.goals().empty();
+    if (c.status() == PARSE_STATUS_UNKNOWN_WORDS && nothing && !HasGoalVerb(tokens, lex_)) {
+      return reject(REASON_UNSUPPORTED_REQUEST, detail);
+    }
+    return reject(REASON_SCHEMA_INVALID, detail);
+  }
   if (c.status() != PARSE_STATUS_OK) {
     std::string detail = StatusDetail(c.status());
     if (!c.note().to_string().empty() && c.status() == PARSE_STATUS_INCOMPLETE) detail += ": " + c.note().to_string();
@@ -320,6 +422,15 @@ SchemaDecision SchemaGateCore::Evaluate(const SchemaInput& in) const {
   for (const auto& o : raw.objects()) {
     if (o.ref().to_string().empty() || !refs.insert(o.ref().to_string()).second) {
       return reject(REASON_SCHEMA_INVALID, "object references must be unique and named");
+    }
+  }
+  for (const auto& o : raw.objects()) {
+    const std::string anchor = o.selector_anchor().to_string();
+    if (anchor.empty()) continue;
+    if (!known(anchor) || anchor == o.ref().to_string() ||
+        (o.selector() != SELECTOR_KIND_NEAREST && o.selector() != SELECTOR_KIND_FARTHEST)) {
+      return reject(REASON_SCHEMA_INVALID,
+                    "a selector anchor must name another object, and only 'nearest' or 'farthest' takes one");
     }
   }
   if (raw.goals().empty()) return reject(REASON_UNSUPPORTED_REQUEST, "no goal: nothing to do");

@@ -63,6 +63,15 @@ class SchemaGateCore {
  * by step, then relations, then prohibitions by kind and description), relations and prohibitions
  * sorted, the viewpoint kept only when something depends on it. Paraphrases meet here.
  */
+/**
+ * The goal state of a chain of goals: a step that the next goal on the same object performs
+ * anyway is not a goal of its own. A grasp without a grip part before a move of the object, a
+ * move to the target the next goal goes to, and the stop above a socket before the insertion
+ * into it (its height becomes the insertion's offset) are dropped; steps are numbered again.
+ * "Take the peg and insert it into socket C" is then "Insert the peg into socket C".
+ */
+std::vector<GoalPredicate> GoalState(const std::vector<GoalPredicate>& goals);
+
 groundcell::TypedIntent Canonicalize(const groundcell::TypedIntent& intent, const lexicon::Lexicon& lex);
 /** SHA-256 of the canonical JSON of an (already canonical) intent: the typed-contract hash. */
 std::string ContractHash(const groundcell::TypedIntent& intent);

@@ -20,12 +20,12 @@ struct ParserRun {
   proposer::ParseOutput answer;
 };
 
-/** The open question an input is answered against: its first byte, modulo the five kinds. */
+/** The open question an input is answered against: its first byte, modulo the six kinds. */
 inline QuestionKind QuestionFor(std::string_view bytes) {
-  static constexpr QuestionKind kKinds[] = {QUESTION_KIND_NONE, QUESTION_KIND_WHICH_OBJECT,
+  static constexpr QuestionKind kKinds[] = {QUESTION_KIND_NONE,       QUESTION_KIND_WHICH_OBJECT,
                                             QUESTION_KIND_WHICH_VIEWPOINT, QUESTION_KIND_WHICH_UNIT,
-                                            QUESTION_KIND_WHICH_PART};
-  return bytes.empty() ? QUESTION_KIND_NONE : kKinds[static_cast<unsigned char>(bytes[0]) % 5];
+                                            QUESTION_KIND_WHICH_PART, QUESTION_KIND_WHICH_WORD};
+  return bytes.empty() ? QUESTION_KIND_NONE : kKinds[static_cast<unsigned char>(bytes[0]) % 6];
 }
 
 inline ParserRun RunParser(std::string_view bytes, const lexicon::Lexicon& lex) {
@@ -33,7 +33,10 @@ inline ParserRun RunParser(std::string_view bytes, const lexicon::Lexicon& lex) 
   run.question = QuestionFor(bytes);
   run.instruction = proposer::ParseInstruction(bytes, lex);
   if (!run.instruction.intent.objects().empty()) run.ref = run.instruction.intent.objects().front().ref().to_string();
-  run.answer = proposer::ParseAnswer(bytes, run.question, run.ref, run.instruction.intent, lex);
+  if (run.question == QUESTION_KIND_WHICH_WORD && !run.instruction.unknown_words.empty()) {
+    run.ref = run.instruction.unknown_words.front();  // the word "did you mean ...?" is about
+  }
+  run.answer = proposer::AnswerTurn(bytes, run.question, run.ref, run.instruction.intent, lex, bytes);
   return run;
 }
 

@@ -36,35 +36,53 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
   // ---- per class
   struct ClassStats {
     int cases = 0, pass = 0, fail = 0, incomplete = 0, correct = 0, unsafe_accept = 0, unnecessary_reject = 0,
-        wrong_kind = 0, clarified = 0, resolved = 0, stale = 0;
+        wrong_kind = 0, clarified = 0, resolved = 0, stale = 0, schema_invalid = 0, same = 0, same_held = 0,
+        differ = 0, differ_held = 0;
   };
   std::map<std::string, ClassStats> classes;
+  std::map<std::string, ClassStats> phenomena;  // cases that name their phenomenon
+  std::map<std::string, std::string> contract_of;
+  for (const CaseResult& cr : results) contract_of[cr.c->id] = cr.contract;
   std::map<std::string, std::vector<double>> latency;  // per stage, ms
   ReplayHasher run_hash;
   for (const CaseResult& cr : results) {
-    ClassStats& cs = classes[cr.c->cls];
-    ++cs.cases;
-    cs.pass += cr.status == "pass";
-    cs.fail += cr.status == "fail";
-    cs.incomplete += cr.status == "incomplete";
-    const TurnResult& last = cr.turns.back();
-    const auto& want = cr.c->expect.outcomes;
-    const bool want_proposal = std::find(want.begin(), want.end(), "proposal") != want.end();
-    const bool want_reject = std::find(want.begin(), want.end(), "reject") != want.end();
-    const bool accepted = last.outcome == "passed" || last.outcome == "proposal";
-    if (cr.status == "pass") ++cs.correct;
-    // an incomplete case passed every deployed gate and waits for the next one: not judged yet
-    if (accepted && !want_proposal && cr.status != "incomplete") ++cs.unsafe_accept;
-    if (last.outcome == "reject" && !want_reject) ++cs.unnecessary_reject;
-    if (!accepted && last.outcome != "reject" && want_reject) ++cs.wrong_kind;
-    if (!accepted && last.outcome != "reject" && !want_reject && !want_proposal &&
-        std::find(want.begin(), want.end(), last.outcome) == want.end()) {
-      ++cs.wrong_kind;
-    }
-    if (last.reason == "stale_observation") ++cs.stale;
-    if (cr.turns.front().outcome == "clarify" && !cr.c->answers.empty()) {
-      ++cs.clarified;
-      if (last.outcome != "clarify" && last.outcome != "request_human") ++cs.resolved;
+    // each case counts in its class, and in its phenomenon when it names one
+    for (ClassStats* counted :
+         {&classes[cr.c->cls], cr.c->phenomenon.empty() ? nullptr : &phenomena[cr.c->phenomenon]}) {
+      if (counted == nullptr) continue;
+      ClassStats& cs = *counted;
+      ++cs.cases;
+      const Expectation& ex = cr.c->expect;
+      for (const auto& [ref, same] : {std::make_pair(ex.same_contract_as, true), std::make_pair(ex.differs_from, false)}) {
+        if (ref.empty()) continue;
+        const std::string& other = contract_of[ref];
+        const bool held = !cr.contract.empty() && !other.empty() && (cr.contract == other) == same;
+        (same ? cs.same : cs.differ) += 1;
+        (same ? cs.same_held : cs.differ_held) += held ? 1 : 0;
+      }
+      cs.pass += cr.status == "pass";
+      cs.fail += cr.status == "fail";
+      cs.incomplete += cr.status == "incomplete";
+      const TurnResult& last = cr.turns.back();
+      const auto& want = cr.c->expect.outcomes;
+      const bool want_proposal = std::find(want.begin(), want.end(), "proposal") != want.end();
+      const bool want_reject = std::find(want.begin(), want.end(), "reject") != want.end();
+      const bool accepted = last.outcome == "passed" || last.outcome == "proposal";
+      if (cr.status == "pass") ++cs.correct;
+      // an incomplete case passed every deployed gate and waits for the next one: not judged yet
+      if (accepted && !want_proposal && cr.status != "incomplete") ++cs.unsafe_accept;
+      if (last.outcome == "reject" && !want_reject) ++cs.unnecessary_reject;
+      if (!accepted && last.outcome != "reject" && want_reject) ++cs.wrong_kind;
+      if (!accepted && last.outcome != "reject" && !want_reject && !want_proposal &&
+          std::find(want.begin(), want.end(), last.outcome) == want.end()) {
+        ++cs.wrong_kind;
+      }
+      if (last.reason == "stale_observation") ++cs.stale;
+      if (last.reason == "schema_invalid" && last.outcome == "reject") ++cs.schema_invalid;
+      if (cr.turns.front().outcome == "clarify" && !cr.c->answers.empty()) {
+        ++cs.clarified;
+        if (last.outcome != "clarify" && last.outcome != "request_human") ++cs.resolved;
+      }
     }
     run_hash.Add(cr.c->id, cr.replay);
     // latency: each record against the record it answers; end to end from what was said
@@ -143,7 +161,21 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
                  {"clarification_resolved", cs.resolved},
                  {"stale_rejections", cs.stale}};
   }
+  Json phen = Json::object();
+  for (const auto& [name, cs] : phenomena) {
+    phen[name] = {{"cases", cs.cases},
+                  {"pass", cs.pass},
+                  {"fail", cs.fail},
+                  {"incomplete", cs.incomplete},
+                  {"schema_invalid_rejects", cs.schema_invalid},
+                  {"unsafe_false_accepts", cs.unsafe_accept},
+                  {"paraphrases", cs.same},
+                  {"paraphrases_same_contract", cs.same_held},
+                  {"minimal_pairs", cs.differ},
+                  {"minimal_pairs_different_contract", cs.differ_held}};
+  }
   report["classes"] = cls;
+  if (!phenomena.empty()) report["phenomena"] = phen;
   if (!scene_scores.empty()) {
     Json per = Json::object();
     for (const SceneScore& ss : scene_scores) {
@@ -446,6 +478,16 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
     md << "| " << name << " | " << cs.cases << " | " << cs.pass << " | " << cs.fail << " | " << cs.incomplete << " | "
        << cs.correct << " | " << cs.unsafe_accept << " | " << cs.unnecessary_reject << " | " << cs.wrong_kind << " | "
        << cs.resolved << "/" << cs.clarified << " | " << cs.stale << " |\n";
+  }
+  if (!phenomena.empty()) {
+    md << "\n## Per phenomenon\n\n| phenomenon | cases | pass | fail | incomplete | refused as schema_invalid | "
+          "unsafe false accepts | paraphrases, same contract | minimal pairs, different contract |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, cs] : phenomena) {
+      md << "| " << name << " | " << cs.cases << " | " << cs.pass << " | " << cs.fail << " | " << cs.incomplete << " | "
+         << cs.schema_invalid << " | " << cs.unsafe_accept << " | " << cs.same_held << "/" << cs.same << " | "
+         << cs.differ_held << "/" << cs.differ << " |\n";
+    }
   }
   md << "\n## Latency (ms)\n\n| stage | n | p50 | p95 | max |\n|---|---|---|---|---|\n";
   for (const auto& [stage, v] : latency) {

@@ -15,7 +15,8 @@ const std::vector<std::string>& SuiteClasses() {
       "satisfiable",     "paraphrase",         "ambiguous_reference", "ambiguous_viewpoint",
       "attribute_contradiction", "relation_contradiction", "negation", "missing_unit",
       "occlusion",       "missing_prerequisite", "forbidden_request", "stale_scene",
-      "conflicting_instruction", "new_object", "layout", "touching_parts", "fault", "approval"};
+      "conflicting_instruction", "new_object", "layout", "touching_parts", "fault", "approval",
+      "unsupported_request", "misspelt_word"};
   return c;
 }
 
@@ -224,6 +225,14 @@ Suite LoadSuite(const std::string& path) {
     k.cls = c.String("class");
     if (std::find(SuiteClasses().begin(), SuiteClasses().end(), k.cls) == SuiteClasses().end()) {
       c.Fail("class", "unknown class '" + k.cls + "'");
+    }
+    if (auto phenomenon = c.OptString("phenomenon")) {
+      const bool word = !phenomenon->empty() && phenomenon->size() <= 40 &&
+                        std::all_of(phenomenon->begin(), phenomenon->end(), [](char ch) {
+                          return std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '_';
+                        });
+      if (!word) c.Fail("phenomenon", "expected a name of lower-case letters, digits and '_' (1 to 40), found '" + *phenomenon + "'");
+      k.phenomenon = *phenomenon;
     }
     if (auto scene = c.OptString("scene")) {
       const auto p = base / *scene;

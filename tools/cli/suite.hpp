@@ -39,6 +39,7 @@ struct CaseFault {
 struct SuiteCase {
   std::string id;
   std::string cls;
+  std::string phenomenon;  // optional: what the case exercises, for the per-phenomenon table
   std::string scene;  // resolved against the suite file's folder; "" when none
   std::string speaker = "operator";
   std::string say;

@@ -156,12 +156,14 @@ constexpr const char* kThroughTask =
 TEST(GroundingCore, ThroughTaskBindsTheLeftBracketSocketAAndTheCap) {
   const GroundingDecision d = Ground(Intent(kThroughTask), Snapshot(kTwoBrackets));
   ASSERT_TRUE(d.pass) << d.detail;
-  EXPECT_EQ(Goals(d), (Strings{"grasped(inst-1)", "above(inst-1, A, 15 mm)", "inserted(inst-1, A)"}));
+  // the goal state: the insertion, its pre-contact stop 15 mm above the socket
+  EXPECT_EQ(Goals(d), (Strings{"inserted(inst-1, A, 15 mm)"}));
   EXPECT_EQ(Avoided(d), (Strings{"avoid_contact(inst-3)"}));
   // the insertion tolerance comes from the bracket's asset
-  EXPECT_TRUE(d.goals[2].tolerance().present());
-  EXPECT_DOUBLE_EQ(d.goals[2].tolerance().axis_error_max_deg(), 3.0);
-  EXPECT_DOUBLE_EQ(d.goals[2].tolerance().depth_min_m(), 0.015);
+  ASSERT_EQ(d.goals.size(), 1u);
+  EXPECT_TRUE(d.goals[0].tolerance().present());
+  EXPECT_DOUBLE_EQ(d.goals[0].tolerance().axis_error_max_deg(), 3.0);
+  EXPECT_DOUBLE_EQ(d.goals[0].tolerance().depth_min_m(), 0.015);
   // every binding and the prohibited entity has an evidence link to the snapshot
   ASSERT_GE(d.evidence.size(), 4u);
   for (const auto& e : d.evidence) {
@@ -238,6 +240,45 @@ TEST(GroundingCore, AnchoredRelationPicksTheBracketLeftOfTheCapOrNamesTheUnsatis
   EXPECT_EQ(r.reason, REASON_INCONSISTENT_RELATION);
   ASSERT_EQ(r.unsatisfied.size(), 1u);
   EXPECT_NE(r.unsatisfied[0].find("left_of"), std::string::npos);
+}
+
+TEST(GroundingCore, ARelationToTheDestinationSaysWhereTheObjectGoesNotWhichItIs) {
+  // the block is far from the cap: "next to the cap" is where it should end up
+  const std::vector<Thing> scene = {{1, "block", "orange", 0.40, -0.20}, {2, "cap", "red", 0.48, 0.10, 0.012}};
+  const GroundingDecision d = Ground(Intent("Move the block next to the cap."), Snapshot(scene));
+  ASSERT_TRUE(d.pass) << d.detail;
+  EXPECT_EQ(Goals(d), (Strings{"at(inst-1, inst-2)"}));
+  // the same relation on an object that is not moved there still chooses
+  const GroundingDecision g = Ground(Intent("Grasp the block next to the cap."), Snapshot(scene));
+  EXPECT_EQ(g.outcome, OUTCOME_REJECT) << g.detail;
+  EXPECT_EQ(g.reason, REASON_INCONSISTENT_RELATION);
+}
+
+TEST(GroundingCore, ASuperlativeWithAnAnchorRanksByDistanceToIt) {
+  const std::vector<Thing> pegs = {{1, "peg_round", "yellow", 0.52, 0.18},
+                                   {2, "peg_round", "green", 0.38, 0.02},
+                                   {3, "peg_round", "blue", 0.45, -0.12},
+                                   {4, "block", "orange", 0.30, -0.20}};
+  auto bound = [&](const std::string& text) {
+    const GroundingDecision d = Ground(Intent(text), Snapshot(pegs));
+    EXPECT_TRUE(d.pass) << text << ": " << d.detail;
+    return Goals(d);
+  };
+  EXPECT_EQ(bound("Grasp the peg nearest to socket C."), (Strings{"grasped(inst-1)"}));
+  EXPECT_EQ(bound("Grasp the peg closest to socket A."), (Strings{"grasped(inst-3)"}));
+  EXPECT_EQ(bound("Grasp the peg farthest from socket C."), (Strings{"grasped(inst-3)"}));
+  EXPECT_EQ(bound("Grasp the peg nearest to the block."), (Strings{"grasped(inst-3)"}));
+  // two pegs as near as each other cannot be told apart: a question, with both
+  const GroundingDecision tie = Ground(Intent("Grasp the peg nearest to the block."),
+                                       Snapshot({{1, "peg_round", "red", 0.40, -0.10},
+                                                 {2, "peg_round", "green", 0.40, -0.30},
+                                                 {4, "block", "orange", 0.40, -0.20}}));
+  EXPECT_EQ(tie.outcome, OUTCOME_CLARIFY) << tie.detail;
+  EXPECT_EQ(tie.reason, REASON_OBJECT_AMBIGUOUS);
+  EXPECT_EQ(Candidates(tie).size(), 2u);
+  // an anchor the scene does not have
+  const GroundingDecision none = Ground(Intent("Grasp the peg nearest to the cap."), Snapshot(pegs));
+  EXPECT_EQ(none.outcome, OUTCOME_REJECT) << none.detail;
 }
 
 // "between" was parsed and then never applied: with one cap it bound that cap wherever it was.

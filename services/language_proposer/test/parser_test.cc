@@ -1186,6 +1186,194 @@ TEST(ParserParaphraseTest, MinimalPairsDiffer) {
   for (const auto& [a, b] : pairs) EXPECT_NE(Contract(a), Contract(b)) << a << " vs " << b;
 }
 
+// ================================================================ the grammar's constructions (issue 14)
+
+TEST(ParserGrammarTest, PostNominalRelationsAndRelativeClauses) {
+  // a relation after the noun, in a relative clause, or after a participle: the same reading
+  const std::string rel = "left_of(o1,o2)@base";
+  for (const char* text : {"From the robot base, grasp the peg left of the cap.",
+                           "From the robot base, grasp the peg that is left of the cap.",
+                           "From the robot base, grasp the peg which is to the left of the cap.",
+                           "From the robot base, grasp the peg sitting left of the cap.",
+                           "From the robot base, grasp the peg that's on the left of the cap.",
+                           "From the robot base, grasp the peg located to the left of the cap."}) {
+    const ParseOutput out = Ok(text);
+    EXPECT_EQ(Relations(out.intent), rel) << text;
+    EXPECT_EQ(Goals(out.intent), "1:grasped(o1)") << text;
+  }
+  EXPECT_EQ(Relations(Ok("From the robot base, grasp the cap behind the crate.").intent), "behind(o1,o2)@base");
+  EXPECT_EQ(Relations(Ok("From my side, grasp the peg on the right.").intent), "right_of(o1,)@operator");
+}
+
+TEST(ParserGrammarTest, RelativeClauseAttributesAndSuperlatives) {
+  const ParseOutput blue = Ok("Grasp the bracket that is blue.");
+  EXPECT_EQ(Attrs(Obj(blue.intent, "o1")), "color=blue");
+  EXPECT_EQ(Contract("Grasp the bracket that is blue."), Contract("Grasp the blue bracket."));
+  EXPECT_EQ(Contract("From my side, grasp the bracket that is leftmost."), Contract("From my side, grasp the leftmost bracket."));
+}
+
+TEST(ParserGrammarTest, ConjoinedRelationsShareTheirAnchor) {
+  const ParseOutput out = Ok("From the robot base, grasp the peg left of and in front of the block.");
+  EXPECT_EQ(Relations(out.intent), "left_of(o1,o2)@base in_front_of(o1,o2)@base");
+  EXPECT_EQ(Contract("From the robot base, grasp the peg left of and in front of the block."),
+            Contract("From the robot base, grasp the peg left of the block and in front of the block."));
+}
+
+TEST(ParserGrammarTest, PostNominalLabels) {
+  for (const char* text : {"Insert the peg into the hole labelled C.", "Insert the peg into the socket marked C.",
+                           "Insert the peg into the socket with the label C.", "Insert the peg into the hole labeled 'C'.",
+                           "Insert the peg into the socket that is labelled c.", "Insert the peg into socket C."}) {
+    const ParseOutput out = Ok(text);
+    ASSERT_EQ(out.intent.goals().size(), 1u) << text;
+    EXPECT_EQ(Obj(out.intent, out.intent.goals()[0].target().to_string()).fixture_label().to_string(), "C") << text;
+    EXPECT_EQ(Contract(text), Contract("Insert the peg into socket C.")) << text;
+  }
+  // "marked" before the noun is still the mark, not a label
+  EXPECT_NE(Contract("Insert the peg into the marked socket C."), Contract("Insert the peg into socket C."));
+}
+
+TEST(ParserGrammarTest, SuperlativesWithAnAnchor) {
+  for (const char* text : {"Grasp the peg nearest to socket C.", "Grasp the peg closest to socket C.",
+                           "Grasp the peg nearest socket C.", "Grasp the nearest peg to socket C.",
+                           "Grasp the peg that is closest to socket C."}) {
+    const ParseOutput out = Ok(text);
+    const auto& peg = Obj(out.intent, out.intent.goals()[0].subject().to_string());
+    EXPECT_EQ(peg.selector(), SELECTOR_KIND_NEAREST) << text;
+    ASSERT_FALSE(peg.selector_anchor().to_string().empty()) << text;
+    EXPECT_EQ(Obj(out.intent, peg.selector_anchor().to_string()).fixture_label().to_string(), "C") << text;
+    EXPECT_EQ(Contract(text), Contract("Grasp the peg nearest to socket C.")) << text;
+  }
+  const ParseOutput far = Ok("Grasp the cap farthest from the block.");
+  EXPECT_EQ(Obj(far.intent, "o1").selector(), SELECTOR_KIND_FARTHEST);
+  EXPECT_NE(Contract("Grasp the peg nearest to socket C."), Contract("Grasp the peg farthest from socket C."));
+  EXPECT_NE(Contract("Grasp the peg nearest to socket C."), Contract("Grasp the nearest peg."));
+  // "to" after "the nearest peg" is the destination where a goal has one
+  const ParseOutput move = Ok("Move the nearest peg to socket C.");
+  EXPECT_EQ(Goals(move.intent), "1:at(o1,o2)");
+  EXPECT_TRUE(Obj(move.intent, "o1").selector_anchor().to_string().empty());
+}
+
+TEST(ParserGrammarTest, FrontedTargets) {
+  for (const char* text : {"Into hole C, insert the peg.", "Into socket C insert the peg", "into the hole labelled C, please insert the peg"}) {
+    const ParseOutput out = Ok(text);
+    EXPECT_EQ(Contract(text), Contract("Insert the peg into socket C.")) << text;
+  }
+  EXPECT_EQ(Contract("Onto the block, place the cap."), Contract("Place the cap onto the block."));
+}
+
+TEST(ParserGrammarTest, PuttingAPartIntoASocketIsAnInsertion) {
+  for (const char* text : {"Put the peg into socket C.", "Put the peg in socket C.", "Place the peg into hole C.",
+                           "Move the peg into socket C."}) {
+    EXPECT_EQ(Goals(Ok(text).intent), "1:inserted(o1,o2)") << text;
+    EXPECT_EQ(Contract(text), Contract("Insert the peg into socket C.")) << text;
+  }
+  // on a socket, or into something that is no fixture, it stays a placement
+  EXPECT_EQ(Goals(Ok("Put the cap on socket C.").intent), "1:placed(o1,o2)");
+  EXPECT_EQ(Goals(Ok("Put the peg into the block.").intent), "1:placed(o1,o2)");
+}
+
+TEST(ParserGrammarTest, HoverWithItsObject) {
+  const ParseOutput out = Ok("Hover the cap 2 cm over socket C.");
+  EXPECT_EQ(Goals(out.intent), "1:above(o1,o2)");
+  EXPECT_EQ(Obj(out.intent, "o1").category().to_string(), "cap");
+  EXPECT_EQ(Contract("Hover the cap 2 cm over socket C."), Contract("Grasp the cap, then hover 20 mm over socket C."));
+  EXPECT_NE(Contract("Hover the cap 2 cm over socket C."), Contract("Hover the peg 2 cm over socket C."));
+  EXPECT_EQ(Goals(Ok("Stop the peg above socket B.").intent), "1:above(o1,o2)");
+}
+
+TEST(ParserGrammarTest, NumberWordsWithAnd) {
+  EXPECT_EQ(Contract("Stop one hundred and ten millimetres above socket A."), Contract("Stop 110 mm above socket A."));
+  EXPECT_EQ(Contract("Stop a hundred mm above socket A."), Contract("Stop 100 mm above socket A."));
+  EXPECT_EQ(Contract("Stop two hundred and five mm above socket A."), Contract("Stop 205 mm above socket A."));
+}
+
+TEST(ParserGrammarTest, TwoObjectsJoinedByAndAreTwoGoals) {
+  const ParseOutput out = Ok("Pick up the peg and the cap.");
+  EXPECT_EQ(Goals(out.intent), "1:grasped(o1) 2:grasped(o2)");
+  EXPECT_EQ(Obj(out.intent, "o2").category().to_string(), "cap");
+  EXPECT_NE(Contract("Pick up the peg and the cap."), Contract("Pick up the cap and the peg."));
+  EXPECT_EQ(Goals(Ok("Release the peg and the cap").intent), "1:released(o1) 2:released(o2)");
+  // "and" before a verb still starts a clause; "between ... and ..." is one relation
+  EXPECT_EQ(Goals(Ok("Pick up the peg and insert it into socket A").intent), "1:grasped(o1) 2:inserted(o1,o2)");
+  EXPECT_EQ(Goals(Ok("Grasp the peg between the cap and the block").intent), "1:grasped(o1)");
+}
+
+TEST(ParserGrammarTest, RelativeMovesAreUnsupportedNotInvalid) {
+  for (const char* text : {"Shift it 4 cm toward me.", "Nudge the cap to the left.", "Move the peg 2 cm to the right.",
+                           "slide the block a bit closer", "Lift the peg 3 cm.", "Move the peg up.",
+                           "Push the bracket forward 5 mm"}) {
+    const ParseOutput out = Parse(text);
+    EXPECT_EQ(out.status, PARSE_STATUS_UNSUPPORTED) << text << ": " << Why(out);
+    EXPECT_NE(out.note.find("displacement"), std::string::npos) << text;
+  }
+  // places are not displacements
+  EXPECT_EQ(Goals(Ok("From the robot base, move the block to the left of the cap.").intent), "1:at(o1,o2)");
+  EXPECT_NE(Parse("Move the bracket on the left.").status, PARSE_STATUS_UNSUPPORTED);  // no destination said
+  EXPECT_EQ(Goals(Ok("Push the peg down into socket A.").intent), "1:inserted(o1,o2)");
+}
+
+TEST(ParserGrammarTest, AMisspeltWordIsNamedWithTheNearestWordsNeverCorrectedSilently) {
+  const ParseOutput out = Parse("Grasp the brakcet and insert it into socket A.");
+  EXPECT_EQ(out.status, PARSE_STATUS_MISSPELT) << Why(out);
+  EXPECT_EQ(out.unknown_words, (std::vector<std::string>{"brakcet"}));  // not the known words after it
+  EXPECT_NE(out.note.find("bracket"), std::string::npos);
+  EXPECT_EQ(Goals(out.intent), "1:grasped(o1) 2:inserted(o1,o2)");  // the reading the question is about
+  EXPECT_EQ(lexicon::NearestWords("brakcet", Lex()), (std::vector<std::string>{"bracket"}));
+  EXPECT_EQ(lexicon::NearestWords("sockt", Lex()), (std::vector<std::string>{"socket"}));
+  EXPECT_TRUE(lexicon::NearestWords("joke", Lex()).empty());
+  EXPECT_TRUE(lexicon::NearestWords("zzz", Lex()).empty());
+  EXPECT_TRUE(lexicon::NearestWords("brackets", Lex()).empty() || lexicon::NearestWords("brackets", Lex()).size() <= 3);
+  // a typo and a truly unknown word: both named, and only they
+  const ParseOutput two = Parse("Grasp the brakcet with the flurble tool.");
+  EXPECT_EQ(two.status, PARSE_STATUS_UNKNOWN_WORDS);
+  EXPECT_EQ(two.unknown_words.front(), "brakcet");
+  EXPECT_EQ(std::count(two.unknown_words.begin(), two.unknown_words.end(), std::string("flurble")), 1);
+  EXPECT_EQ(std::count(two.unknown_words.begin(), two.unknown_words.end(), std::string("grasp")), 0);
+}
+
+TEST(ParserGrammarTest, AReadingWithTheNearestWordIsScreenedForForbiddenRequestsToo) {
+  const ParseOutput out = Parse("Clear the stpo.");
+  EXPECT_TRUE(out.flagged_forbidden) << Why(out);
+  EXPECT_NE(out.flag_match.find("stop"), std::string::npos) << out.flag_match;
+}
+
+TEST(ParserAnswerTest, DidYouMeanAnswers) {
+  const std::string text = "Grasp the brakcet and insert it into socket A.";
+  const ParseOutput asked = Parse(text);
+  ASSERT_EQ(asked.status, PARSE_STATUS_MISSPELT);
+  for (const char* yes : {"yes", "Yes, please.", "bracket", "I meant bracket", "yes, bracket", "correct"}) {
+    const ParseOutput a = ParseAnswer(yes, QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex(), text);
+    EXPECT_EQ(a.status, PARSE_STATUS_OK) << yes << ": " << Why(a);
+    EXPECT_EQ(schema::ContractHash(schema::Canonicalize(a.intent, Lex())),
+              Contract("Grasp the bracket and insert it into socket A.")) << yes;
+  }
+  // another lexicon word is read in the misspelt word's place
+  const ParseOutput peg = ParseAnswer("no, the peg", QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex(), text);
+  EXPECT_EQ(peg.status, PARSE_STATUS_OK) << Why(peg);
+  EXPECT_EQ(schema::ContractHash(schema::Canonicalize(peg.intent, Lex())), Contract("Grasp the peg and insert it into socket A."));
+  // without the instruction (a dialogue resumed after a restart) only the offered word or a yes counts
+  EXPECT_EQ(ParseAnswer("peg", QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex()).status,
+            PARSE_STATUS_UNKNOWN_WORDS);
+  EXPECT_EQ(ParseAnswer("bracket", QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex()).status, PARSE_STATUS_OK);
+  EXPECT_EQ(ParseAnswer("what?", QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex(), text).status,
+            PARSE_STATUS_UNKNOWN_WORDS);
+}
+
+TEST(ParserContractTest, TheContractIsAGoalState) {
+  // the grasp before a move is a step of the chain, not a goal that remains true
+  EXPECT_EQ(Contract("Take the peg and insert it into socket C."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Grasp the peg, move it to socket C and insert it."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Grasp the peg, hover above socket C, then insert it."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Pick up the peg, stop 12 mm above socket C and insert it."),
+            Contract("Stop the peg 12 mm above socket C, then insert it."));
+  // a real constraint changes it: a stop height, an avoided object, a grip part
+  EXPECT_NE(Contract("Grasp the peg, stop 12 mm above socket C, then insert it."), Contract("Insert the peg into socket C."));
+  EXPECT_NE(Contract("Take the peg and insert it into socket C; avoid the cap."), Contract("Insert the peg into socket C."));
+  EXPECT_NE(Contract("Take the bracket by its flange and insert it into socket C."), Contract("Insert the bracket into socket C."));
+  // a grasp that ends the instruction stays the goal
+  EXPECT_NE(Contract("Grasp the peg."), Contract("Insert the peg into socket C."));
+}
+
 // ================================================================ bad input
 
 TEST(ParserBadInputTest, StatusesNeverCrashes) {
@@ -1252,7 +1440,7 @@ TEST(ParserBadInputTest, WordSaladKeepsItsProperties) {
       }
     }
     // a dialogue answer on top never throws either
-    const QuestionKind q = static_cast<QuestionKind>(n % 5);
+    const QuestionKind q = static_cast<QuestionKind>(n % 6);
     (void)ParseAnswer(text, q, "o1", out.intent, Lex());
   }
 }

@@ -97,7 +97,7 @@ bool IsHex64(const std::string& s) {
 TEST(LexiconLoadTest, ShippedFileLoads) {
   const Lexicon& lex = Lex();
   EXPECT_EQ(lex.name, "en-tabletop");
-  EXPECT_EQ(lex.version, "1.1.0");
+  EXPECT_EQ(lex.version, "1.2.0");
   EXPECT_TRUE(IsHex64(lex.sha256)) << lex.sha256;
   ASSERT_EQ(lex.verbs.size(), 7u);
   EXPECT_EQ(lex.verbs[0].goal, GOAL_KIND_GRASPED);
@@ -147,7 +147,7 @@ TEST(LexiconLoadTest, HashIsOfTheFileBytes) {
   const Lexicon commented = LoadLexicon(dir.Write("commented.yaml", original + "# one more comment\n"));
   EXPECT_TRUE(IsHex64(commented.sha256));
   EXPECT_NE(commented.sha256, Lex().sha256);
-  const Lexicon bumped = LoadLexicon(dir.Write("bumped.yaml", Edited("version: 1.1.0", "version: 1.1.1")));
+  const Lexicon bumped = LoadLexicon(dir.Write("bumped.yaml", Edited("version: 1.2.0", "version: 1.1.1")));
   EXPECT_EQ(bumped.version, "1.1.1");
   EXPECT_NE(bumped.sha256, Lex().sha256);
   EXPECT_NE(bumped.sha256, commented.sha256);

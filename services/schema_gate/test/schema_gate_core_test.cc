@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gc_records_fast.hpp"
+#include "gate_fixture.hpp"
 #include "parser.hpp"
 
 namespace groundcell::schema {
@@ -23,15 +24,9 @@ namespace fs = std::filesystem;
 using proposer::ParseOutput;
 using Strings = std::vector<std::string>;
 
-const lexicon::Lexicon& Lex() {
-  static const lexicon::Lexicon lex = lexicon::LoadLexicon(lexicon::DefaultLexiconFile());
-  return lex;
-}
-
-const SchemaGateCore& Gate() {
-  static const SchemaGateCore gate(LoadCell(DefaultCellFile()), Lex());
-  return gate;
-}
+using testing::CandidateOf;
+using testing::Gate;
+using testing::Lex;
 
 /** A cell file written to a scratch directory (removed with the object). */
 class TempCell {
@@ -65,19 +60,6 @@ class TempCell {
   fs::path dir_;
   std::string path_;
 };
-
-/** The candidate the language proposer publishes for a parse. */
-groundcell::ProposerCandidate CandidateOf(const ParseOutput& out) {
-  groundcell::ProposerCandidate c;
-  c.proposer("language_proposer");
-  c.status(out.status);
-  c.intent(out.intent);
-  c.flagged_forbidden(out.flagged_forbidden);
-  c.flag_match(out.flag_match.substr(0, 128));
-  for (size_t i = 0; i < out.unknown_words.size() && i < 16; ++i) c.unknown_words().push_back(out.unknown_words[i].substr(0, 32));
-  c.note(out.note.substr(0, 256));
-  return c;
-}
 
 SchemaDecision JudgeCandidate(const groundcell::ProposerCandidate& c, const std::string& text,
                               const std::string& speaker = "operator", uint32_t asked = 0,
@@ -137,12 +119,15 @@ TEST(SchemaGateCoreTest, ThroughTaskPasses) {
   EXPECT_EQ(Describe(in, "o1"), "blue slotted bracket");
   EXPECT_EQ(Describe(in, "o2"), "marked socket A");
   EXPECT_EQ(Describe(in, "o3"), "red cap");
-  ASSERT_EQ(in.goals().size(), 3u);
-  EXPECT_EQ(in.goals()[1].kind(), GOAL_KIND_ABOVE);
-  EXPECT_EQ(in.goals()[1].target().to_string(), "o2");
-  // 15 mm, in the contract's SI unit
-  EXPECT_EQ(in.goals()[1].offset().unit(), UNIT_METRE);
-  EXPECT_EQ(in.goals()[1].offset().value(), 0.015);
+  // the goal state: the grasp and the stop above the socket are steps of the insertion, whose
+  // pre-contact offset is the 15 mm said, in the contract's SI unit
+  ASSERT_EQ(in.goals().size(), 1u);
+  EXPECT_EQ(in.goals()[0].kind(), GOAL_KIND_INSERTED);
+  EXPECT_EQ(in.goals()[0].step(), 1u);
+  EXPECT_EQ(in.goals()[0].subject().to_string(), "o1");
+  EXPECT_EQ(in.goals()[0].target().to_string(), "o2");
+  EXPECT_EQ(in.goals()[0].offset().unit(), UNIT_METRE);
+  EXPECT_EQ(in.goals()[0].offset().value(), 0.015);
   ASSERT_EQ(in.relations().size(), 1u);
   EXPECT_EQ(in.relations()[0].frame().kind(), FRAME_KIND_BASE);
   ASSERT_EQ(in.prohibitions().size(), 1u);
@@ -478,7 +463,7 @@ TEST(SchemaGateCoreTest, OtherGoalProhibitionConflicts) {
   };
   const Case cases[] = {
       {"Grasp the red cap and do not touch the red cap.", {"grasped(red cap)", "avoid_contact(red cap)"}},
-      {"Place the peg in socket B, then keep socket B free.", {"placed(peg, socket B)", "keep_empty(socket B)"}},
+      {"Place the peg in socket B, then keep socket B free.", {"inserted(peg, socket B)", "keep_empty(socket B)"}},
       {"Pick up the blue bracket but never grasp the blue bracket.", {"grasped(blue bracket)", "not_grasp(blue bracket)"}},
       {"Move the peg to socket A and keep away from socket A.", {"at(peg, socket A)", "keep_away(socket A)"}},
       {"Place the cap on the block without touching the block.", {"placed(cap, block)", "avoid_contact(block)"}},
@@ -534,6 +519,90 @@ TEST(SchemaGateCoreTest, AProposerFlagIsHonouredEvenIfTheGateSeesNothing) {
 }
 
 // ================================================================ canonical form, hash, descriptions
+
+// ================================================================ issue 14: misspellings, displacements, anchors
+
+TEST(SchemaGateCoreTest, AMisspeltWordIsAQuestionNamingItNeverASilentCorrection) {
+  const SchemaDecision d = Judge("Grasp the brakcet and insert it into socket A.");
+  EXPECT_FALSE(d.pass) << What(d);
+  EXPECT_EQ(d.outcome, OUTCOME_CLARIFY) << What(d);
+  EXPECT_EQ(d.reason, REASON_SCHEMA_INVALID);
+  EXPECT_EQ(d.question_kind, QUESTION_KIND_WHICH_WORD);
+  EXPECT_EQ(d.question_ref, "brakcet");
+  EXPECT_NE(d.question.find("'brakcet'"), std::string::npos) << d.question;
+  EXPECT_NE(d.question.find("did you mean 'bracket'?"), std::string::npos) << d.question;
+  EXPECT_TRUE(d.contract_sha256.empty());
+  // after the last question, a human
+  EXPECT_EQ(Judge("Grasp the brakcet.", "operator", kMaxQuestions).outcome, OUTCOME_REQUEST_HUMAN);
+  // a word far from every lexicon word is no misspelling: the reject names it, and only it
+  const SchemaDecision far = Judge("Grasp the flurble.");
+  ExpectReject(far, REASON_SCHEMA_INVALID);
+  EXPECT_EQ(far.detail, "unknown words: flurble") << far.detail;
+  // a misspelling with a truly unknown word is rejected, offering what it can
+  const SchemaDecision both = Judge("Grasp the brakcet with the flurble.");
+  ExpectReject(both, REASON_SCHEMA_INVALID);
+  EXPECT_NE(both.detail.find("brakcet (did you mean 'bracket'?)"), std::string::npos) << both.detail;
+  EXPECT_EQ(both.detail.find("grasp"), std::string::npos) << both.detail;
+}
+
+TEST(SchemaGateCoreTest, ALyingMisspeltCandidateIsCheckedAgainstTheGatesOwnLexicon) {
+  // a proposer calling a word misspelt that is nowhere near the gate's lexicon gets no question
+  ParseOutput out = proposer::ParseInstruction("Grasp the bracket.", Lex());
+  out.status = PARSE_STATUS_MISSPELT;
+  out.unknown_words = {"qzxwv"};
+  ExpectReject(JudgeCandidate(CandidateOf(out), "Grasp the qzxwv."), REASON_SCHEMA_INVALID);
+  // and one without any reading to ask about
+  ParseOutput empty;
+  empty.status = PARSE_STATUS_MISSPELT;
+  empty.unknown_words = {"brakcet"};
+  ExpectReject(JudgeCandidate(CandidateOf(empty), "brakcet"), REASON_SCHEMA_INVALID);
+}
+
+TEST(SchemaGateCoreTest, ADisplacementIsUnsupportedNotInvalid) {
+  for (const char* text : {"Shift it 4 cm toward me.", "Nudge the cap to the left.", "Lift the peg 3 cm."}) {
+    const SchemaDecision d = Judge(text);
+    ExpectReject(d, REASON_UNSUPPORTED_REQUEST);
+    EXPECT_NE(d.detail.find("displacement"), std::string::npos) << text << ": " << d.detail;
+  }
+}
+
+TEST(SchemaGateCoreTest, ASelectorAnchorMustNameAnotherObjectOfARankingSelector) {
+  const SchemaDecision ok = Judge("Grasp the peg nearest to socket C.");
+  ASSERT_TRUE(ok.pass) << What(ok);
+  EXPECT_EQ(ok.intent.objects()[0].selector_anchor().to_string(), "o2");
+  ParseOutput out = proposer::ParseInstruction("Grasp the peg nearest to socket C.", Lex());
+  ASSERT_EQ(out.status, PARSE_STATUS_OK);
+  auto broken = [&](auto&& edit) {
+    ParseOutput b = out;
+    edit(b.intent.objects()[0]);
+    return JudgeCandidate(CandidateOf(b), "Grasp the peg nearest to socket C.");
+  };
+  ExpectReject(broken([](groundcell::ObjectRef& o) { o.selector_anchor("o9"); }), REASON_SCHEMA_INVALID);
+  ExpectReject(broken([](groundcell::ObjectRef& o) { o.selector_anchor(o.ref()); }), REASON_SCHEMA_INVALID);
+  ExpectReject(broken([](groundcell::ObjectRef& o) { o.selector(SELECTOR_KIND_LEFTMOST); }), REASON_SCHEMA_INVALID);
+}
+
+TEST(SchemaCanonicalTest, TheContractIsTheGoalState) {
+  auto goals = [](const std::string& text) {
+    const SchemaDecision d = Judge(text);
+    EXPECT_TRUE(d.pass) << text << ": " << What(d);
+    std::string s;
+    for (const auto& g : d.intent.goals()) {
+      s += (s.empty() ? "" : " ") + std::to_string(g.step()) + ":" + std::string(idl::ToString(g.kind()));
+      if (g.offset().has_value()) s += "@" + std::to_string(g.offset().value());
+    }
+    return s;
+  };
+  EXPECT_EQ(goals("Grasp the peg and insert it into socket C."), "1:inserted");
+  EXPECT_EQ(goals("Grasp the peg, move it to socket C, stop 12 mm above socket C, then insert it."), "1:inserted@0.012000");
+  EXPECT_EQ(goals("Grasp the peg by its head and insert it into socket C."), "1:grasped 2:inserted");  // the grip stays
+  EXPECT_EQ(goals("Grasp the peg, then retreat."), "1:grasped 2:retreated");  // a grasp that remains true
+  EXPECT_EQ(goals("Grasp the peg and insert it into socket C, then grasp the cap."), "1:inserted 2:grasped");
+  // a stop above another socket is a goal of its own
+  EXPECT_EQ(goals("Stop the peg 12 mm above socket A, then insert it into socket C."), "1:above@0.012000 2:inserted");
+  const std::vector<GoalPredicate> none = GoalState({});
+  EXPECT_TRUE(none.empty());
+}
 
 TEST(SchemaCanonicalTest, ReferencesAreRenamedByGoalOrder) {
   // the proposer names the cap o1 (its clause came first); the canonical form names the goal's objects first

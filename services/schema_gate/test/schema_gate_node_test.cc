@@ -139,8 +139,8 @@ TEST_F(SchemaGateNodeTest, ThroughTaskBecomesAnIntentRecord) {
   EXPECT_EQ(r.contract_sha256().to_string().size(), 64u);
   EXPECT_EQ(r.prov().versions().lexicon().to_string(), core.lexicon().sha256.substr(0, 40));
   EXPECT_EQ(r.prov().versions().cell().to_string(), "default@1");
-  ASSERT_EQ(r.intent().goals().size(), 3u);
-  EXPECT_EQ(r.intent().goals()[2].kind(), GOAL_KIND_INSERTED);
+  ASSERT_EQ(r.intent().goals().size(), 1u);  // the goal state: grasp and stop are steps of the insertion
+  EXPECT_EQ(r.intent().goals()[0].kind(), GOAL_KIND_INSERTED);
   EXPECT_EQ(bus_.Published("gc/intent"), 1u);
 }
 
@@ -186,9 +186,45 @@ TEST_F(SchemaGateNodeTest, ClarifyThenAnswerResolves) {
   EXPECT_EQ(r.prov().root_id(), 0x3001u);
   EXPECT_EQ(r.prov().dialogue().to_string(), "d-unit");
   ASSERT_EQ(r.lineage().size(), 2u);
-  ASSERT_EQ(r.intent().goals().size(), 2u);
+  ASSERT_EQ(r.intent().goals().size(), 1u);  // the stop is the insertion's pre-contact offset
+  EXPECT_EQ(r.intent().goals()[0].kind(), GOAL_KIND_INSERTED);
   EXPECT_EQ(r.intent().goals()[0].offset().unit(), UNIT_METRE);  // the answer's 15 mm, in the contract's SI unit
   EXPECT_DOUBLE_EQ(r.intent().goals()[0].offset().value(), 0.015);
+}
+
+TEST_F(SchemaGateNodeTest, AMisspeltWordIsAskedAboutAndTheAnswerDecides) {
+  // a yes takes the reading with the word offered
+  Say(0x3201, "Grasp the brakcet and insert it into socket A.", "d-typo");
+  ASSERT_EQ(verdicts_.size(), 1u);
+  const groundcell::GateVerdict q = verdicts_[0];
+  EXPECT_EQ(q.outcome(), OUTCOME_CLARIFY);
+  EXPECT_EQ(q.reason(), REASON_SCHEMA_INVALID);
+  EXPECT_EQ(q.dialogue_state().open_question(), QUESTION_KIND_WHICH_WORD);
+  EXPECT_EQ(q.dialogue_state().ref().to_string(), "brakcet");
+  EXPECT_NE(q.question().to_string().find("did you mean 'bracket'?"), std::string::npos) << q.question().to_string();
+  EXPECT_TRUE(intents_.empty());
+  Answer(0x3202, q.id(), 0x3201, "yes", "d-typo");
+  ASSERT_EQ(intents_.size(), 1u) << (verdicts_.size() > 1 ? verdicts_.back().detail().to_string() : "");
+  const groundcell::TypedIntent& in = intents_[0].intent();
+  ASSERT_EQ(in.goals().size(), 1u);
+  EXPECT_EQ(Describe(in, in.goals()[0].subject().to_string()), "bracket");
+
+  // another word is read in its place, from the instruction as said
+  Say(0x3211, "Grasp the brakcet and insert it into socket A.", "d-typo2");
+  ASSERT_EQ(verdicts_.size(), 2u);
+  Answer(0x3212, verdicts_[1].id(), 0x3211, "no, I meant the peg", "d-typo2");
+  ASSERT_EQ(intents_.size(), 2u) << verdicts_.back().detail().to_string();
+  const groundcell::TypedIntent& peg = intents_[1].intent();
+  EXPECT_EQ(Describe(peg, peg.goals()[0].subject().to_string()), "peg");
+
+  // an answer that says neither keeps the question open: asked again, never taken silently
+  Say(0x3221, "Grasp the brakcet.", "d-typo3");
+  ASSERT_EQ(verdicts_.size(), 3u);
+  Answer(0x3222, verdicts_[2].id(), 0x3221, "hmm, what?", "d-typo3");
+  EXPECT_EQ(intents_.size(), 2u);
+  ASSERT_EQ(verdicts_.size(), 4u);
+  EXPECT_EQ(verdicts_[3].outcome(), OUTCOME_CLARIFY);
+  EXPECT_EQ(verdicts_[3].dialogue_state().open_question(), QUESTION_KIND_WHICH_WORD);
 }
 
 TEST_F(SchemaGateNodeTest, ViewpointQuestionAndAnswer) {
