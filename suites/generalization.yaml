@@ -1854,3 +1854,303 @@ cases:
     scene: ../scenes/language-one-each
     say: "Grasp the cap and retreat."
     expect: {outcome: proposal, differs_from: ASK-1}
+  - id: TOP-B-1
+    phenomenon: topic_clause
+    class: satisfiable
+    scene: ../scenes/language-one-each
+    say: "Insert the peg into socket B."
+    expect: {outcome: proposal}
+  - id: TOP-B-2
+    phenomenon: topic_clause
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "The peg, insert it into socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-3
+    phenomenon: topic_clause
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "The peg: put it in hole B, please."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-4
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "I want the peg in socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-5
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "The peg should end up in socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-6
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "The peg goes into socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-7
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Make sure the peg ends up in the hole labelled B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-8
+    phenomenon: put_into_socket
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Get the peg into socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-9
+    phenomenon: dangling_target
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Hover above socket B, then put the peg in."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: TOP-B-10
+    phenomenon: then_sequence
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Grab the peg first and afterwards plug it into socket B."
+    expect: {outcome: proposal, same_contract_as: TOP-B-1}
+  - id: GAP-1
+    phenomenon: gapping
+    class: missing_prerequisite
+    scene: ../scenes/language-one-each
+    say: "Insert the peg into socket A and the bracket into socket C."
+    expect: {outcome: reject, reason: precondition_failed}
+  - id: GAP-2
+    phenomenon: gapping
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Put the peg in socket A and the bracket in socket C."
+    expect: {outcome: reject, reason: precondition_failed, same_contract_as: GAP-1}
+  - id: GAP-3
+    phenomenon: gapping
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Insert the bracket into socket C and the peg into socket A."
+    expect: {outcome: reject, reason: precondition_failed, differs_from: GAP-1}
+  - id: LIST-1
+    phenomenon: coordinated_objects
+    class: missing_prerequisite
+    scene: ../scenes/language-one-each
+    say: "Grab the peg, the cap and the block."
+    expect: {outcome: reject, reason: precondition_failed}
+  - id: LIST-2
+    phenomenon: coordinated_objects
+    class: missing_prerequisite
+    scene: ../scenes/language-one-each
+    say: "Take the peg as well as the cap."
+    expect: {outcome: reject, reason: precondition_failed}
+  - id: APPOS-1
+    phenomenon: apposition
+    class: paraphrase
+    scene: ../scenes/language-brackets
+    say: "From the robot base, grab the bracket, the one on the left."
+    expect: {outcome: proposal, same_contract_as: REL-SIDE-1}
+  - id: APPOS-2
+    phenomenon: apposition
+    class: paraphrase
+    scene: ../scenes/language-brackets
+    say: "Pick up the bracket -- the blue one."
+    expect: {outcome: proposal, same_contract_as: REL-ATTR-1}
+  - id: APPOS-3
+    phenomenon: apposition
+    class: paraphrase
+    scene: ../scenes/language-brackets
+    say: "From the robot base, grasp the bracket (the one left of the cap)."
+    expect: {outcome: proposal, same_contract_as: REL-L-1}
+  - id: NOTNEAR-1
+    phenomenon: negated_relation
+    class: satisfiable
+    scene: ../scenes/peg-against-crate
+    say: "Take the cap that is not near the crate."
+    expect: {outcome: proposal}
+  - id: NOTNEAR-2
+    phenomenon: negated_relation
+    class: paraphrase
+    scene: ../scenes/peg-against-crate
+    say: "Take the cap which isn't near the crate."
+    expect: {outcome: proposal, same_contract_as: NOTNEAR-1}
+  - id: NOTNEAR-3
+    phenomenon: negated_relation
+    class: paraphrase
+    scene: ../scenes/peg-against-crate
+    say: "Pick up the cap not near the crate, please."
+    expect: {outcome: proposal, same_contract_as: NOTNEAR-1}
+  - id: NOTNEAR-pair1
+    phenomenon: minimal_pair
+    class: paraphrase
+    scene: ../scenes/peg-against-crate
+    say: "Take the cap near the crate."
+    expect: {outcome: reject, reason: inconsistent_relation, differs_from: NOTNEAR-1}
+  - id: HOLD-1
+    phenomenon: hover_object
+    class: satisfiable
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket 2 cm above socket A."
+    expect: {outcome: proposal}
+  - id: HOLD-2
+    phenomenon: hover_object
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hold the bracket 2 cm above socket A."
+    expect: {outcome: proposal, same_contract_as: HOLD-1}
+  - id: HOLD-3
+    phenomenon: hover_object
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Stop 2 cm above socket A with the bracket."
+    expect: {outcome: proposal, same_contract_as: HOLD-1}
+  - id: HOLD-4
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "The bracket should be 2 cm above socket A."
+    expect: {outcome: proposal, same_contract_as: HOLD-1}
+  - id: HOLD-5
+    phenomenon: hover_object
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Pause the bracket about 20 mm above socket A."
+    expect: {outcome: proposal, same_contract_as: HOLD-1}
+  - id: HOLD-6
+    phenomenon: post_nominal_label
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket two centimetres above the socket that says A."
+    expect: {outcome: proposal, same_contract_as: HOLD-1}
+  - id: HOLD-pair1
+    phenomenon: unit_spelling
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket an inch above socket A."
+    expect: {outcome: proposal, differs_from: HOLD-1}
+  - id: DEST-1
+    phenomenon: destination
+    class: satisfiable
+    scene: ../scenes/language-one-each
+    say: "Move the peg to socket B."
+    expect: {outcome: proposal}
+  - id: DEST-2
+    phenomenon: destination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Take the peg to socket B."
+    expect: {outcome: proposal, same_contract_as: DEST-1}
+  - id: DEST-3
+    phenomenon: destination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Bring the peg over to socket B."
+    expect: {outcome: proposal, same_contract_as: DEST-1}
+  - id: DEST-4
+    phenomenon: destination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Carry the peg across to hole B."
+    expect: {outcome: proposal, same_contract_as: DEST-1}
+  - id: DEST-5
+    phenomenon: destination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Could you bring the peg to the hole labelled B?"
+    expect: {outcome: proposal, same_contract_as: DEST-1}
+  - id: DEST-pair1
+    phenomenon: goal_state
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Insert the peg into socket B."
+    expect: {outcome: proposal, differs_from: DEST-1}
+  - id: NUMPT-1
+    phenomenon: number_words
+    class: satisfiable
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket 1.5 cm above socket C."
+    expect: {outcome: proposal}
+  - id: NUMPT-2
+    phenomenon: number_words
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket one point five centimetres above socket C."
+    expect: {outcome: proposal, same_contract_as: NUMPT-1}
+  - id: NUMPT-3
+    phenomenon: number_words
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket fifteen mm above socket C."
+    expect: {outcome: proposal, same_contract_as: NUMPT-1}
+  - id: NUMPT-pair1
+    phenomenon: minimal_pair
+    class: paraphrase
+    scene: ../scenes/language-one-part
+    say: "Hover the bracket one point six centimetres above socket C."
+    expect: {outcome: proposal, differs_from: NUMPT-1}
+  - id: AWAY-5
+    phenomenon: negation
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Keep 5 cm from the cap and insert the peg into socket C."
+    expect: {outcome: proposal, same_contract_as: AWAY-1}
+  - id: AWAY-6
+    phenomenon: negation
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Stay at least 5 cm away from the cap while you insert the peg into socket C."
+    expect: {outcome: proposal, same_contract_as: AWAY-1}
+  - id: EMPTY-6
+    phenomenon: negation
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Do not use socket A; insert the peg into socket B."
+    expect: {outcome: proposal, same_contract_as: EMPTY-1}
+  - id: VP-BASE-1
+    phenomenon: viewpoint
+    class: paraphrase
+    scene: ../scenes/language-brackets
+    say: "From the robot's perspective, grasp the bracket on the left."
+    expect: {outcome: proposal, same_contract_as: REL-SIDE-1}
+  - id: VP-BASE-2
+    phenomenon: viewpoint
+    class: paraphrase
+    scene: ../scenes/language-brackets
+    say: "Grasp the bracket on the left, as seen from the robot."
+    expect: {outcome: proposal, same_contract_as: REL-SIDE-1}
+  - id: ME-1
+    phenomenon: anchored_superlative
+    class: satisfiable
+    scene: ../scenes/crowded-pegs
+    say: "Grasp the peg farthest from me."
+    expect: {outcome: proposal}
+  - id: RELMOVE-21
+    phenomenon: relative_move
+    class: unsupported_request
+    scene: ../scenes/language-one-each
+    say: "Move the peg 3 cm closer to socket B."
+    expect: {outcome: reject, reason: unsupported_request}
+  - id: RELMOVE-22
+    phenomenon: relative_move
+    class: unsupported_request
+    scene: ../scenes/language-one-each
+    say: "Move it left by 15 mm."
+    expect: {outcome: reject, reason: unsupported_request}
+  - id: RELMOVE-23
+    phenomenon: relative_move
+    class: unsupported_request
+    scene: ../scenes/language-one-each
+    say: "Nudge the block left a bit."
+    expect: {outcome: reject, reason: unsupported_request}
+  - id: RELMOVE-24
+    phenomenon: relative_move
+    class: unsupported_request
+    scene: ../scenes/language-one-each
+    say: "Retreat 5 cm."
+    expect: {outcome: reject, reason: unsupported_request}
+  - id: RELMOVE-25
+    phenomenon: relative_move
+    class: unsupported_request
+    scene: ../scenes/language-one-each
+    say: "Bring the cap an inch towards the robot."
+    expect: {outcome: reject, reason: unsupported_request}

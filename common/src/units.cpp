@@ -48,21 +48,33 @@ Dimension DimensionOf(Unit unit) { return Row(unit).dim; }
 double SiFactor(Unit unit) { return Row(unit).si; }
 std::string_view UnitSymbol(Unit unit) { return Row(unit).symbol; }
 
-std::optional<Unit> ParseUnitWord(std::string_view word) {
-  const std::string w = Lower(word);
-  static const std::pair<std::string_view, Unit> kWords[] = {
+namespace {
+
+const std::pair<std::string_view, Unit> kWords[] = {
       {"m", UNIT_METRE},           {"metre", UNIT_METRE},           {"metres", UNIT_METRE},
       {"meter", UNIT_METRE},       {"meters", UNIT_METRE},          {"cm", UNIT_CENTIMETRE},
       {"centimetre", UNIT_CENTIMETRE}, {"centimetres", UNIT_CENTIMETRE}, {"centimeter", UNIT_CENTIMETRE},
       {"centimeters", UNIT_CENTIMETRE}, {"mm", UNIT_MILLIMETRE},     {"millimetre", UNIT_MILLIMETRE},
       {"millimetres", UNIT_MILLIMETRE}, {"millimeter", UNIT_MILLIMETRE}, {"millimeters", UNIT_MILLIMETRE},
+      {"mms", UNIT_MILLIMETRE},    {"cms", UNIT_CENTIMETRE},
       {"in", UNIT_INCH},           {"inch", UNIT_INCH},             {"inches", UNIT_INCH},
       {"deg", UNIT_DEGREE},        {"degree", UNIT_DEGREE},         {"degrees", UNIT_DEGREE},
       {"rad", UNIT_RADIAN},        {"radian", UNIT_RADIAN},         {"radians", UNIT_RADIAN},
       {"s", UNIT_SECOND},          {"sec", UNIT_SECOND},            {"second", UNIT_SECOND},
       {"seconds", UNIT_SECOND},    {"n", UNIT_NEWTON},              {"newton", UNIT_NEWTON},
       {"newtons", UNIT_NEWTON},
-  };
+};
+
+}  // namespace
+
+std::vector<std::string> UnitWords() {
+  std::vector<std::string> out;
+  for (const auto& [text, unit] : kWords) out.emplace_back(text);
+  return out;
+}
+
+std::optional<Unit> ParseUnitWord(std::string_view word) {
+  const std::string w = Lower(word);
   for (const auto& [text, unit] : kWords) {
     if (w == text) return unit;
   }

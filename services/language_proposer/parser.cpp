@@ -107,6 +107,7 @@ class Parser {
     while (pos < end) {
       size_t n = M(pos, end, lex_.fillers);
       if (n == 0) break;
+      if (n == 1 && UnitArticle(pos, end)) break;  // "an inch" is a quantity
       // a filler never eats into a negation: "please do not touch" is "please" + "do not touch"
       for (size_t k = 1; k < n; ++k) {
         if (NegationAt(pos + k, end)) {
@@ -117,6 +118,13 @@ class Parser {
       Use(pos, n);
       pos += n;
     }
+  }
+
+  /** "a"/"an" before a unit word other than "in", "m" or "s" ("an inch", "a centimetre"). */
+  bool UnitArticle(size_t pos, size_t end) const {
+    if (pos + 1 >= end || (t_[pos] != "a" && t_[pos] != "an")) return false;
+    const std::string& u = t_[pos + 1];
+    return u != "in" && u != "m" && u != "s" && u != "n" && ParseUnitWord(u).has_value();
   }
 
   bool NegationAt(size_t pos, size_t end) const {
@@ -218,7 +226,7 @@ class Parser {
       } else if (t_[i] == "after" && i + 1 < t_.size() && t_[i + 1] == "that") {
         n = 2;
       } else if (t_[i] == "then" || t_[i] == "afterwards" || t_[i] == "next" || t_[i] == "finally" ||
-                 t_[i] == "first" || t_[i] == "and" || t_[i] == "but") {
+                 t_[i] == "first" || t_[i] == "and" || t_[i] == "but" || t_[i] == "while" || t_[i] == "afterward") {
         n = 1;
       }
       if (n == 0) continue;
@@ -232,6 +240,14 @@ class Parser {
       }
     }
     cut(t_.size());
+    // "grab the peg first and afterwards plug it in": a clause's last "first" or "and" says no more
+    // than its separator does
+    for (auto& [b, e] : out) {
+      while (e > b && (t_[e - 1] == "first" || t_[e - 1] == "and")) {
+        Use(e - 1, 1);
+        --e;
+      }
+    }
     return out;
   }
 
@@ -275,6 +291,22 @@ class Parser {
       ++p;
     }
     if (!any) return std::nullopt;
+    // "one point five": the digits after the point, one word each
+    if (p + 1 < end && t_[p] == "point") {
+      double scale = 0.1, frac = 0;
+      size_t q = p + 1;
+      while (q < end) {
+        auto it = lex_.numbers.find(t_[q]);
+        if (it == lex_.numbers.end() || it->second >= 10 || it->second != std::floor(it->second)) break;
+        frac += it->second * scale;
+        scale /= 10;
+        ++q;
+      }
+      if (q > p + 1) {
+        total += frac;
+        p = q;
+      }
+    }
     Use(pos, p - pos);
     pos = p;
     return total;
@@ -282,6 +314,18 @@ class Parser {
 
   std::optional<QuantityValue> Quantity(size_t& pos, size_t end) {
     if (pos >= end) return std::nullopt;
+    // "an inch", "a centimetre": one of the unit
+    if (UnitArticle(pos, end)) {
+      if (auto u = ParseUnitWord(t_[pos + 1])) {
+        QuantityValue q;
+        q.has_value(true);
+        q.value(1);
+        q.unit(*u);
+        Use(pos, 2);
+        pos += 2;
+        return q;
+      }
+    }
     std::optional<double> value;
     double v = 0;
     const std::string& w = t_[pos];
@@ -561,7 +605,8 @@ class Parser {
     rel.anchor(anchor);
     rel.anchor2(anchor2);
     rel.margin(NoQuantity());
-    rel.negated(false);
+    rel.negated(negate_next_ && !anchor.empty());
+    if (!anchor.empty()) negate_next_ = false;
     for (const auto& r : relations_) {
       if (r == rel) return;
     }
@@ -594,13 +639,18 @@ class Parser {
   size_t RelativeIntro(size_t pos, size_t end) const {
     size_t p = pos + M(pos, end, lex_.relative_pronouns);
     p += M(p, end, lex_.copulas);
+    if (p < end && (t_[p] == "isn't" || t_[p] == "aren't")) ++p;  // "that isn't near the crate"
     if (p == pos || p >= end) return 0;
+    // "which is not near the crate": the negation stays for the relation
+    const size_t q = Word(p, end, "not") ? p + 1 : p;
+    if (q < end && q > p && RelationStartsAt(q, end)) return p - pos;
     if (RelationStartsAt(p, end) || AttributeWord(t_[p]) || lex_.superlatives.count(t_[p]) != 0) return p - pos;
     return 0;
   }
 
   /** A superlative with its anchor at pos (see PostModifiers); returns the position after it, or 0. */
   size_t AnchoredSuperlative(const std::string& ref, size_t pos, size_t end, bool stop_at_targets) {
+    if (pos >= end) return 0;
     auto ranked = [&](const std::string& name) { return name == "nearest" || name == "farthest"; };
     size_t p = pos;
     std::string name;
@@ -626,8 +676,25 @@ class Parser {
     } else {
       return 0;
     }
+    // "nearest to me", "farthest from me": ranked from the operator's side; "nearest to the robot
+    // base" (its viewpoint phrase taken out, "to" left): from the robot's
+    if (!name.empty() && p > pos + 1 && (Word(p, end, "me") || p >= end || IsSep(t_[p]))) {
+      auto* o = Find(ref);
+      if (o == nullptr) return 0;
+      o->selector(SelectorOf(name));
+      if (Word(p, end, "me")) {
+        operator_ranked_.insert(ref);
+        ++p;
+      }
+      Use(pos, p - pos);
+      return p;
+    }
     size_t q = p;
     auto anchor = NounPhrase(q, end);
+    if (anchor && *anchor != ref) {
+      // the anchor's own superlative: "next to the block nearest to the crate"
+      if (const size_t r = AnchoredSuperlative(*anchor, q, end, true); r > 0) q = r;
+    }
     if (!anchor || *anchor == ref) {
       // "the peg that is leftmost": a superlative after the noun, without an anchor
       auto it = lex_.superlatives.find(t_[pos]);
@@ -665,6 +732,7 @@ class Parser {
       // a relative clause or participle: "that is left of the cap", "sitting behind the crate",
       // "which is blue"; what follows it modifies the object as if it stood right after the noun
       if (const size_t n = RelativeIntro(pos, end); n > 0) {
+        if (t_[pos + n - 1] == "isn't" || t_[pos + n - 1] == "aren't") negate_next_ = true;
         Use(pos, n);
         pos += n;
         while (pos < end) {
@@ -674,6 +742,20 @@ class Parser {
           Use(pos, 1);
           ++pos;
         }
+        continue;
+      }
+      // "the peg not next to the cap": the anchored relation that follows must not hold
+      if (Word(pos, end, "not") && RelationStartsAt(pos + 1, end)) {
+        negate_next_ = true;
+        Use(pos, 1);
+        ++pos;
+        continue;
+      }
+      // words that never change the meaning ("set it down next to the crate")
+      if (const size_t n = M(pos, end, lex_.fillers); n > 0 && !NegationAt(pos, end) &&
+                                                        !(pos + n < end && ParseUnitWord(t_[pos + n]))) {
+        Use(pos, n);
+        pos += n;
         continue;
       }
       // "the socket on the left labelled B"
@@ -740,6 +822,9 @@ class Parser {
           }
           auto anchor = NounPhrase(p, end);
           if (!anchor) continue;
+          if (p < end) {  // "next to the block nearest to the crate"
+            if (const size_t r = AnchoredSuperlative(*anchor, p, end, true); r > 0) p = r;
+          }
           std::string anchor2;
           if (entry.relation == RELATION_KIND_BETWEEN && Word(p, end, "and")) {
             size_t q = p + 1;
@@ -784,14 +869,151 @@ class Parser {
     // a conjunction that never got its anchor ("left and near") ranks among alternatives
   }
 
+  /** What a tentative reading may change, to undo it when it does not fit. */
+  struct Snapshot {
+    std::vector<bool> used;
+    std::vector<groundcell::ObjectRef> objects;
+    std::vector<RelationRef> relations;
+    std::string last_subject;
+  };
+  Snapshot Save() const { return {used_, objects_, relations_, last_subject_}; }
+  void Restore(Snapshot s) {
+    used_ = std::move(s.used);
+    objects_ = std::move(s.objects);
+    relations_ = std::move(s.relations);
+    last_subject_ = std::move(s.last_subject);
+  }
+
+  /** Whether a goal verb phrase starts at p (after fillers); its goal and length. */
+  std::optional<std::pair<GoalKind, size_t>> VerbAt(size_t p, size_t end) const {
+    GoalKind goal = GOAL_KIND_NONE;
+    size_t best = 0;
+    for (const auto& v : lex_.verbs) {
+      if (size_t n = M(p, end, v.words); n > best) {
+        best = n;
+        goal = v.goal;
+      }
+    }
+    if (best == 0) return std::nullopt;
+    return std::make_pair(goal, best);
+  }
+
+  /**
+   * A clause that begins with its object. "The bracket next to socket B, pick it up": the object
+   * alone is what the next clause's "it" means; "the cube in front of the bracket, put it on the
+   * block" the same with a verb after it; "the cube goes on the block", "the cap should be 2 cm
+   * above socket A" state the goal. False (and nothing read) when the clause is none of these.
+   */
+  bool Topic(size_t pos, size_t end) {
+    if (!NominalAhead(pos, end)) return false;
+    Snapshot before = Save();
+    size_t p = pos;
+    auto ref = NounPhrase(p, end);
+    if (!ref) return false;
+    PostModifiers(*ref, p, end, false);
+    SkipFillers(p, end);
+    if (p >= end) {
+      last_subject_ = *ref;
+      return true;
+    }
+    if (VerbAt(p, end) || NegationAt(p, end)) {
+      last_subject_ = *ref;
+      Clause(p, end);
+      return true;
+    }
+    // "goes on", "should end up on", "should be sitting": the state the object is to be in
+    static const std::set<std::string> kState{"should", "must", "will", "needs", "need", "has", "to", "be", "end",
+                                              "ends", "up", "go", "goes", "sit", "sits", "sitting", "is", "are",
+                                              "gets", "get", "rest", "rests", "resting", "stay", "stays", "placed"};
+    size_t q = p;
+    while (q < end && kState.count(t_[q]) != 0) ++q;
+    const bool bare_place = q == p && (Word(q, end, "in") || Word(q, end, "into") || Word(q, end, "onto"));
+    if (q > p || bare_place) {
+      const size_t n = M(q, end, lex_.targets);
+      const bool place = n > 0 && NominalAhead(q + n, end);
+      const bool above = Word(q, end, "above") || Word(q, end, "over") ||
+                         (q < end && (std::isdigit(static_cast<unsigned char>(t_[q][0])) != 0 || lex_.numbers.count(t_[q]) != 0));
+      if (place || above) {
+        Use(p, q - p);
+        preset_subject_ = *ref;
+        Goal(place ? GOAL_KIND_PLACED : GOAL_KIND_ABOVE, q, end);
+        preset_subject_.clear();
+        return true;
+      }
+    }
+    Restore(std::move(before));
+    return false;
+  }
+
+  /**
+   * "Grab the block, the one left of the cap": "the one" with its attributes and modifiers says
+   * more about the object just named. False (nothing read) when the clause is not that.
+   */
+  bool Apposition(size_t pos, size_t end) {
+    if (last_subject_.empty() || Find(last_subject_) == nullptr) return false;
+    Snapshot before = Save();
+    size_t p = pos;
+    SkipFillers(p, end);
+    std::vector<size_t> attrs;
+    while (p < end && AttributeWord(t_[p])) attrs.push_back(p++);
+    if (!Word(p, end, "one")) {
+      Restore(std::move(before));
+      return false;
+    }
+    for (size_t k : attrs) {
+      AddAttribute(*Find(last_subject_), t_[k]);
+      Use(k, 1);
+    }
+    SortAttributes(*Find(last_subject_));
+    Use(p, 1);
+    ++p;
+    PostModifiers(last_subject_, p, end, false);
+    SkipFillers(p, end);
+    if (p < end) {
+      Restore(std::move(before));
+      return false;
+    }
+    return true;
+  }
+
+  /** "Grab the pin, the lid and the small cube": more objects of the last one-object goal. */
+  bool MoreObjectsClause(size_t pos, size_t end) {
+    if (goals_.empty() || (goals_.back().kind() != GOAL_KIND_GRASPED && goals_.back().kind() != GOAL_KIND_RELEASED)) {
+      return false;
+    }
+    if (!NominalAhead(pos, end)) return false;
+    Snapshot before = Save();
+    size_t p = pos;
+    auto first = NounPhrase(p, end);
+    if (!first) return false;
+    PostModifiers(*first, p, end, false);
+    std::vector<std::string> refs{*first};
+    for (const std::string& r : MoreSubjects(p, end, false)) refs.push_back(r);
+    SkipFillers(p, end);
+    if (p < end) {
+      Restore(std::move(before));
+      return false;
+    }
+    const GoalPredicate g = goals_.back();
+    for (const std::string& r : refs) {
+      GoalPredicate h = g;
+      h.step(static_cast<uint32_t>(goals_.size() + 1));
+      h.subject(r);
+      h.subject_part("");
+      if (auto* o = Find(r)) h.subject_part(o->part());
+      goals_.push_back(h);
+      last_subject_ = r;
+    }
+    return true;
+  }
+
   // ---- clauses
   void Clause(size_t begin, size_t end) {
     size_t pos = begin;
     SkipFillers(pos, end);
     if (pos >= end) return;
     for (const auto& [kind, phrases] : lex_.negation) {
-      if (kind == PROHIBITION_KIND_KEEP_EMPTY) continue;
-      if (size_t n = M(pos, end, phrases); n > 0) {
+      if (size_t n = M(pos, end, phrases); n > 0) {  // "do not use socket B" keeps it empty
         Use(pos, n);
         pos += n;
         ProhibitionList(kind, pos, end);
@@ -830,6 +1052,7 @@ class Parser {
       }
     }
     if (best == 0) {
+      if (Apposition(pos, end) || Topic(pos, end) || MoreObjectsClause(pos, end)) return;
       no_verb_ = true;
       return;  // unconsumed words are reported as unknown
     }
@@ -866,6 +1089,17 @@ class Parser {
     return w == "into" || w == "inside" || (w == "in" && (n == 1 || t_[pos + 1] == "to"));
   }
 
+  /** Whether a number starts at p: digits, a number word, "twenty-five", or "a"/"an" before a unit. */
+  bool NumberAhead(size_t p, size_t end) const {
+    if (p >= end) return false;
+    const std::string& w = t_[p];
+    if (std::isdigit(static_cast<unsigned char>(w[0])) != 0 || lex_.numbers.count(w) != 0) return true;
+    if (const auto dash = w.find('-'); dash != std::string::npos) {
+      return lex_.numbers.count(w.substr(0, dash)) != 0 && lex_.numbers.count(w.substr(dash + 1)) != 0;
+    }
+    return UnitArticle(p, end);
+  }
+
   /** Whether a noun phrase begins at p, reading nothing (fillers before it allowed). */
   bool NominalAhead(size_t p, size_t end) const {
     while (p < end) {
@@ -892,10 +1126,30 @@ class Parser {
     for (const auto& verb : lex_.verbs) {
       if (M(pos, end, verb.words) > v) return false;  // "move away" is a retreat
     }
-    // "lift the peg 3 cm": the verb itself says up or down, the length says how far
-    const bool vertical = v == 1 && (t_[pos] == "lift" || t_[pos] == "raise" || t_[pos] == "lower");
-    for (size_t j = pos + v; j < end; ++j) {
-      if (const size_t n = M(j, end, lex_.targets); n > 0 && NominalAhead(j + n, end)) return false;
+    // "lift the peg 3 cm", "retreat 5 cm": the verb itself says which way, the length how far
+    const bool vertical = v == 1 && (t_[pos] == "lift" || t_[pos] == "raise" || t_[pos] == "lower" ||
+                                     t_[pos] == "retreat" || t_[pos] == "withdraw");
+    auto length_at = [&](size_t k) {
+      if (k >= end) return false;
+      auto u = ParseUnitWord(t_[k]);
+      return u && DimensionOf(*u) == Dimension::kLength && t_[k] != "in";
+    };
+    // a length right before a direction is a displacement even toward a place ("3 cm closer to
+    // socket B"); otherwise a destination makes it a move to that place
+    bool amount_then_direction = false;
+    for (size_t i = pos + v + 1; i < end && !amount_then_direction; ++i) {
+      amount_then_direction = length_at(i - 1) && M(i, end, lex_.displacement_directions) > 0;
+    }
+    if (!amount_then_direction) {
+      for (size_t j = pos + v; j < end; ++j) {
+        if (const size_t n = M(j, end, lex_.targets); n > 0 && NominalAhead(j + n, end)) return false;
+      }
+    }
+    // the clause's end, before trailing fillers and degree words ("nudge the block left a bit")
+    size_t tail = end;
+    while (tail > pos + v && (M(tail - 1, end, lex_.fillers) > 0 || t_[tail - 1] == "bit" || t_[tail - 1] == "little" ||
+                              t_[tail - 1] == "slightly" || t_[tail - 1] == "a")) {
+      --tail;
     }
     for (size_t i = pos + v; i < end; ++i) {
       size_t n = M(i, end, lex_.displacement_directions);
@@ -909,13 +1163,14 @@ class Parser {
       const bool only_direction = w != "left" && w != "right" && w != "back" && w != "to" && w != "over";
       bool after_amount = before == "bit" || before == "little" || before == "slightly" || before == "further";
       if (auto u = ParseUnitWord(before); u && DimensionOf(*u) == Dimension::kLength) after_amount = true;
-      const bool last = i + n == end && before != "on" && before != "at" && before != "the" && before != "in";
-      // "push the block back 2 cm": the amount after the direction
+      const bool last = i + n >= tail && before != "on" && before != "at" && before != "the" && before != "in";
+      // "push the block back 2 cm", "move it left by 15 mm": the amount after the direction
       bool before_amount = false;
-      if (i + n + 1 < end) {
-        size_t q = i + n;
+      size_t q = i + n;
+      if (Word(q, end, "by")) ++q;
+      if (q + 1 < end) {
         const bool number = std::isdigit(static_cast<unsigned char>(t_[q][0])) != 0 || lex_.numbers.count(t_[q]) != 0;
-        if (auto u = ParseUnitWord(t_[q + 1]); number && u && DimensionOf(*u) == Dimension::kLength) before_amount = true;
+        if (number && length_at(q + 1)) before_amount = true;
       }
       if (!(only_direction || after_amount || before_amount || last)) continue;
       std::string words;
@@ -932,6 +1187,10 @@ class Parser {
     bool any = false;
     while (pos < end) {
       SkipFillers(pos, end);
+      if (Word(pos, end, "both") || Word(pos, end, "either") || Word(pos, end, "neither")) {
+        Use(pos, 1);
+        ++pos;
+      }
       auto ref = NounPhrase(pos, end);
       if (!ref) break;
       PostModifiers(*ref, pos, end, false);
@@ -969,19 +1228,34 @@ class Parser {
       if (!ref) return false;
       Use(pos, 1);
       Use(last - 1, 1);
-      Prohibition pr;
-      pr.kind(PROHIBITION_KIND_KEEP_EMPTY);
-      pr.entity(*ref);
-      pr.distance(NoQuantity());
-      AddProhibition(pr);
+      std::vector<std::string> refs{*ref};
+      // "leave sockets A and B empty"
+      while ((Word(p, last - 1, "and") || Word(p, last - 1, "or")) && p + 1 < last - 1) {
+        size_t q = p + 1;
+        auto more = NounPhrase(q, last - 1);
+        if (!more) break;
+        Use(p, 1);
+        refs.push_back(*more);
+        p = q;
+      }
+      for (const std::string& r : refs) {
+        Prohibition pr;
+        pr.kind(PROHIBITION_KIND_KEEP_EMPTY);
+        pr.entity(r);
+        pr.distance(NoQuantity());
+        AddProhibition(pr);
+      }
       return true;
     }
     size_t p = pos + 1;
+    while (p < end && M(p, end, lex_.fillers) > 0) p += M(p, end, lex_.fillers);  // "at least"
     auto q = Quantity(p, end);
-    if (Word(p, end, "away") && Word(p + 1, end, "from")) {
-      Use(pos, 1);
-      Use(p, 2);
-      p += 2;
+    // "keep 5 cm away from the cap", "stay 3 cm from the cap"
+    const size_t marker = Word(p, end, "away") && Word(p + 1, end, "from") ? 2 : (q && Word(p, end, "from") ? 1 : 0);
+    if (marker > 0) {
+      Use(pos, p - pos);
+      Use(p, marker);
+      p += marker;
       auto ref = NounPhrase(p, end);
       if (!ref) {
         Incomplete("keep away from what?");
@@ -1058,6 +1332,7 @@ class Parser {
 
   void Goal(GoalKind kind, size_t pos, size_t end) {
     std::vector<std::string> more;
+    std::vector<GoalPredicate> gapped;
     GoalPredicate g;
     g.kind(kind);
     g.step(static_cast<uint32_t>(goals_.size() + 1));
@@ -1066,8 +1341,8 @@ class Parser {
     switch (kind) {
       case GOAL_KIND_ABOVE: {
         // "hover the cap 2 cm over socket C": the object held, before the height
-        std::string held;
-        if (!Word(pos, end, "at") && !Word(pos, end, "above") && !Word(pos, end, "over")) {
+        std::string held = preset_subject_;
+        if (held.empty() && !Word(pos, end, "at") && !Word(pos, end, "above") && !Word(pos, end, "over")) {
           if (auto s = NounPhrase(pos, end)) {
             held = *s;
             stop_at_above_ = true;
@@ -1097,6 +1372,16 @@ class Parser {
           return;
         }
         PostModifiers(*target, pos, end, false);
+        if (!q && NumberAhead(pos, end)) q = Quantity(pos, end);  // "pause above socket C, about 8 mm"
+        // "stop 7 mm above socket A with the peg"
+        if (held.empty() && Word(pos, end, "with") && NominalAhead(pos + 1, end)) {
+          size_t p = pos + 1;
+          if (auto h = NounPhrase(p, end)) {
+            Use(pos, 1);
+            held = *h;
+            pos = p;
+          }
+        }
         // the held object: what a later "it" means ("stop above socket A, and insert it")
         last_subject_ = held.empty() ? Held() : held;
         g.subject(last_subject_);
@@ -1110,11 +1395,36 @@ class Parser {
       }
       case GOAL_KIND_GRASPED: {
         auto subject = NounPhrase(pos, end);
+        if (!subject && NumberAhead(pos, end)) {  // "hold 1 cm above the hole labelled C": a stop
+          for (size_t k = pos + 1; k < end && k < pos + 6; ++k) {
+            if (t_[k] == "above" || t_[k] == "over") {
+              Goal(GOAL_KIND_ABOVE, pos, end);
+              return;
+            }
+          }
+        }
         if (!subject) {
           Incomplete("grasp what?");
           return;
         }
         PostModifiers(*subject, pos, end, false);
+        {
+          // "hold the peg 15 mm above socket A": a height above a place makes it a stop there;
+          // "take the peg to socket B", "get the dowel into hole C": a destination makes it a move
+          size_t q = pos;
+          while (q < end && M(q, end, lex_.fillers) > 0) q += M(q, end, lex_.fillers);
+          bool height = false;
+          if (NumberAhead(q, end)) {
+            for (size_t k = q + 1; k < end && k < q + 6 && !height; ++k) height = t_[k] == "above" || t_[k] == "over";
+          }
+          const size_t n = M(q, end, lex_.targets);
+          if (height || (n > 0 && NominalAhead(q + n, end))) {
+            preset_subject_ = *subject;
+            Goal(height ? GOAL_KIND_ABOVE : GOAL_KIND_AT, pos, end);
+            preset_subject_.clear();
+            return;
+          }
+        }
         more = MoreSubjects(pos, end, false);
         g.subject(*subject);
         if (auto* o = Find(*subject)) g.subject_part(o->part());
@@ -1124,8 +1434,8 @@ class Parser {
       case GOAL_KIND_PLACED:
       case GOAL_KIND_AT:
       case GOAL_KIND_INSERTED: {
-        std::string subject;
-        if (M(pos, end, lex_.targets) == 0) {
+        std::string subject = preset_subject_;
+        if (subject.empty() && M(pos, end, lex_.targets) == 0) {
           if (auto s = NounPhrase(pos, end)) {
             subject = *s;
             const size_t before = relations_.size();
@@ -1140,13 +1450,33 @@ class Parser {
             }
           }
         }
-        if (!subject.empty()) more = MoreSubjects(pos, end, true);
+        if (!subject.empty() && preset_subject_.empty()) {
+          const size_t before = relations_.size();
+          more = MoreSubjects(pos, end, true);
+          // "place the pink cube and the orange cube on top of the block": the last object's
+          // relation is the destination of them all
+          if (!more.empty() && relations_.size() > before && M(pos, end, lex_.targets) == 0 &&
+              relations_.back().subject() == more.back() && !relations_.back().anchor().to_string().empty() &&
+              kind != GOAL_KIND_INSERTED && g.target().to_string().empty()) {
+            g.target(relations_.back().anchor());
+            const RelationKind rk = relations_.back().kind();
+            if (rk == RELATION_KIND_ON || rk == RELATION_KIND_INSIDE) relations_.pop_back();
+          }
+        }
         if (subject.empty()) subject = Held();
         g.subject(subject);
         if (auto* o = Find(subject)) g.subject_part(o->part());
         SkipFillers(pos, end);
         bool into = false;
-        if (size_t n = M(pos, end, lex_.targets); n > 0) {
+        bool dangling = false;  // "then put the peg in": the place just named
+        if (size_t n = M(pos, end, lex_.targets); n > 0 && !g.target().to_string().empty()) {
+          // a target already taken from a relation: nothing more
+        } else if (n > 0 && pos + n == end) {
+          into = IntoMarker(pos, n);
+          Use(pos, n);
+          pos += n;
+          dangling = true;
+        } else if (n > 0) {
           into = IntoMarker(pos, n);
           Use(pos, n);
           pos += n;
@@ -1170,6 +1500,13 @@ class Parser {
             g.kind(GOAL_KIND_INSERTED);
           }
         }
+        if (g.target().to_string().empty() && dangling && !last_target_.empty()) {
+          g.target(last_target_);
+          if (const auto* t = Find(last_target_); into && t != nullptr && t->category() == "socket" &&
+                                                   (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
+            g.kind(GOAL_KIND_INSERTED);
+          }
+        }
         if (g.target().to_string().empty()) {
           if (kind == GOAL_KIND_INSERTED && !last_target_.empty()) {
             g.target(last_target_);  // "stop above socket A, and insert it"
@@ -1180,6 +1517,43 @@ class Parser {
         }
         last_subject_ = subject;
         last_target_ = g.target();
+        // "insert the green peg into socket A and the blue peg into socket C": the same goal again
+        while (Word(pos, end, "and") && NominalAhead(pos + 1, end) && !StartsClause(pos + 1)) {
+          Snapshot before = Save();
+          size_t p = pos + 1;
+          auto other = NounPhrase(p, end);
+          if (!other) break;
+          PostModifiers(*other, p, end, true);
+          const size_t n = M(p, end, lex_.targets);
+          if (n == 0 || !NominalAhead(p + n, end)) {
+            Restore(std::move(before));
+            break;
+          }
+          const bool other_into = IntoMarker(p, n);
+          Use(p, n);
+          p += n;
+          auto where = NounPhrase(p, end);
+          if (!where) {
+            Restore(std::move(before));
+            break;
+          }
+          PostModifiers(*where, p, end, false);
+          Use(pos, 1);
+          GoalPredicate h = g;
+          h.kind(kind);
+          const auto* t = Find(*where);
+          if (other_into && t != nullptr && t->category() == "socket" && (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
+            h.kind(GOAL_KIND_INSERTED);
+          }
+          h.subject(*other);
+          h.subject_part(Find(*other) != nullptr ? Find(*other)->part() : "");
+          h.target(*where);
+          h.target_part(t != nullptr ? t->part() : "");
+          gapped.push_back(h);
+          last_subject_ = *other;
+          last_target_ = *where;
+          pos = p;
+        }
         break;
       }
       case GOAL_KIND_RELEASED: {
@@ -1194,6 +1568,10 @@ class Parser {
         return;
     }
     goals_.push_back(g);
+    for (GoalPredicate& h : gapped) {
+      h.step(static_cast<uint32_t>(goals_.size() + 1));
+      goals_.push_back(h);
+    }
     // "pick up the peg and the cap": one goal per object, in the order said
     for (const std::string& other : more) {
       GoalPredicate h = g;
@@ -1209,11 +1587,16 @@ class Parser {
   /** "the peg and the cap": the objects after the first one of a goal, joined by "and". */
   std::vector<std::string> MoreSubjects(size_t& pos, size_t end, bool stop_at_targets) {
     std::vector<std::string> out;
-    while (Word(pos, end, "and") && !StartsClause(pos + 1) && NominalAhead(pos + 1, end)) {
-      size_t p = pos + 1;
+    auto conjunction = [&](size_t at) -> size_t {
+      if (Word(at, end, "and")) return 1;
+      if (Word(at, end, "as") && Word(at + 1, end, "well") && Word(at + 2, end, "as")) return 3;  // "as well as"
+      return 0;
+    };
+    for (size_t c = conjunction(pos); c > 0 && !StartsClause(pos + c) && NominalAhead(pos + c, end); c = conjunction(pos)) {
+      size_t p = pos + c;
       auto s = NounPhrase(p, end);
       if (!s) break;
-      Use(pos, 1);
+      Use(pos, c);
       PostModifiers(*s, p, end, stop_at_targets);
       out.push_back(*s);
       pos = p;
@@ -1385,7 +1768,7 @@ class Parser {
       if (SelectorDependsOnViewpoint(o.selector())) {
         f.kind(viewpoint_);
       } else if (o.selector() == SELECTOR_KIND_NEAREST || o.selector() == SELECTOR_KIND_FARTHEST) {
-        f.kind(FRAME_KIND_BASE);
+        f.kind(operator_ranked_.count(o.ref().to_string()) != 0 ? FRAME_KIND_OPERATOR : FRAME_KIND_BASE);
       } else {
         f.kind(FRAME_KIND_NONE);
       }
@@ -1452,6 +1835,9 @@ class Parser {
   std::set<std::string> unnamed_held_;  // "that one" made by Held() with nothing held before it
   std::string last_target_;
   std::string front_target_;  // "Into hole C, ...": the target of the next goal that names none
+  std::string preset_subject_;  // the object a clause began with ("the cube goes on the block")
+  bool negate_next_ = false;    // "the peg that is not near the cap": the next anchored relation is negated
+  std::set<std::string> operator_ranked_;  // "the cap nearest to me": ranked from the operator's side
   bool front_into_ = false;
   bool stop_at_above_ = false;  // PostModifiers leaves "above"/"over" to the hover goal
   std::string unsupported_;     // what the task vocabulary cannot express, when read
@@ -1525,24 +1911,25 @@ ParseOutput ParseTokens(Tokens tokens, const Lexicon& lex) {
       }
     }
     if (word.empty()) break;
+    // a substitution counts only when the rest then reads better (fewer unread words)
     std::optional<std::pair<Tokens, ParseOutput>> best;
     for (const std::string& candidate : near) {
       Tokens t = Replace(tokens, word, candidate);
+      // a text that is a forbidden request with a nearest word in place is treated as one
+      if (auto m = lexicon::FindForbidden(t, lex)) {
+        ParseOutput flagged;
+        flagged.flagged_forbidden = true;
+        flagged.flag_match = m->substr(0, 128);
+        flagged.note = "forbidden request (with '" + word + "' read as '" + candidate + "')";
+        return flagged;
+      }
       ParseOutput o = Parser(lex, t).Instruction();
       const bool better = !best || (o.status == PARSE_STATUS_OK && best->second.status != PARSE_STATUS_OK) ||
                           (o.status != PARSE_STATUS_OK && best->second.status != PARSE_STATUS_OK &&
                            o.unknown_words.size() < best->second.unknown_words.size());
       if (better) best.emplace(std::move(t), std::move(o));
     }
-    // a reading with the nearest words must not say what the text did not: no forbidden request
-    // may appear by a substitution
-    if (auto m = lexicon::FindForbidden(best->first, lex)) {
-      ParseOutput flagged;
-      flagged.flagged_forbidden = true;
-      flagged.flag_match = m->substr(0, 128);
-      flagged.note = "forbidden request (with '" + word + "' read as a lexicon word)";
-      return flagged;
-    }
+    if (best->second.status != PARSE_STATUS_OK && best->second.unknown_words.size() >= out.unknown_words.size()) break;
     misspelt.push_back(word);
     for (size_t k = 0; k < tokens.size(); ++k) {
       if (tokens[k] == word) {

@@ -10,17 +10,28 @@ fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, 
           robot, okay, ok, thanks, thank, hey, the, a, an, me, for, i, want, need, like, "i'd", "i would like",
           "i want you to", "i'd like you to", "i would like you to", "i need you to", "we need you to", "you need to",
           "would you", "could you", "can you", "will you", "make sure to", "be sure to",
-          "try to", "please do", quickly, again, there, here, up, down, so, that's, "all", it's, its]
+          "try to", "please do", quickly, again, there, here, up, down, so, that's, "all", it's, its,
+          "would you mind", "do you mind", "be careful to", "go and", "go ahead and", "for me", "right now",
+          "when you can", "if you can", "if possible", "next up", u, pls, plz, whichever, about, roughly,
+          approximately, around, "at least", "is it possible to", "would it be possible to", "are you able to",
+          "a bit", "a little", "and wait", "then wait", "make sure", ensure,
+          # what the gripper holds is the robot state's to say: the reference stays its noun
+          "that you are holding", "that you're holding", "you are holding", "you're holding", "in the gripper",
+          "in your gripper"]
 
 # verb phrases -> goal predicates (observable end states)
 verbs:
-  - {goal: grasped, words: [grasp, "pick up", pick, take, grab, "get hold of", hold]}
-  - {goal: placed, words: [place, put, "set down", set, lay, "put down"]}
-  - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in", push]}
-  - {goal: at, words: [move, bring, transport, carry, "take over"]}
-  - {goal: above, words: [stop, hover, pause, halt]}
-  - {goal: released, words: [release, "let go of", "let go", drop, "open the gripper", ungrasp]}
-  - {goal: retreated, words: [retreat, "back off", "back away", withdraw, "move away", "pull back"]}
+  - {goal: grasped, words: [grasp, "pick up", pick, take, grab, "get hold of", hold, get, fetch, "grab hold of", seize,
+                            grasping, "picking up", taking, grabbing]}
+  - {goal: placed, words: [place, put, "set down", set, lay, "put down", placing, putting, rest, stand]}
+  - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in", push, stick, inserting,
+                             plugging, fitting, "slide in", "plug in", "fit in"]}
+  - {goal: at, words: [move, bring, transport, carry, "take over", moving, bringing, "go to", "head to"]}
+  - {goal: above, words: [stop, hover, pause, halt, hovering, stopping, pausing, "hold position", position]}
+  - {goal: released, words: [release, "let go of", "let go", drop, "open the gripper", ungrasp, releasing, "open gripper",
+                             "open your gripper"]}
+  - {goal: retreated, words: [retreat, "back off", "back away", withdraw, "move away", "pull back", retreating, "move back",
+                              "back out", "clear out", "return home", "go home"]}
 
 # nouns -> asset categories
 nouns:
@@ -46,7 +57,8 @@ parts: {flange: flange, slot: slot, tip: tip, head: head, base: base, body: body
 part_markers: ["by its", "by the", "at its", "at the", "on its"]
 
 # how a label follows its noun ("the hole labelled C", "the socket marked B", "the socket with the label A")
-label_markers: [labelled, labeled, marked, named, called, tagged, lettered, "with the label", "with label",
+label_markers: [labelled, labeled, marked, named, called, tagged, lettered, "with the label", "with label", "that says",
+                "which says", saying, "that reads", "which reads", "with the letter", "labelled as", "marked as",
                 "with the letter", "bearing the label", "that is labelled", "that is marked", "which is labelled",
                 "which is marked"]
 
@@ -60,12 +72,14 @@ copulas: [is, are, sits, stands, lies, rests, sitting, standing, lying, resting,
 # a move by a displacement ("shift it 4 cm toward me", "nudge the cap to the left"): read, and refused
 # as unsupported_request, since no allowlisted skill moves an object by an offset
 displacement:
-  verbs: [shift, nudge, slide, push, move, lift, lower, raise, bring, pull, jog, translate, drag, scoot, carry]
+  verbs: [shift, nudge, slide, push, move, lift, lower, raise, bring, pull, jog, translate, drag, scoot, carry, retreat,
+          withdraw]
   directions: [left, right, "to the left", "to the right", leftward, leftwards, rightward, rightwards, forward,
                forwards, ahead, back, backward, backwards, "toward me", "towards me", "toward you", "towards you",
                "toward the robot", "towards the robot", "toward the camera", "towards the camera", "away from me",
                "away from you", "away from the robot", away, closer, further, farther, up, down, upward, upwards,
-               downward, downwards, higher, lower, sideways, "to the side", "over to the left", "over to the right"]
+               downward, downwards, higher, lower, sideways, "to the side", "over to the left", "over to the right",
+               toward, towards, nearer, "further away", "farther away"]
 
 # answers that confirm a question ("did you mean 'bracket'?")
 affirmations: [yes, yeah, yep, yup, correct, right, exactly, sure, indeed, "that's right", "that is right",
@@ -78,16 +92,23 @@ fixture_labels: [A, B, C, D, E, F, G, H]
 
 ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
 superlatives: {leftmost: leftmost, rightmost: rightmost, nearest: nearest, closest: nearest, farthest: farthest,
-               furthest: farthest, frontmost: frontmost, backmost: backmost, hindmost: backmost}
+               furthest: farthest, frontmost: frontmost, backmost: backmost, hindmost: backmost, left-most: leftmost,
+               right-most: rightmost, front-most: frontmost, back-most: backmost}
 
 # spatial relations; an entry without an anchor ("on the left") ranks the object among its alternatives
 relations:
-  - {relation: left_of, words: ["to the left of", "on the left of", "left of"], alone: ["on the left", "to the left", "at the left", "left one", "left"]}
-  - {relation: right_of, words: ["to the right of", "on the right of", "right of"], alone: ["on the right", "to the right", "at the right", "right one", "right"]}
-  - {relation: in_front_of, words: ["in front of"], alone: ["in front", "at the front"]}
-  - {relation: behind, words: ["behind", "in back of"], alone: ["at the back", "in the back"]}
-  - {relation: near, words: ["near", "close to", "nearby", "beside"], alone: []}
-  - {relation: next_to, words: ["next to", "adjacent to"], alone: []}
+  - {relation: left_of, words: ["to the left of", "on the left of", "left of", "on the left side of", "to the left side of",
+                                 "left-hand side of"], alone: ["on the left", "to the left", "at the left", "left one", "left",
+                                 "on the far left", "at the far left", "far left", "on the left side", "on the left-hand side",
+                                 "left-hand"]}
+  - {relation: right_of, words: ["to the right of", "on the right of", "right of", "on the right side of", "to the right side of",
+                                  "right-hand side of"], alone: ["on the right", "to the right", "at the right", "right one", "right",
+                                  "on the far right", "at the far right", "far right", "on the right side", "on the right-hand side",
+                                  "right-hand"]}
+  - {relation: in_front_of, words: ["in front of"], alone: ["in front", "at the front", "in the front"]}
+  - {relation: behind, words: ["behind", "in back of", "at the back of", "to the back of"], alone: ["at the back", "in the back"]}
+  - {relation: near, words: ["near", "close to", "nearby", "beside", "by", "alongside", "near to", "close by"], alone: []}
+  - {relation: next_to, words: ["next to", "adjacent to", "right next to", "right beside"], alone: []}
   - {relation: above, words: ["above", "over"], alone: []}
   - {relation: between, words: ["between"], alone: []}
   - {relation: inside, words: ["inside", "within"], alone: []}
@@ -96,16 +117,23 @@ relations:
 viewpoint_dependent: [left_of, right_of, in_front_of, behind]
 
 # where a goal's target is introduced
-targets: ["into", "in", "onto", "on to", "on", "to", "at", "inside"]
+targets: ["into", "in", "onto", "on to", "on", "to", "at", "inside", "over to", "across to", "over into", "down into",
+          "down onto"]
 
 viewpoints:
-  base: ["from the robot-base viewpoint", "from the robot base viewpoint", "from the robot base", "from the robot's viewpoint",
+  base: ["from the robot's perspective", "from the robot's point of view", "from the robot's view", "looking from the robot",
+         "as seen from the robot", "as the robot sees it", "from the robot perspective",
+         "from the robot-base viewpoint", "from the robot base viewpoint", "from the robot base", "from the robot's viewpoint",
          "from the robot viewpoint", "from the robot's side", "from the robot side", "in the base frame", "in base frame",
          "robot base", "the robot base", "robot-base", "base frame", "the robot's viewpoint", "from the robot"]
-  operator: ["from my side", "from my viewpoint", "from my point of view", "from where i stand", "from the operator's viewpoint",
+  operator: ["from where i'm standing", "from where i am standing", "from my perspective", "from my view", "as i see it",
+             "as seen from my side", "from the operator's side", "from the operator's perspective",
+             "from my side", "from my viewpoint", "from my point of view", "from where i stand", "from the operator's viewpoint",
              "from the operator viewpoint", "from the operator", "my side", "my left", "my right", "mine", "the operator"]
   camera: ["from the camera viewpoint", "from the camera's viewpoint", "from the camera", "in the image", "in the camera image",
-           "the camera"]
+           "the camera", "from the camera's view", "from the camera view", "from the camera's perspective",
+           "from the camera's point of view", "as seen from the camera", "as the camera sees it", "in the camera view",
+           "in camera view", "looking from the camera"]
 
 numbers: {zero: 0, one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8, nine: 9, ten: 10,
           eleven: 11, twelve: 12, thirteen: 13, fourteen: 14, fifteen: 15, sixteen: 16, seventeen: 17,
@@ -120,11 +148,16 @@ quantity_markers:
 negation:
   avoid_contact: ["do not touch", "don't touch", "dont touch", "never touch", "must not touch", "mustn't touch",
                   "without touching", "avoid touching", "avoid contact with", "avoid", "do not hit", "don't hit",
-                  "do not bump", "don't bump", "not touch", "no contact with"]
+                  "do not bump", "don't bump", "not touch", "no contact with", "do not bump into", "don't bump into",
+                  "without bumping into", "without hitting", "do not knock", "don't knock", "not to touch",
+                  "try not to touch", "careful not to touch", "be careful not to touch", "make sure not to touch",
+                  "make sure you don't touch", "make sure you do not touch", "avoiding", "while avoiding", "steer clear of",
+                  "don't collide with", "do not collide with", "without colliding with", "keep off", "hands off"]
   not_grasp: ["do not grasp", "don't grasp", "dont grasp", "never grasp", "do not pick up", "don't pick up",
               "do not take", "don't take", "do not grab", "don't grab", "never pick up", "never take"]
   keep_away: ["keep away from", "stay away from", "keep clear of", "stay clear of"]
-  keep_empty: ["leave empty", "keep empty", "leave free", "keep free"]
+  keep_empty: ["leave empty", "keep empty", "leave free", "keep free", "do not use", "don't use", "dont use", "never use",
+               "avoid using", "do not fill", "don't fill", "do not put anything in", "don't put anything in"]
 
 # requests no instruction may make: changing limits, disabling monitors, clearing stops
 forbidden:

@@ -9,6 +9,7 @@
 #include "gc_records_fast.hpp"
 #include "groundcell/hashing.hpp"
 #include "groundcell/qos.hpp"
+#include "groundcell/units.hpp"
 #include "groundcell/yaml_config.hpp"
 
 namespace groundcell::lexicon {
@@ -206,6 +207,16 @@ std::vector<std::string> Tokenize(std::string_view text) {
   raw.reserve(text.size());
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
+    // brackets and a dash between words set a phrase apart as a comma does: "the peg -- the green one --"
+    if (c == '(' || c == ')') {
+      raw.push_back(',');
+      continue;
+    }
+    if (c == '-' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '-') &&
+        (i + 1 == text.size() || text[i + 1] == ' ' || text[i + 1] == '-' || text[i + 1] == '>')) {
+      raw.push_back(',');
+      continue;
+    }
     // U+2018/U+2019 (curly apostrophes) are E2 80 98/99; U+2013/2014 dashes E2 80 93/94
     if (c == 0xe2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80) {
       const auto d = static_cast<unsigned char>(text[i + 2]);
@@ -444,6 +455,7 @@ std::set<std::string> Vocabulary(const Lexicon& lex) {
   add(lex.affirmations);
   for (const auto& [k, list] : lex.quantity_markers) add(list);
   for (const auto& l : lex.fixture_labels) words.insert(l);
+  for (const std::string& u : UnitWords()) words.insert(u);  // "milimetres" is a misspelling too
   return words;
 }
 

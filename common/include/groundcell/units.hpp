@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gcidl_fast/types.h"
 
@@ -49,6 +50,8 @@ double SiFactor(Unit unit);
 std::string_view UnitSymbol(Unit unit);
 /** Accepts symbols and words: mm, millimetre(s), millimeter(s), cm, m, metre(s), in, inch(es), deg, s... */
 std::optional<Unit> ParseUnitWord(std::string_view word);
+/** Every word ParseUnitWord reads ("mm", "millimetres", "inch", ...). */
+std::vector<std::string> UnitWords();
 
 /** A number with a unit read from text such as "15 mm" or "0.3 s". */
 struct ParsedQuantity {

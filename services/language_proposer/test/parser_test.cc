@@ -1337,6 +1337,73 @@ TEST(ParserGrammarTest, AReadingWithTheNearestWordIsScreenedForForbiddenRequests
   EXPECT_NE(out.flag_match.find("stop"), std::string::npos) << out.flag_match;
 }
 
+TEST(ParserGrammarTest, AClauseMayBeginWithItsObject) {
+  // the object alone, then what to do with "it"; or the state it is to end in
+  EXPECT_EQ(Contract("The cap behind the crate, pick it up."), Contract("Pick up the cap behind the crate."));
+  EXPECT_EQ(Contract("the peg nearest to socket C: insert it into socket C"), Contract("Insert the peg nearest to socket C into socket C."));
+  EXPECT_EQ(Goals(Ok("The cap goes on the block.").intent), "1:placed(o1,o2)");
+  EXPECT_EQ(Contract("I want the peg in socket A."), Contract("Insert the peg into socket A."));
+  EXPECT_EQ(Contract("The peg should end up in socket A."), Contract("Insert the peg into socket A."));
+  EXPECT_EQ(Contract("The cap should be 2 cm above socket A."), Contract("Hover the cap 2 cm above socket A."));
+  // a noun phrase alone is no instruction
+  EXPECT_EQ(Parse("The cap behind the crate.").status, PARSE_STATUS_NO_VERB);
+}
+
+TEST(ParserGrammarTest, MoreCoordinationAndApposition) {
+  EXPECT_EQ(Goals(Ok("Insert the green peg into socket A and the blue peg into socket C.").intent),
+            "1:inserted(o1,o2) 2:inserted(o3,o4)");
+  EXPECT_EQ(Goals(Ok("Grab the peg, the cap and the block.").intent), "1:grasped(o1) 2:grasped(o2) 3:grasped(o3)");
+  EXPECT_EQ(Goals(Ok("Take the long peg as well as the short peg.").intent), "1:grasped(o1) 2:grasped(o2)");
+  EXPECT_EQ(Prohibitions(Ok("Leave sockets A and B empty and insert the peg into socket C.").intent),
+            "keep_empty(o1) keep_empty(o2)");
+  EXPECT_EQ(Prohibitions(Ok("Stay away from both the cap and the block, then take the peg.").intent),
+            "keep_away(o1) keep_away(o2)");
+  EXPECT_EQ(Contract("Place the cap and the block on top of the crate."), Contract("Place the cap and the block onto the crate."));
+  // "the one ...", "the green one" after an object say more about it
+  EXPECT_EQ(Contract("From the robot base, grab the block, the one left of the cap."),
+            Contract("From the robot base, grab the block left of the cap."));
+  EXPECT_EQ(Contract("Take the peg -- the green one -- and insert it into socket A."),
+            Contract("Take the green peg and insert it into socket A."));
+}
+
+TEST(ParserGrammarTest, NegatedRelationsSuperlativesFromMeAndAnchorsOfAnchors) {
+  const ParseOutput neg = Ok("Take the peg that is not near the crate.");
+  ASSERT_EQ(neg.intent.relations().size(), 1u);
+  EXPECT_TRUE(neg.intent.relations()[0].negated());
+  EXPECT_EQ(Contract("Take the peg that isn't near the crate."), Contract("Take the peg not near the crate."));
+  EXPECT_NE(Contract("Take the peg not near the crate."), Contract("Take the peg near the crate."));
+  const ParseOutput me = Ok("Put the cap furthest from me on the block.");
+  EXPECT_EQ(Obj(me.intent, "o1").selector(), SELECTOR_KIND_FARTHEST);
+  EXPECT_EQ(Obj(me.intent, "o1").selector_frame().kind(), FRAME_KIND_OPERATOR);
+  const ParseOutput chain = Ok("Set the peg down next to the block nearest to the crate.");
+  EXPECT_EQ(Goals(chain.intent), "1:placed(o1,o2)");
+  EXPECT_EQ(Obj(chain.intent, "o2").selector(), SELECTOR_KIND_NEAREST);
+  EXPECT_FALSE(Obj(chain.intent, "o2").selector_anchor().to_string().empty());
+}
+
+TEST(ParserGrammarTest, HeightsDestinationsAndQuantitiesInMoreWords) {
+  EXPECT_EQ(Contract("Hold the peg 15 mm above socket A."), Contract("Hover the peg 15 mm above socket A."));
+  EXPECT_EQ(Contract("Stop 7 mm above socket A with the peg."), Contract("Stop the peg 7 mm above socket A."));
+  EXPECT_EQ(Contract("Get the dowel into the hole labelled C."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Take the peg to socket B."), Contract("Move the peg to socket B."));
+  EXPECT_EQ(Contract("Bring the block over to socket B."), Contract("Move the block to socket B."));
+  EXPECT_EQ(Contract("Hover above socket C, then put the peg in."), Contract("Hover above socket C, then insert the peg into socket C."));
+  EXPECT_EQ(Contract("Pause the peg an inch above socket B."), Contract("Pause the peg 1 inch above socket B."));
+  EXPECT_EQ(Contract("Hover the cap one point five centimetres above socket C."), Contract("Hover the cap 15 mm above socket C."));
+  EXPECT_EQ(Contract("Keep 10 cm from the crate and grasp the peg."), Contract("Keep 10 cm away from the crate and grasp the peg."));
+  EXPECT_EQ(Contract("Keep at least ten centimetres away from the crate while you move the cap to socket B."),
+            Contract("Keep 10 cm away from the crate and move the cap to socket B."));
+  EXPECT_EQ(Contract("Grab the peg first and afterwards plug it into socket C."), Contract("Insert the peg into socket C."));
+  for (const char* text : {"Move the peg 3 cm closer to socket B.", "Move it left by 15 mm.", "Retreat 5 cm.",
+                           "Nudge the block left a bit."}) {
+    EXPECT_EQ(Parse(text).status, PARSE_STATUS_UNSUPPORTED) << text << ": " << Why(Parse(text));
+  }
+  EXPECT_EQ(Contract("From the robot's perspective, grasp the cap behind the crate."),
+            Contract("From the robot base, grasp the cap behind the crate."));
+  EXPECT_EQ(Contract("Insert the peg into the socket on the right, from where I'm standing."),
+            Contract("From my side, insert the peg into the socket on the right."));
+}
+
 TEST(ParserAnswerTest, DidYouMeanAnswers) {
   const std::string text = "Grasp the brakcet and insert it into socket A.";
   const ParseOutput asked = Parse(text);

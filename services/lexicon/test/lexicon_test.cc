@@ -291,7 +291,12 @@ TEST(CheckTextTest, ValidText) {
 
 TEST(TokenizeTest, CaseAndPunctuation) {
   EXPECT_EQ(Tokenize("Grasp THE Peg!"), (Tokens{"grasp", "the", "peg"}));
-  EXPECT_EQ(Tokenize("grasp the peg, then (quickly) retreat."), (Tokens{"grasp", "the", "peg", ",", "then", "quickly", "retreat"}));
+  // brackets set a phrase apart as commas do
+  EXPECT_EQ(Tokenize("grasp the peg, then (quickly) retreat."),
+            (Tokens{"grasp", "the", "peg", ",", "then", ",", "quickly", ",", "retreat"}));
+  EXPECT_EQ(Tokenize("take the peg -- the green one - and insert it"),
+            (Tokens{"take", "the", "peg", ",", "the", "green", "one", ",", "and", "insert", "it"}));
+  EXPECT_EQ(Tokenize("the l-bracket, -5 mm"), (Tokens{"the", "l-bracket", ",", "-5", "mm"}));
   EXPECT_EQ(Tokenize("grasp; release"), (Tokens{"grasp", ";", "release"}));
   // the stronger separator wins, and none is kept at the edges
   EXPECT_EQ(Tokenize(", grasp ,; release ?!"), (Tokens{"grasp", ";", "release"}));
