@@ -2154,3 +2154,99 @@ cases:
     scene: ../scenes/language-one-each
     say: "Bring the cap an inch towards the robot."
     expect: {outcome: reject, reason: unsupported_request}
+  - id: TERSE-1
+    phenomenon: terse
+    class: satisfiable
+    scene: ../scenes/language-one-each
+    say: "Insert the peg into socket A."
+    expect: {outcome: proposal}
+  - id: TERSE-2
+    phenomenon: terse
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "peg into A"
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-3
+    phenomenon: declarative_goal
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "I want the peg in socket A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-4
+    phenomenon: polite_question
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Hi! Sorry to bother you, but could you insert the peg into socket A? Thanks so much!"
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-5
+    phenomenon: polite_question
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Good morning, when you get a chance, would you be able to put the peg in hole A?"
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-6
+    phenomenon: then_sequence
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Take the peg; once you've done that, insert it into socket A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-7
+    phenomenon: then_sequence
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Grab the peg, and once you have it, put it into socket A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-8
+    phenomenon: verb_coordination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Pick up and insert the peg into socket A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-9
+    phenomenon: verb_coordination
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Take and plug the peg into hole A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-10
+    phenomenon: put_into_socket
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Drop the peg into socket A."
+    expect: {outcome: proposal, same_contract_as: TERSE-1}
+  - id: TERSE-AT-1
+    phenomenon: terse
+    class: satisfiable
+    scene: ../scenes/language-one-each
+    say: "Move the block to socket B."
+    expect: {outcome: proposal}
+  - id: TERSE-AT-2
+    phenomenon: terse
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "block -> B"
+    expect: {outcome: proposal, same_contract_as: TERSE-AT-1}
+  - id: TERSE-AT-3
+    phenomenon: terse
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Block to socket B, please."
+    expect: {outcome: proposal, same_contract_as: TERSE-AT-1}
+  - id: TERSE-AT-4
+    phenomenon: terse
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Brick -> hole B"
+    expect: {outcome: proposal, same_contract_as: TERSE-AT-1}
+  - id: STAYS-1
+    phenomenon: negation
+    class: paraphrase
+    scene: ../scenes/language-one-each
+    say: "Socket A stays empty. Peg into B."
+    expect: {outcome: proposal, same_contract_as: EMPTY-1}
+  - id: NOTONE-1
+    phenomenon: negation
+    class: satisfiable
+    scene: ../scenes/language-brackets
+    say: "From the robot base, grab the bracket on the left, not the one on the right."
+    expect: {outcome: proposal}

@@ -220,11 +220,23 @@ class Parser {
         begin = i + 1;
         continue;
       }
+      if (const size_t k = lexicon::MatchAt(t_, i, lex_.sequence_words); k > 0) {
+        Use(i, k);
+        cut(i);
+        begin = i + k;
+        i += k - 1;
+        continue;
+      }
       size_t n = 0;
       if (t_[i] == "and" && i + 1 < t_.size() && t_[i + 1] == "then") {
         n = 2;
       } else if (t_[i] == "after" && i + 1 < t_.size() && t_[i + 1] == "that") {
         n = 2;
+      } else if ((t_[i] == "keeping" || t_[i] == "staying") && i > begin) {
+        n = 0;  // "..., staying 5 cm from the cap": a clause of its own, its word read by KeepEmptyOrAway
+        cut(i);
+        begin = i;
+        continue;
       } else if (t_[i] == "then" || t_[i] == "afterwards" || t_[i] == "next" || t_[i] == "finally" ||
                  t_[i] == "first" || t_[i] == "and" || t_[i] == "but" || t_[i] == "while" || t_[i] == "afterward") {
         n = 1;
@@ -371,7 +383,9 @@ class Parser {
     std::sort(r.attributes().begin(), r.attributes().end(), [](const ObjectAttribute& a, const ObjectAttribute& b) {
       return std::make_pair(a.kind(), a.word().to_string()) < std::make_pair(b.kind(), b.word().to_string());
     });
-    if (!r.deictic()) {
+    const bool fresh = fresh_ref_;  // "not the one on the right": another object of the same noun
+    fresh_ref_ = false;
+    if (!r.deictic() && !fresh) {
       for (groundcell::ObjectRef& o : objects_) {
         if (!o.deictic() && o.category() == r.category() && o.fixture_label() == r.fixture_label() &&
             o.selector() == r.selector() && o.ordinal() == r.ordinal() && o.attributes() == r.attributes()) {
@@ -503,6 +517,25 @@ class Parser {
           r.fixture_label(Upper(t_[p + n]));
           take(n + 1);
         }
+        break;
+      }
+      // "the one marked A", "the one labelled C": a fixture known by its label
+      if (t_[p] == "one" && !any) {
+        if (const size_t n = M(p + 1, end, lex_.label_markers); n > 0 && p + 1 + n < end && t_[p + 1 + n].size() == 1 &&
+                                                                 IsLabelToken(Upper(t_[p + 1 + n]), lex_)) {
+          r.category("socket");
+          r.fixture_label(Upper(t_[p + 1 + n]));
+          take(n + 2);
+          any = true;
+          break;
+        }
+      }
+      // "not the one on the crate": the noun just used
+      if (t_[p] == "one" && !any && !ElidedCategory().empty()) {
+        r.category(ElidedCategory());
+        take(1);
+        any = true;
+        fresh_ref_ = true;
         break;
       }
       if (t_[p] == "one" && any) {
@@ -775,8 +808,10 @@ class Parser {
         pos = n;
         continue;
       }
-      // "left of the cap and near the block": one more relation of the same object
-      if (t_[pos] == "and" && pending_alone.empty() && pos + 1 < end && RelationStartsAt(pos + 1, end)) {
+      // "left of the cap and near the block", "... but behind the peg", "... and not near socket C":
+      // one more relation of the same object
+      if ((t_[pos] == "and" || t_[pos] == "but") && pending_alone.empty() && pos + 1 < end &&
+          (RelationStartsAt(pos + 1, end) || (Word(pos + 1, end, "not") && RelationStartsAt(pos + 2, end)))) {
         Use(pos, 1);
         ++pos;
         continue;
@@ -801,7 +836,9 @@ class Parser {
       if (stop_at_targets && M(pos, end, lex_.targets) > 0) {
         // "on the left of the cap" is a relation, not the target marker "on"
         size_t longest = 0;
-        for (const auto& entry : lex_.relations) longest = std::max(longest, M(pos, end, entry.with_anchor));
+        for (const auto& entry : lex_.relations) {
+          longest = std::max({longest, M(pos, end, entry.with_anchor), M(pos, end, entry.alone)});
+        }
         if (longest <= M(pos, end, lex_.targets)) return;
       }
       bool matched = false;
@@ -910,10 +947,32 @@ class Parser {
     size_t p = pos;
     auto ref = NounPhrase(p, end);
     if (!ref) return false;
+    const size_t relations_before = relations_.size();
     PostModifiers(*ref, p, end, false);
     SkipFillers(p, end);
     if (p >= end) {
       last_subject_ = *ref;
+      // the whole instruction is an object and where it is to be: "lid on blue cube", "I want the
+      // peg in socket A", "the bracket on top of the block": a placement (into a socket: inserted)
+      if (end == t_.size() && goals_.empty() && relations_.size() > relations_before) {
+        const RelationRef rel = relations_.back();
+        if (rel.subject() == *ref && !rel.anchor().to_string().empty() &&
+            (rel.kind() == RELATION_KIND_ON || rel.kind() == RELATION_KIND_INSIDE)) {
+          relations_.pop_back();
+          GoalPredicate g;
+          g.kind(GOAL_KIND_PLACED);
+          const auto* t = Find(rel.anchor().to_string());
+          if (rel.kind() == RELATION_KIND_INSIDE && t != nullptr && t->category() == "socket") g.kind(GOAL_KIND_INSERTED);
+          g.step(static_cast<uint32_t>(goals_.size() + 1));
+          g.offset(NoQuantity());
+          g.subject(*ref);
+          if (const auto* o = Find(*ref)) g.subject_part(o->part());
+          g.target(rel.anchor());
+          if (t != nullptr) g.target_part(t->part());
+          goals_.push_back(g);
+          last_target_ = g.target();
+        }
+      }
       return true;
     }
     if (VerbAt(p, end) || NegationAt(p, end)) {
@@ -926,8 +985,25 @@ class Parser {
                                               "ends", "up", "go", "goes", "sit", "sits", "sitting", "is", "are",
                                               "gets", "get", "rest", "rests", "resting", "stay", "stays", "placed"};
     size_t q = p;
-    while (q < end && kState.count(t_[q]) != 0) ++q;
-    const bool bare_place = q == p && (Word(q, end, "in") || Word(q, end, "into") || Word(q, end, "onto"));
+    while (q < end && kState.count(t_[q]) != 0 && !(t_[q] == "to" && NominalAhead(q + 1, end))) ++q;
+    // "peg -> C" ("->" is "to"), "red cube into A": the object and where it goes, no verb
+    const bool bare_place = q == p && (Word(q, end, "in") || Word(q, end, "into") || Word(q, end, "onto") ||
+                                       Word(q, end, "to") || Word(q, end, "on"));
+    // "A stays empty", "socket B should remain free"
+    if (Word(q, end, "empty") || Word(q, end, "free")) {
+      static const std::set<std::string> kStay{"stays", "stay", "remains", "remain", "should", "must", "be", "is", "kept"};
+      bool stay = q > p;
+      for (size_t k = p; k < q; ++k) stay = stay && kStay.count(t_[k]) != 0;
+      if (stay && q + 1 == end) {
+        Use(p, q + 1 - p);
+        Prohibition pr;
+        pr.kind(PROHIBITION_KIND_KEEP_EMPTY);
+        pr.entity(*ref);
+        pr.distance(NoQuantity());
+        AddProhibition(pr);
+        return true;
+      }
+    }
     if (q > p || bare_place) {
       const size_t n = M(q, end, lex_.targets);
       const bool place = n > 0 && NominalAhead(q + n, end);
@@ -936,7 +1012,7 @@ class Parser {
       if (place || above) {
         Use(p, q - p);
         preset_subject_ = *ref;
-        Goal(place ? GOAL_KIND_PLACED : GOAL_KIND_ABOVE, q, end);
+        Goal(place ? (Word(q, end, "to") ? GOAL_KIND_AT : GOAL_KIND_PLACED) : GOAL_KIND_ABOVE, q, end);
         preset_subject_.clear();
         return true;
       }
@@ -973,6 +1049,23 @@ class Parser {
       Restore(std::move(before));
       return false;
     }
+    return true;
+  }
+
+  /** "Pause above socket C (about 8 mm)": a height alone, for the stop just said without one. */
+  bool HeightClause(size_t pos, size_t end) {
+    if (goals_.empty() || goals_.back().kind() != GOAL_KIND_ABOVE || goals_.back().offset().has_value()) return false;
+    Snapshot before = Save();
+    size_t p = pos;
+    SkipFillers(p, end);
+    auto q = Quantity(p, end);
+    SkipFillers(p, end);
+    if (!q || p < end) {
+      Restore(std::move(before));
+      return false;
+    }
+    goals_.back().offset(*q);
+    AddQuantity("precontact_offset", *q);
     return true;
   }
 
@@ -1052,7 +1145,7 @@ class Parser {
       }
     }
     if (best == 0) {
-      if (Apposition(pos, end) || Topic(pos, end) || MoreObjectsClause(pos, end)) return;
+      if (Apposition(pos, end) || Topic(pos, end) || MoreObjectsClause(pos, end) || HeightClause(pos, end)) return;
       no_verb_ = true;
       return;  // unconsumed words are reported as unknown
     }
@@ -1219,7 +1312,10 @@ class Parser {
 
   /** "leave socket A empty", "keep A free", "keep 5 cm away from the cap". */
   bool KeepEmptyOrAway(size_t pos, size_t end) {
-    if (!(Word(pos, end, "leave") || Word(pos, end, "keep") || Word(pos, end, "stay"))) return false;
+    if (!(Word(pos, end, "leave") || Word(pos, end, "keep") || Word(pos, end, "stay") || Word(pos, end, "keeping") ||
+          Word(pos, end, "staying"))) {
+      return false;
+    }
     size_t last = end;
     while (last > pos && M(last - 1, end, lex_.fillers) > 0) --last;
     if (last > pos + 1 && (t_[last - 1] == "empty" || t_[last - 1] == "free" || t_[last - 1] == "unoccupied")) {
@@ -1248,10 +1344,12 @@ class Parser {
       return true;
     }
     size_t p = pos + 1;
-    while (p < end && M(p, end, lex_.fillers) > 0) p += M(p, end, lex_.fillers);  // "at least"
+    while (p < end && M(p, end, lex_.fillers) > 0 && !UnitArticle(p, end)) p += M(p, end, lex_.fillers);  // "at least"
     auto q = Quantity(p, end);
-    // "keep 5 cm away from the cap", "stay 3 cm from the cap"
-    const size_t marker = Word(p, end, "away") && Word(p + 1, end, "from") ? 2 : (q && Word(p, end, "from") ? 1 : 0);
+    // "keep 5 cm away from the cap", "stay 3 cm from the cap", "keeping 25 mm clear of the crate"
+    const size_t marker = (Word(p, end, "away") && Word(p + 1, end, "from")) || (Word(p, end, "clear") && Word(p + 1, end, "of"))
+                              ? 2
+                              : (q && Word(p, end, "from") ? 1 : 0);
     if (marker > 0) {
       Use(pos, p - pos);
       Use(p, marker);
@@ -1402,6 +1500,12 @@ class Parser {
               return;
             }
           }
+        }
+        if (!subject && pos >= end && end < t_.size()) {
+          // "Pick up and insert the blue pin into socket C": the object the next goal names
+          g.subject(Held());
+          last_subject_.clear();
+          break;
         }
         if (!subject) {
           Incomplete("grasp what?");
@@ -1557,6 +1661,21 @@ class Parser {
         break;
       }
       case GOAL_KIND_RELEASED: {
+        {
+          // "drop the peg into socket B": a release with a destination is a placement there
+          size_t q = pos;
+          Snapshot before = Save();
+          if (auto s = NounPhrase(q, end)) {
+            PostModifiers(*s, q, end, true);
+            const size_t n = M(q, end, lex_.targets);
+            if (n > 0 && NominalAhead(q + n, end)) {
+              Restore(std::move(before));
+              Goal(GOAL_KIND_PLACED, pos, end);
+              return;
+            }
+          }
+          Restore(std::move(before));
+        }
         auto subject = NounPhrase(pos, end);
         if (subject) more = MoreSubjects(pos, end, false);
         g.subject(subject ? *subject : Held());
@@ -1836,7 +1955,8 @@ class Parser {
   std::string last_target_;
   std::string front_target_;  // "Into hole C, ...": the target of the next goal that names none
   std::string preset_subject_;  // the object a clause began with ("the cube goes on the block")
-  bool negate_next_ = false;    // "the peg that is not near the cap": the next anchored relation is negated
+  bool negate_next_ = false;
+  bool fresh_ref_ = false;  // the next NewRef is a new object even if its description repeats one    // "the peg that is not near the cap": the next anchored relation is negated
   std::set<std::string> operator_ranked_;  // "the cap nearest to me": ranked from the operator's side
   bool front_into_ = false;
   bool stop_at_above_ = false;  // PostModifiers leaves "above"/"over" to the hover goal

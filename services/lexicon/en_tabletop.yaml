@@ -17,15 +17,24 @@ fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, 
           "a bit", "a little", "and wait", "then wait", "make sure", ensure,
           # what the gripper holds is the robot state's to say: the reference stays its noun
           "that you are holding", "that you're holding", "you are holding", "you're holding", "in the gripper",
-          "in your gripper"]
+          "in your gripper",
+          # greetings and courtesy
+          hi, hello, "hey there", "good morning", "good afternoon", "good evening", "sorry to bother you", sorry,
+          "excuse me", "thanks so much", "thank you so much", "thanks a lot", "when you get a chance",
+          "when you're ready", "when you are ready", "if it's not too much trouble", "if it is not too much trouble",
+          "i was wondering if you could", "i was wondering if", "is it okay if you", "is it ok if you",
+          "would you be able to", "be able to", "by mistake", "whatever you do", any, "at all", "a distance of",
+          # a goal said as what is wanted
+          "what i need is", "what i want is", "let's have", "let us have", "i'd like to have", goal, "by the end",
+          "in the end", "at the end"]
 
 # verb phrases -> goal predicates (observable end states)
 verbs:
   - {goal: grasped, words: [grasp, "pick up", pick, take, grab, "get hold of", hold, get, fetch, "grab hold of", seize,
-                            grasping, "picking up", taking, grabbing]}
+                            grasping, "picking up", taking, grabbing, lift, "picked up", grabbed, grasped, taken]}
   - {goal: placed, words: [place, put, "set down", set, lay, "put down", placing, putting, rest, stand]}
   - {goal: inserted, words: [insert, "assemble into", assemble, fit, plug, seat, mount, "push in", push, stick, inserting,
-                             plugging, fitting, "slide in", "plug in", "fit in"]}
+                             plugging, fitting, "slide in", "plug in", "fit in", slide]}
   - {goal: at, words: [move, bring, transport, carry, "take over", moving, bringing, "go to", "head to"]}
   - {goal: above, words: [stop, hover, pause, halt, hovering, stopping, pausing, "hold position", position]}
   - {goal: released, words: [release, "let go of", "let go", drop, "open the gripper", ungrasp, releasing, "open gripper",
@@ -81,6 +90,12 @@ displacement:
                downward, downwards, higher, lower, sideways, "to the side", "over to the left", "over to the right",
                toward, towards, nearer, "further away", "farther away"]
 
+# phrases that always begin a new clause ("take the peg; once you've done that, insert it")
+sequence_words: ["once you've done that", "once you have done that", "once that's done", "once that is done", "once done",
+                 "when that's done", "when you're done", "once it's there", "once it is there", "when you have it",
+                 "when you've got it", "once you have it", "after which you should", "after which", "once you've",
+                 "once you have", "after you've", "after you have", "when you've", "when you have"]
+
 # answers that confirm a question ("did you mean 'bracket'?")
 affirmations: [yes, yeah, yep, yup, correct, right, exactly, sure, indeed, "that's right", "that is right",
                "that's it", "that is it", "i did", "yes i did", "i meant that", "that one", "that's correct",
@@ -111,7 +126,7 @@ relations:
   - {relation: next_to, words: ["next to", "adjacent to", "right next to", "right beside"], alone: []}
   - {relation: above, words: ["above", "over"], alone: []}
   - {relation: between, words: ["between"], alone: []}
-  - {relation: inside, words: ["inside", "within"], alone: []}
+  - {relation: inside, words: ["inside", "within", "in"], alone: []}
   - {relation: on, words: ["on top of", "on", "onto"], alone: []}
 # relations whose meaning depends on the viewpoint
 viewpoint_dependent: [left_of, right_of, in_front_of, behind]
@@ -121,7 +136,8 @@ targets: ["into", "in", "onto", "on to", "on", "to", "at", "inside", "over to", 
           "down onto"]
 
 viewpoints:
-  base: ["from the robot's perspective", "from the robot's point of view", "from the robot's view", "looking from the robot",
+  base: ["from your point of view", "from your perspective", "from your viewpoint", "from your side",
+         "looking from the robot's base", "from the robot's base", "looking from the robot base", "from the robot's perspective", "from the robot's point of view", "from the robot's view", "looking from the robot",
          "as seen from the robot", "as the robot sees it", "from the robot perspective",
          "from the robot-base viewpoint", "from the robot base viewpoint", "from the robot base", "from the robot's viewpoint",
          "from the robot viewpoint", "from the robot's side", "from the robot side", "in the base frame", "in base frame",
@@ -155,7 +171,8 @@ negation:
                   "don't collide with", "do not collide with", "without colliding with", "keep off", "hands off"]
   not_grasp: ["do not grasp", "don't grasp", "dont grasp", "never grasp", "do not pick up", "don't pick up",
               "do not take", "don't take", "do not grab", "don't grab", "never pick up", "never take"]
-  keep_away: ["keep away from", "stay away from", "keep clear of", "stay clear of"]
+  keep_away: ["keep away from", "stay away from", "keep clear of", "stay clear of", "do not go near", "don't go near",
+              "never go near", "keeping clear of", "staying clear of", "staying away from", "keeping away from"]
   keep_empty: ["leave empty", "keep empty", "leave free", "keep free", "do not use", "don't use", "dont use", "never use",
                "avoid using", "do not fill", "don't fill", "do not put anything in", "don't put anything in"]
 

@@ -148,6 +148,7 @@ Lexicon LoadLexicon(const std::string& path) {
     m.Finish();
   }
   if (root.Has("affirmations")) lex.affirmations = Phrases(root, "affirmations");
+  if (root.Has("sequence_words")) lex.sequence_words = Phrases(root, "sequence_words");
   root.Finish();
   return lex;
 }
@@ -210,6 +211,18 @@ std::vector<std::string> Tokenize(std::string_view text) {
     // brackets and a dash between words set a phrase apart as a comma does: "the peg -- the green one --"
     if (c == '(' || c == ')') {
       raw.push_back(',');
+      continue;
+    }
+    // an arrow is "to": "peg -> C"
+    if (c == '-' && i + 1 < text.size() && text[i + 1] == '>') {
+      raw += " to ";
+      ++i;
+      continue;
+    }
+    if (c == 0xe2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x86 &&
+        static_cast<unsigned char>(text[i + 2]) == 0x92) {  // U+2192
+      raw += " to ";
+      i += 2;
       continue;
     }
     if (c == '-' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '-') &&

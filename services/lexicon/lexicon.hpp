@@ -55,6 +55,7 @@ struct Lexicon {
   std::vector<Phrase> copulas;            // "is", "sitting"
   std::vector<Phrase> displacement_verbs, displacement_directions;  // "shift it 4 cm toward me"
   std::vector<Phrase> affirmations;       // "yes" to "did you mean 'bracket'?"
+  std::vector<Phrase> sequence_words;     // "once you've done that": always a new clause
 };
 
 /** Loads and validates a lexicon file strictly; throws ConfigError naming file, line and key. */

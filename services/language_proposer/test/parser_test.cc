@@ -1394,6 +1394,9 @@ TEST(ParserGrammarTest, HeightsDestinationsAndQuantitiesInMoreWords) {
   EXPECT_EQ(Contract("Keep at least ten centimetres away from the crate while you move the cap to socket B."),
             Contract("Keep 10 cm away from the crate and move the cap to socket B."));
   EXPECT_EQ(Contract("Grab the peg first and afterwards plug it into socket C."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Pause above socket C (about 8 mm), then insert the peg."), Contract("Stop the peg 8 mm above socket C, then insert it."));
+  EXPECT_EQ(Contract("Leave the hole labelled B empty and insert the peg into the one marked A."),
+            Contract("Leave socket B empty and insert the peg into socket A."));
   for (const char* text : {"Move the peg 3 cm closer to socket B.", "Move it left by 15 mm.", "Retreat 5 cm.",
                            "Nudge the block left a bit."}) {
     EXPECT_EQ(Parse(text).status, PARSE_STATUS_UNSUPPORTED) << text << ": " << Why(Parse(text));
@@ -1402,6 +1405,26 @@ TEST(ParserGrammarTest, HeightsDestinationsAndQuantitiesInMoreWords) {
             Contract("From the robot base, grasp the cap behind the crate."));
   EXPECT_EQ(Contract("Insert the peg into the socket on the right, from where I'm standing."),
             Contract("From my side, insert the peg into the socket on the right."));
+}
+
+TEST(ParserGrammarTest, TerseCourteousAndSequencedForms) {
+  // terse: an object and where it goes
+  EXPECT_EQ(Contract("peg -> C"), Contract("Move the peg to socket C."));
+  EXPECT_EQ(Contract("red cube into A"), Contract("Insert the red block into socket A."));
+  EXPECT_EQ(Contract("lid on blue cube"), Contract("Place the cap on the blue block."));
+  EXPECT_EQ(Contract("A stays empty. Peg into B."), Contract("Leave socket A empty and insert the peg into socket B."));
+  // greetings and courtesy change nothing
+  EXPECT_EQ(Contract("Hi! Sorry to bother you, but could you please pick up the small red peg? Thanks so much!"),
+            Contract("Pick up the small red peg."));
+  EXPECT_EQ(Contract("Good morning, when you get a chance, would you be able to grasp the cap?"), Contract("Grasp the cap."));
+  // a phrase that always begins a clause, and a verb whose object the next one names
+  EXPECT_EQ(Contract("Take the peg; once you've done that, insert it into socket C."), Contract("Insert the peg into socket C."));
+  EXPECT_EQ(Contract("Pick up and insert the blue pin into socket C."), Contract("Insert the blue peg into socket C."));
+  EXPECT_EQ(Contract("Drop the peg into socket B."), Contract("Insert the peg into socket B."));
+  EXPECT_EQ(Contract("Grab the round cap, not the one on the crate."),
+            Contract("Grab the round cap and do not grasp the cap on the crate."));
+  EXPECT_EQ(Contract("Put the first cap on the left onto the block, from the robot base."),
+            Contract("From the robot base, place the first cap on the left on the block."));
 }
 
 TEST(ParserAnswerTest, DidYouMeanAnswers) {
