@@ -719,6 +719,13 @@ GroundingDecision Grounder::Run() {
     const auto it = res_.find(ref);
     std::vector<Candidate> all = it == res_.end() ? std::vector<Candidate>{} : it->second.fitting;
     const std::string kind = std::string(idl::ToString(p.kind()));
+    // a description nothing fits ("the peg in socket A" when no peg is seen there) never lifts the
+    // prohibition: every instance of its category is avoided instead
+    std::string why;
+    if (all.empty() && it != res_.end() && !it->second.of_category.empty()) {
+      all = it->second.of_category;
+      why = ": nothing fits " + Desc(ref) + ", so every one of its kind is avoided";
+    }
     if (all.empty()) {
       // nothing in the scene is the avoided entity: the prohibition stays, bound to nothing
       groundcell::BoundProhibition bp;
@@ -734,7 +741,7 @@ GroundingDecision Grounder::Run() {
       bp.entity(c.Id());
       if (c.fixture != nullptr) bp.fixture_label(c.fixture->label.substr(0, 8));
       bp.distance(p.distance());
-      bp.text((kind + "(" + c.Label() + ")").substr(0, 128));
+      bp.text((kind + "(" + c.Label() + ")" + why).substr(0, 128));
       d.prohibitions.push_back(bp);
       const bool instance = c.inst != nullptr;
       link("prohibitions[" + std::to_string(d.prohibitions.size() - 1) + "]",

@@ -254,6 +254,25 @@ TEST(GroundingCore, ARelationToTheDestinationSaysWhereTheObjectGoesNotWhichItIs)
   EXPECT_EQ(g.reason, REASON_INCONSISTENT_RELATION);
 }
 
+TEST(GroundingCore, AnAvoidedDescriptionNothingFitsAvoidsEveryOneOfItsKind) {
+  // no cap is left of the bracket: the prohibition is not lifted, both caps are avoided
+  const std::vector<Thing> scene = {{1, "bracket_slotted", "blue", 0.45, 0.20},
+                                    {2, "cap", "red", 0.55, -0.05, 0.012},
+                                    {3, "cap", "yellow", 0.50, 0.10, 0.012}};
+  const GroundingDecision d =
+      Ground(Intent("From the robot base, grasp the bracket and do not touch the cap left of the bracket."), Snapshot(scene));
+  ASSERT_TRUE(d.pass) << d.detail;
+  ASSERT_EQ(d.prohibitions.size(), 2u);
+  EXPECT_EQ(d.prohibitions[0].entity(), 2u);
+  EXPECT_EQ(d.prohibitions[1].entity(), 3u);
+  EXPECT_NE(d.prohibitions[0].text().to_string().find("every one of its kind"), std::string::npos);
+  // nothing of its kind at all: it stays, bound to nothing
+  const GroundingDecision none = Ground(Intent("Grasp the bracket and do not touch the peg."), Snapshot(scene));
+  ASSERT_TRUE(none.pass) << none.detail;
+  ASSERT_EQ(none.prohibitions.size(), 1u);
+  EXPECT_EQ(none.prohibitions[0].entity(), 0u);
+}
+
 TEST(GroundingCore, ASuperlativeWithAnAnchorRanksByDistanceToIt) {
   const std::vector<Thing> pegs = {{1, "peg_round", "yellow", 0.52, 0.18},
                                    {2, "peg_round", "green", 0.38, 0.02},
