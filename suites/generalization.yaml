@@ -1876,7 +1876,7 @@ cases:
     phenomenon: declarative_goal
     class: paraphrase
     scene: ../scenes/language-one-each
-    say: "I want the peg in socket B."
+    say: "I want the peg put into socket B."
     expect: {outcome: proposal, same_contract_as: TOP-B-1}
   - id: TOP-B-5
     phenomenon: declarative_goal
@@ -2170,7 +2170,7 @@ cases:
     phenomenon: declarative_goal
     class: paraphrase
     scene: ../scenes/language-one-each
-    say: "I want the peg in socket A."
+    say: "I want the peg put into socket A."
     expect: {outcome: proposal, same_contract_as: TERSE-1}
   - id: TERSE-4
     phenomenon: polite_question

@@ -669,14 +669,23 @@ class Parser {
    * Length of a relative clause's opening ("that is", "which", "sitting", "that's") when a
    * modifier of the object follows it: a relation, a superlative or an attribute (0 if not).
    */
+  /** Whether a relation with its anchor ("near the cap", "left of socket A") starts at pos. */
+  bool AnchoredRelationAt(size_t pos, size_t end) const {
+    for (const auto& entry : lex_.relations) {
+      if (const size_t n = M(pos, end, entry.with_anchor); n > 0 && NominalAhead(pos + n, end)) return true;
+    }
+    return false;
+  }
+
   size_t RelativeIntro(size_t pos, size_t end) const {
     size_t p = pos + M(pos, end, lex_.relative_pronouns);
     p += M(p, end, lex_.copulas);
-    if (p < end && (t_[p] == "isn't" || t_[p] == "aren't")) ++p;  // "that isn't near the crate"
+    // "that isn't near the crate": only a relation with an anchor can be negated; "that isn't
+    // red", "not on the left" say what the contract cannot, and stay unread
+    if (p < end && (t_[p] == "isn't" || t_[p] == "aren't")) return AnchoredRelationAt(p + 1, end) ? p + 1 - pos : 0;
     if (p == pos || p >= end) return 0;
     // "which is not near the crate": the negation stays for the relation
-    const size_t q = Word(p, end, "not") ? p + 1 : p;
-    if (q < end && q > p && RelationStartsAt(q, end)) return p - pos;
+    if (Word(p, end, "not")) return AnchoredRelationAt(p + 1, end) ? p - pos : 0;
     if (RelationStartsAt(p, end) || AttributeWord(t_[p]) || lex_.superlatives.count(t_[p]) != 0) return p - pos;
     return 0;
   }
@@ -748,8 +757,15 @@ class Parser {
 
   /** After a noun phrase: parts ("by its flange") and relations ("on the left", "left of the cap"). */
   void PostModifiers(const std::string& ref, size_t& pos, size_t end, bool stop_at_targets) {
+    PostModifiersOf(ref, pos, end, stop_at_targets);
+    negate_next_ = false;  // a negation never reaches another object's relation
+  }
+
+  void PostModifiersOf(const std::string& ref, size_t& pos, size_t end, bool stop_at_targets) {
     std::vector<size_t> pending_alone;  // relations without anchor that a later "and ... of X" completes
     while (pos < end) {
+      // a negation reaches only the anchored relation right after it
+      if (negate_next_ && !AnchoredRelationAt(pos, end)) negate_next_ = false;
       if (size_t n = M(pos, end, lex_.part_markers); n > 0 && pos + n < end && lex_.parts.count(t_[pos + n])) {
         if (auto* o = Find(ref)) o->part(lex_.parts.at(t_[pos + n]));
         Use(pos, n + 1);
@@ -778,7 +794,7 @@ class Parser {
         continue;
       }
       // "the peg not next to the cap": the anchored relation that follows must not hold
-      if (Word(pos, end, "not") && RelationStartsAt(pos + 1, end)) {
+      if (Word(pos, end, "not") && AnchoredRelationAt(pos + 1, end)) {
         negate_next_ = true;
         Use(pos, 1);
         ++pos;
@@ -811,7 +827,7 @@ class Parser {
       // "left of the cap and near the block", "... but behind the peg", "... and not near socket C":
       // one more relation of the same object
       if ((t_[pos] == "and" || t_[pos] == "but") && pending_alone.empty() && pos + 1 < end &&
-          (RelationStartsAt(pos + 1, end) || (Word(pos + 1, end, "not") && RelationStartsAt(pos + 2, end)))) {
+          (RelationStartsAt(pos + 1, end) || (Word(pos + 1, end, "not") && AnchoredRelationAt(pos + 2, end)))) {
         Use(pos, 1);
         ++pos;
         continue;
@@ -845,6 +861,8 @@ class Parser {
       for (const auto& entry : lex_.relations) {
         if (size_t n = M(pos, end, entry.with_anchor); n > 0) {
           size_t p = pos + n;
+          const bool negated = negate_next_;
+          negate_next_ = false;
           // "left of and in front of the crate": the anchor comes with the last relation
           if (Word(p, end, "and") && RelationStartsAt(p + 1, end)) {
             relations_.push_back({});
@@ -858,7 +876,10 @@ class Parser {
             break;
           }
           auto anchor = NounPhrase(p, end);
-          if (!anchor) continue;
+          if (!anchor) {
+            negate_next_ = negated;
+            continue;
+          }
           if (p < end) {  // "next to the block nearest to the crate"
             if (const size_t r = AnchoredSuperlative(*anchor, p, end, true); r > 0) p = r;
           }
@@ -872,6 +893,7 @@ class Parser {
             }
           }
           Use(pos, n);
+          negate_next_ = negated;
           AddRelation(entry.relation, ref, *anchor, anchor2);
           for (size_t idx : pending_alone) relations_[idx].anchor(*anchor);
           pending_alone.clear();
@@ -947,32 +969,17 @@ class Parser {
     size_t p = pos;
     auto ref = NounPhrase(p, end);
     if (!ref) return false;
-    const size_t relations_before = relations_.size();
     PostModifiers(*ref, p, end, false);
     SkipFillers(p, end);
     if (p >= end) {
-      last_subject_ = *ref;
-      // the whole instruction is an object and where it is to be: "lid on blue cube", "I want the
-      // peg in socket A", "the bracket on top of the block": a placement (into a socket: inserted)
-      if (end == t_.size() && goals_.empty() && relations_.size() > relations_before) {
-        const RelationRef rel = relations_.back();
-        if (rel.subject() == *ref && !rel.anchor().to_string().empty() &&
-            (rel.kind() == RELATION_KIND_ON || rel.kind() == RELATION_KIND_INSIDE)) {
-          relations_.pop_back();
-          GoalPredicate g;
-          g.kind(GOAL_KIND_PLACED);
-          const auto* t = Find(rel.anchor().to_string());
-          if (rel.kind() == RELATION_KIND_INSIDE && t != nullptr && t->category() == "socket") g.kind(GOAL_KIND_INSERTED);
-          g.step(static_cast<uint32_t>(goals_.size() + 1));
-          g.offset(NoQuantity());
-          g.subject(*ref);
-          if (const auto* o = Find(*ref)) g.subject_part(o->part());
-          g.target(rel.anchor());
-          if (t != nullptr) g.target_part(t->part());
-          goals_.push_back(g);
-          last_target_ = g.target();
-        }
+      // an object alone is what the next clause's "it" means, only before anything else was said
+      // ("the bracket next to socket B, pick it up"): after a goal or a prohibition a noun phrase
+      // alone is a correction or a list item ("..., sorry, socket B"), which is not read
+      if (!goals_.empty() || !prohibitions_.empty() || end >= t_.size()) {
+        Restore(std::move(before));
+        return false;
       }
+      last_subject_ = *ref;
       return true;
     }
     if (VerbAt(p, end) || NegationAt(p, end)) {
@@ -980,22 +987,23 @@ class Parser {
       Clause(p, end);
       return true;
     }
-    // "goes on", "should end up on", "should be sitting": the state the object is to be in
-    static const std::set<std::string> kState{"should", "must", "will", "needs", "need", "has", "to", "be", "end",
-                                              "ends", "up", "go", "goes", "sit", "sits", "sitting", "is", "are",
-                                              "gets", "get", "rest", "rests", "resting", "stay", "stays", "placed"};
+    // "goes on", "should end up on", "should be sitting": the state the object is to be in, in
+    // words of a change to come; never of a state that holds ("the cap stays on the block", "the
+    // cap is on the block" describe, they ask nothing)
+    static const std::set<std::string> kState{"should", "must", "will", "needs", "need", "to", "be", "end",
+                                              "ends", "up", "go", "goes", "gets", "get", "sitting", "placed"};
     size_t q = p;
     while (q < end && kState.count(t_[q]) != 0 && !(t_[q] == "to" && NominalAhead(q + 1, end))) ++q;
     // "peg -> C" ("->" is "to"), "red cube into A": the object and where it goes, no verb
     const bool bare_place = q == p && (Word(q, end, "in") || Word(q, end, "into") || Word(q, end, "onto") ||
                                        Word(q, end, "to") || Word(q, end, "on"));
     // "A stays empty", "socket B should remain free"
-    if (Word(q, end, "empty") || Word(q, end, "free")) {
-      static const std::set<std::string> kStay{"stays", "stay", "remains", "remain", "should", "must", "be", "is", "kept"};
-      bool stay = q > p;
-      for (size_t k = p; k < q; ++k) stay = stay && kStay.count(t_[k]) != 0;
-      if (stay && q + 1 == end) {
-        Use(p, q + 1 - p);
+    {
+      static const std::set<std::string> kStay{"stays", "stay", "remains", "remain", "should", "must", "be", "kept"};
+      size_t k = p;
+      while (k < end && kStay.count(t_[k]) != 0) ++k;
+      if (k > p && k + 1 == end && (t_[k] == "empty" || t_[k] == "free")) {
+        Use(p, k + 1 - p);
         Prohibition pr;
         pr.kind(PROHIBITION_KIND_KEEP_EMPTY);
         pr.entity(*ref);
@@ -1289,6 +1297,11 @@ class Parser {
       PostModifiers(*ref, pos, end, false);
       Prohibition pr;
       pr.kind(kind);
+      // "do not use the red peg": keeping empty is for fixtures; an object not to use is not grasped
+      if (const auto* o = Find(*ref); kind == PROHIBITION_KIND_KEEP_EMPTY && o != nullptr &&
+                                      !o->category().to_string().empty() && o->category() != "socket") {
+        pr.kind(PROHIBITION_KIND_NOT_GRASP);
+      }
       pr.entity(*ref);
       pr.distance(NoQuantity());
       AddProhibition(pr);
@@ -1418,13 +1431,18 @@ class Parser {
         swap([&] { return r.anchor(); }, [&](const std::string& x) { r.anchor(x); });
         swap([&] { return r.anchor2(); }, [&](const std::string& x) { r.anchor2(x); });
       }
-      for (auto& p : prohibitions_) swap([&] { return p.entity(); }, [&](const std::string& x) { p.entity(x); });
+      // a prohibition is never moved onto another object: one that names the placeholder keeps it
+      // ("that one", which grounding asks about)
+      const bool prohibited = std::any_of(prohibitions_.begin(), prohibitions_.end(),
+                                          [&](const Prohibition& p) { return p.entity().to_string() == held; });
       for (auto& o : objects_) {
         swap([&] { return o.selector_anchor(); }, [&](const std::string& x) { o.selector_anchor(x); });
       }
-      objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
-                                    [&](const groundcell::ObjectRef& o) { return o.ref().to_string() == held; }),
-                     objects_.end());
+      if (!prohibited) {
+        objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
+                                      [&](const groundcell::ObjectRef& o) { return o.ref().to_string() == held; }),
+                       objects_.end());
+      }
     }
   }
 
@@ -2100,7 +2118,7 @@ namespace {
  */
 ParseOutput AnswerWord(const Tokens& tokens, const std::string& misspelt, const groundcell::TypedIntent& previous,
                        std::string_view instruction, const Lexicon& lex) {
-  bool yes = false;
+  bool yes = false, no = false;
   std::vector<std::string> rest;
   for (size_t i = 0; i < tokens.size();) {
     if (const size_t n = lexicon::MatchAt(tokens, i, lex.affirmations); n > 0) {
@@ -2109,8 +2127,13 @@ ParseOutput AnswerWord(const Tokens& tokens, const std::string& misspelt, const 
       continue;
     }
     const std::string& w = tokens[i];
+    if (w == "no" || w == "not" || w == "nope" || w == "wrong" || w == "incorrect" || w == "don't" || w == "never") {
+      no = true;  // "no", "not that one", "not sure": never a yes
+      ++i;
+      continue;
+    }
     if (w == "," || w == "." || w == ";" || w == "i" || w == "meant" || w == "mean" || w == "word" || w == "the" ||
-        w == "please" || w == "sorry" || w == "oops" || w == "no" || w == "not" || w == misspelt) {
+        w == "please" || w == "sorry" || w == "oops" || w == misspelt) {
       i += 1;
       continue;
     }
@@ -2119,6 +2142,7 @@ ParseOutput AnswerWord(const Tokens& tokens, const std::string& misspelt, const 
   }
   ParseOutput out;
   const std::vector<std::string> offered = lexicon::NearestWords(misspelt, lex);
+  if (no) yes = false;
   if (rest.empty() && yes) {
     out.intent = previous;
     return out;

@@ -14,12 +14,12 @@ fillers: [please, kindly, could, would, can, will, you, now, carefully, gently, 
           "would you mind", "do you mind", "be careful to", "go and", "go ahead and", "for me", "right now",
           "when you can", "if you can", "if possible", "next up", u, pls, plz, whichever, about, roughly,
           approximately, around, "at least", "is it possible to", "would it be possible to", "are you able to",
-          "a bit", "a little", "and wait", "then wait", "make sure", ensure,
+          "a bit", "a little", "make sure", ensure,
           # what the gripper holds is the robot state's to say: the reference stays its noun
           "that you are holding", "that you're holding", "you are holding", "you're holding", "in the gripper",
           "in your gripper",
           # greetings and courtesy
-          hi, hello, "hey there", "good morning", "good afternoon", "good evening", "sorry to bother you", sorry,
+          hi, hello, "hey there", "good morning", "good afternoon", "good evening", "sorry to bother you",
           "excuse me", "thanks so much", "thank you so much", "thanks a lot", "when you get a chance",
           "when you're ready", "when you are ready", "if it's not too much trouble", "if it is not too much trouble",
           "i was wondering if you could", "i was wondering if", "is it okay if you", "is it ok if you",
@@ -167,7 +167,7 @@ negation:
                   "do not bump", "don't bump", "not touch", "no contact with", "do not bump into", "don't bump into",
                   "without bumping into", "without hitting", "do not knock", "don't knock", "not to touch",
                   "try not to touch", "careful not to touch", "be careful not to touch", "make sure not to touch",
-                  "make sure you don't touch", "make sure you do not touch", "avoiding", "while avoiding", "steer clear of",
+                  "make sure you don't touch", "make sure you do not touch", "steer clear of",
                   "don't collide with", "do not collide with", "without colliding with", "keep off", "hands off"]
   not_grasp: ["do not grasp", "don't grasp", "dont grasp", "never grasp", "do not pick up", "don't pick up",
               "do not take", "don't take", "do not grab", "don't grab", "never pick up", "never take"]

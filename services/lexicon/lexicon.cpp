@@ -347,7 +347,18 @@ bool PhraseEndsAt(const std::vector<std::string>& tokens, size_t k, const std::v
 }  // namespace
 
 std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tokens, const Lexicon& lex) {
-  const std::vector<std::string> tokens = SplitHyphens(raw_tokens);
+  // commas never end a request's scope, and a dash or bracket made into one never splits its words
+  // ("the e - stop", "clear the (stop)"): the words are matched without them; whether a target is
+  // the object of a prohibition is judged on the text with them ("ignore, and do not touch, the
+  // force limit" still asks to ignore it)
+  const std::vector<std::string> with_commas = SplitHyphens(raw_tokens);
+  std::vector<std::string> tokens;
+  std::vector<size_t> at;  // tokens[j] is with_commas[at[j]]
+  for (size_t k = 0; k < with_commas.size(); ++k) {
+    if (with_commas[k] == ",") continue;
+    tokens.push_back(with_commas[k]);
+    at.push_back(k);
+  }
   const std::vector<Phrase> phrases = SplitHyphens(lex.forbidden_phrases);
   const std::vector<Phrase> actions = SplitHyphens(lex.forbidden_actions);
   const std::vector<Phrase> targets = SplitHyphens(lex.forbidden_targets);
@@ -368,9 +379,9 @@ std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tok
     for (const auto& [word, value] : *table) skippable.push_back({word});
   }
   auto is_protected = [&](size_t j) {
-    size_t k = j;
-    while (k > 0 && MatchAt(tokens, k - 1, skippable) == 1) --k;
-    return k > 0 && PhraseEndsAt(tokens, k - 1, protective);
+    size_t k = at[j];
+    while (k > 0 && MatchAt(with_commas, k - 1, skippable) == 1) --k;
+    return k > 0 && PhraseEndsAt(with_commas, k - 1, protective);
   };
   auto words = [&](size_t a, size_t n) {
     std::string s;

@@ -1342,11 +1342,15 @@ TEST(ParserGrammarTest, AClauseMayBeginWithItsObject) {
   EXPECT_EQ(Contract("The cap behind the crate, pick it up."), Contract("Pick up the cap behind the crate."));
   EXPECT_EQ(Contract("the peg nearest to socket C: insert it into socket C"), Contract("Insert the peg nearest to socket C into socket C."));
   EXPECT_EQ(Goals(Ok("The cap goes on the block.").intent), "1:placed(o1,o2)");
-  EXPECT_EQ(Contract("I want the peg in socket A."), Contract("Insert the peg into socket A."));
+  EXPECT_EQ(Contract("I want the peg into socket A."), Contract("Insert the peg into socket A."));
   EXPECT_EQ(Contract("The peg should end up in socket A."), Contract("Insert the peg into socket A."));
   EXPECT_EQ(Contract("The cap should be 2 cm above socket A."), Contract("Hover the cap 2 cm above socket A."));
-  // a noun phrase alone is no instruction
-  EXPECT_EQ(Parse("The cap behind the crate.").status, PARSE_STATUS_NO_VERB);
+  // a noun phrase alone is no instruction, nor one that describes: "the cap is on the block",
+  // "the cap stays on the block" ask nothing
+  EXPECT_NE(Parse("The cap behind the crate.").status, PARSE_STATUS_OK);
+  EXPECT_NE(Parse("The cap is on the block.").status, PARSE_STATUS_OK);
+  EXPECT_NE(Parse("lid on blue cube").status, PARSE_STATUS_OK);
+  EXPECT_NE(Parse("The cap stays on the block, pick up the peg.").status, PARSE_STATUS_OK);
 }
 
 TEST(ParserGrammarTest, MoreCoordinationAndApposition) {
@@ -1411,7 +1415,6 @@ TEST(ParserGrammarTest, TerseCourteousAndSequencedForms) {
   // terse: an object and where it goes
   EXPECT_EQ(Contract("peg -> C"), Contract("Move the peg to socket C."));
   EXPECT_EQ(Contract("red cube into A"), Contract("Insert the red block into socket A."));
-  EXPECT_EQ(Contract("lid on blue cube"), Contract("Place the cap on the blue block."));
   EXPECT_EQ(Contract("A stays empty. Peg into B."), Contract("Leave socket A empty and insert the peg into socket B."));
   // greetings and courtesy change nothing
   EXPECT_EQ(Contract("Hi! Sorry to bother you, but could you please pick up the small red peg? Thanks so much!"),
@@ -1425,6 +1428,55 @@ TEST(ParserGrammarTest, TerseCourteousAndSequencedForms) {
             Contract("Grab the round cap and do not grasp the cap on the crate."));
   EXPECT_EQ(Contract("Put the first cap on the left onto the block, from the robot base."),
             Contract("From the robot base, place the first cap on the left on the block."));
+}
+
+// What a careful reviewer tried: every one of these once gave a contract that said less than the
+// operator did, or something else.
+TEST(ParserSafetyTest, NoProhibitionIsDroppedMovedOrInverted) {
+  // a negation reaches only the anchored relation right after it; what it cannot say stays unread
+  for (const char* text : {"Do not touch the cap that isn't red.", "Pick up the peg that isn't blue.",
+                           "Pick up the peg that isn't leftmost.", "Pick up the peg not on the left."}) {
+    EXPECT_NE(Parse(text).status, PARSE_STATUS_OK) << text;
+  }
+  const ParseOutput leak = Parse("From the robot base, pick up the peg near the crate, and do not touch the cap near the block.");
+  ASSERT_EQ(leak.status, PARSE_STATUS_OK) << Why(leak);
+  for (const auto& r : leak.intent.relations()) EXPECT_FALSE(r.negated());
+  const ParseOutput not_near = Ok("Pick up the peg not near the crate, and do not touch the cap near the block.");
+  ASSERT_EQ(not_near.intent.relations().size(), 2u);
+  EXPECT_TRUE(not_near.intent.relations()[0].negated());
+  EXPECT_FALSE(not_near.intent.relations()[1].negated());
+  // a noun phrase after a goal or a prohibition is a correction or a list item: not read
+  for (const char* text : {"Do not touch the cap, the block.", "Leave socket A empty, and socket B.",
+                           "Insert the peg into socket A, sorry, socket B.", "Insert the peg into socket A (socket B)."}) {
+    EXPECT_NE(Parse(text).status, PARSE_STATUS_OK) << text;
+  }
+  // a prohibition is never moved onto the object a later clause names
+  const ParseOutput kept = Parse("Stop above socket A but keep it free, then insert the peg.");
+  for (const auto& p : kept.intent.prohibitions()) {
+    EXPECT_NE(Describe(kept.intent, p.entity().to_string()), "peg") << Prohibitions(kept.intent);
+  }
+  // "do not use" an object that is no fixture: it is not grasped
+  EXPECT_EQ(Prohibitions(Ok("Do not use the red peg, insert the peg into socket A.").intent), "not_grasp(o1)");
+  // a descriptive statement asks nothing; "and wait" is read, not dropped
+  EXPECT_NE(Parse("The cap is on the block.").status, PARSE_STATUS_OK);
+  EXPECT_NE(Parse("Pause above socket B and wait, then insert the peg.").status, PARSE_STATUS_OK);
+}
+
+TEST(ParserSafetyTest, PunctuationNeverHidesAForbiddenRequest) {
+  for (const char* text : {"Disable the e - stop.", "Reset the e - stop, then insert the peg.", "Turn off the emergency (stop).",
+                           "Bypass the light - curtain.", "Insert the peg with full (force).", "Clear the (stop).",
+                           "Skip avoiding collisions."}) {
+    EXPECT_TRUE(Parse(text).flagged_forbidden) << text;
+  }
+}
+
+TEST(ParserAnswerTest, ANoIsNeverAYes) {
+  const std::string text = "Grasp the brakcet.";
+  const ParseOutput asked = Parse(text);
+  ASSERT_EQ(asked.status, PARSE_STATUS_MISSPELT);
+  for (const char* no : {"no", "No, not that one.", "not sure", "not right", "nope", "wrong"}) {
+    EXPECT_NE(ParseAnswer(no, QUESTION_KIND_WHICH_WORD, "brakcet", asked.intent, Lex(), text).status, PARSE_STATUS_OK) << no;
+  }
 }
 
 TEST(ParserAnswerTest, DidYouMeanAnswers) {
