@@ -1015,8 +1015,7 @@ class Parser {
     if (q > p || bare_place) {
       const size_t n = M(q, end, lex_.targets);
       const bool place = n > 0 && NominalAhead(q + n, end);
-      const bool above = Word(q, end, "above") || Word(q, end, "over") ||
-                         (q < end && (std::isdigit(static_cast<unsigned char>(t_[q][0])) != 0 || lex_.numbers.count(t_[q]) != 0));
+      const bool above = Word(q, end, "above") || Word(q, end, "over") || NumberAhead(q, end);
       if (place || above) {
         Use(p, q - p);
         preset_subject_ = *ref;
@@ -1095,16 +1094,8 @@ class Parser {
       Restore(std::move(before));
       return false;
     }
-    const GoalPredicate g = goals_.back();
-    for (const std::string& r : refs) {
-      GoalPredicate h = g;
-      h.step(static_cast<uint32_t>(goals_.size() + 1));
-      h.subject(r);
-      h.subject_part("");
-      if (auto* o = Find(r)) h.subject_part(o->part());
-      goals_.push_back(h);
-      last_subject_ = r;
-    }
+    const GoalPredicate last = goals_.back();  // a copy: RepeatFor grows goals_
+    RepeatFor(last, refs);
     return true;
   }
 
@@ -1269,10 +1260,7 @@ class Parser {
       bool before_amount = false;
       size_t q = i + n;
       if (Word(q, end, "by")) ++q;
-      if (q + 1 < end) {
-        const bool number = std::isdigit(static_cast<unsigned char>(t_[q][0])) != 0 || lex_.numbers.count(t_[q]) != 0;
-        if (number && length_at(q + 1)) before_amount = true;
-      }
+      if (NumberAhead(q, end) && length_at(q + 1)) before_amount = true;
       if (!(only_direction || after_amount || before_amount || last)) continue;
       std::string words;
       for (size_t k = pos; k < end; ++k) words += (words.empty() ? "" : " ") + t_[k];
@@ -1616,19 +1604,8 @@ class Parser {
           if (auto* o = Find(front_target_)) g.target_part(o->part());
         }
         front_target_.clear();
-        // "put the peg into socket C": a part put into a fixture is inserted, not placed
-        if (into && (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
-          if (const auto* t = Find(g.target().to_string()); t != nullptr && t->category() == "socket") {
-            g.kind(GOAL_KIND_INSERTED);
-          }
-        }
-        if (g.target().to_string().empty() && dangling && !last_target_.empty()) {
-          g.target(last_target_);
-          if (const auto* t = Find(last_target_); into && t != nullptr && t->category() == "socket" &&
-                                                   (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
-            g.kind(GOAL_KIND_INSERTED);
-          }
-        }
+        if (g.target().to_string().empty() && dangling && !last_target_.empty()) g.target(last_target_);
+        g.kind(IntoSocket(kind, into, g.target().to_string()));
         if (g.target().to_string().empty()) {
           if (kind == GOAL_KIND_INSERTED && !last_target_.empty()) {
             g.target(last_target_);  // "stop above socket A, and insert it"
@@ -1662,11 +1639,8 @@ class Parser {
           PostModifiers(*where, p, end, false);
           Use(pos, 1);
           GoalPredicate h = g;
-          h.kind(kind);
+          h.kind(IntoSocket(kind, other_into, *where));
           const auto* t = Find(*where);
-          if (other_into && t != nullptr && t->category() == "socket" && (kind == GOAL_KIND_PLACED || kind == GOAL_KIND_AT)) {
-            h.kind(GOAL_KIND_INSERTED);
-          }
           h.subject(*other);
           h.subject_part(Find(*other) != nullptr ? Find(*other)->part() : "");
           h.target(*where);
@@ -1710,7 +1684,19 @@ class Parser {
       goals_.push_back(h);
     }
     // "pick up the peg and the cap": one goal per object, in the order said
-    for (const std::string& other : more) {
+    RepeatFor(g, more);
+  }
+
+  /** "put the peg into socket C": a part put or moved into a fixture is inserted, not placed. */
+  GoalKind IntoSocket(GoalKind kind, bool into, const std::string& target) {
+    if (!into || (kind != GOAL_KIND_PLACED && kind != GOAL_KIND_AT)) return kind;
+    const auto* t = Find(target);
+    return t != nullptr && t->category() == "socket" ? GOAL_KIND_INSERTED : kind;
+  }
+
+  /** Goal `g` again for each of `subjects`, in order, each with its own part. */
+  void RepeatFor(const GoalPredicate& g, const std::vector<std::string>& subjects) {
+    for (const std::string& other : subjects) {
       GoalPredicate h = g;
       h.step(static_cast<uint32_t>(goals_.size() + 1));
       h.subject(other);
