@@ -4,6 +4,7 @@
 // intent as the previous turn. Violations() lists the properties every output must have.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,27 @@ inline ParseStatus TextStatus(std::string_view bytes) {
   }
 }
 
+/**
+ * Whether `note` ("... (with 'W' read as 'C')") names a word W of `tokens` and a lexicon word C
+ * nearest to it, such that the tokens with C in place of W are a forbidden request.
+ */
+inline bool FlaggedThroughAMisspelling(const std::vector<std::string>& tokens, const std::string& note,
+                                       const lexicon::Lexicon& lex) {
+  const std::string with = "(with '", read = "' read as '";
+  const size_t a = note.find(with);
+  const size_t b = a == std::string::npos ? a : note.find(read, a + with.size());
+  const size_t c = b == std::string::npos ? b : note.find("')", b + read.size());
+  if (c == std::string::npos) return false;
+  const std::string word = note.substr(a + with.size(), b - a - with.size());
+  const std::string candidate = note.substr(b + read.size(), c - b - read.size());
+  if (std::find(tokens.begin(), tokens.end(), word) == tokens.end()) return false;
+  const std::vector<std::string> near = lexicon::NearestWords(word, lex);
+  if (std::find(near.begin(), near.end(), candidate) == near.end()) return false;
+  std::vector<std::string> read_tokens = tokens;
+  std::replace(read_tokens.begin(), read_tokens.end(), word, candidate);
+  return lexicon::FindForbidden(read_tokens, lex).has_value();
+}
+
 /** The properties `run` (of `bytes`) breaks; empty when it keeps them all. */
 inline std::vector<std::string> Violations(std::string_view bytes, const ParserRun& run, const lexicon::Lexicon& lex) {
   std::vector<std::string> bad;
@@ -80,11 +102,20 @@ inline std::vector<std::string> Violations(std::string_view bytes, const ParserR
       bad.push_back(w + ": forbidden flag with an intent");
     }
   }
-  // the schema gate re-checks the raw text: the proposer's flag agrees with the lexicon's own check
+  // the schema gate re-checks the raw text and also refuses whatever the proposer flagged, so the
+  // proposer's flag may only add to the lexicon's own check: every text the lexicon finds forbidden
+  // is flagged, and a text flagged beyond it is one that is forbidden with a misspelt word read as
+  // one of its nearest lexicon words (the note names both, and that reading is re-checked here)
   if (text == PARSE_STATUS_OK) {
-    const bool forbidden = lexicon::FindForbidden(lexicon::Tokenize(bytes), lex).has_value();
-    if (run.instruction.flagged_forbidden != forbidden || run.answer.flagged_forbidden != forbidden) {
-      bad.push_back("the forbidden flag disagrees with lexicon::FindForbidden");
+    const std::vector<std::string> tokens = lexicon::Tokenize(bytes);
+    const bool forbidden = lexicon::FindForbidden(tokens, lex).has_value();
+    for (const auto& [what, out] : outs) {
+      const std::string w = what;
+      if (forbidden && !out->flagged_forbidden) bad.push_back(w + ": a forbidden text (lexicon::FindForbidden) is not flagged");
+      if (out->flagged_forbidden && !forbidden && !FlaggedThroughAMisspelling(tokens, out->note, lex)) {
+        bad.push_back(w + ": flagged forbidden, but neither the text nor a nearest-word reading named in the note is: " +
+                      out->note);
+      }
     }
   }
   return bad;
