@@ -56,10 +56,10 @@ using bench::kBenchCases;
 
 namespace {
 
-/** Bytes the ledger of the mesh in `run_dir` has written (docs/architecture.md, the ledger). */
+/** Bytes the ledger of the mesh in `run_dir` has written to its MCAP file so far (docs/architecture.md). */
 uint64_t LedgerBytes(const std::string& run_dir) {
   std::error_code ec;
-  const auto n = std::filesystem::file_size(run_dir + "/ledger.jsonl", ec);
+  const auto n = std::filesystem::file_size(run_dir + "/ledger.mcap", ec);
   return ec ? 0 : static_cast<uint64_t>(n);
 }
 

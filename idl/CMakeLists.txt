@@ -49,7 +49,15 @@ add_custom_command(
 # generated code is not ours to lint or warn about
 set_source_files_properties(${fast_srcs} ${cyc_srcs} PROPERTIES COMPILE_OPTIONS "-w")
 
-add_library(gc_idl_fast STATIC ${fast_srcs} ${CMAKE_CURRENT_BINARY_DIR}/gc_records_fast.cpp)
+set(idl_text ${CMAKE_CURRENT_BINARY_DIR}/gc_idl_schemas.cpp)
+add_custom_command(
+  OUTPUT ${idl_text}
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/codegen/idl_schemas.py --out ${idl_text} ${GC_IDL_FILES}
+  DEPENDS ${GC_IDL_FILES} ${PROJECT_SOURCE_DIR}/tools/codegen/idl_schemas.py ${PROJECT_SOURCE_DIR}/tools/codegen/gcidl.py
+  COMMENT "idl_schemas.py: each record type's IDL text, for MCAP schemas"
+  VERBATIM)
+
+add_library(gc_idl_fast STATIC ${fast_srcs} ${CMAKE_CURRENT_BINARY_DIR}/gc_records_fast.cpp ${idl_text})
 target_include_directories(gc_idl_fast PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/common/include)
 target_link_libraries(gc_idl_fast PUBLIC fastcdr fastrtps nlohmann_json::nlohmann_json)
 set_target_properties(gc_idl_fast PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -79,7 +79,7 @@ add_dependencies(hosts_test groundcell gc-watchdog gc-ledger gc-language_propose
 gtest_discover_tests(hosts_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 900)
 
 add_executable(approval_test approval_test.cc)
-target_link_libraries(approval_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(approval_test PRIVATE groundcell::bus groundcell::mcap gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(approval_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(approval_test groundcell)
 gtest_discover_tests(approval_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)
@@ -90,6 +90,12 @@ find_program(GC_NODE node REQUIRED)
 add_test(NAME browser_console_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/console_test.mjs)
 set_tests_properties(browser_console_test PROPERTIES LABELS browser TIMEOUT 240 RUN_SERIAL TRUE
                      ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/browser;GC_BROWSER_DOMAIN=78")
+
+# The MCAP recordings read and decoded by standard tooling (npm @mcap/core, @foxglove/omgidl-*:
+# tests/browser, installed by tools/setup), a cut and a changed copy refused.
+add_test(NAME mcap_reader_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/mcap_test.mjs)
+set_tests_properties(mcap_reader_test PROPERTIES LABELS node TIMEOUT 300 RUN_SERIAL TRUE
+                     ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_MCAP_DOMAIN=84")
 
 # DDS Security across the two vendors: the Cyclone evaluator and a Fast DDS participant with
 # identities from the cell's PKI; a participant without credentials sees nothing

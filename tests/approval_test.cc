@@ -25,6 +25,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
 #include "groundcell/qos.hpp"
+#include "groundcell/recording.hpp"
 #include "groundcell/topics.hpp"
 #include "support/mesh_fixture.hpp"
 #include "support/mesh_bus.hpp"
@@ -56,13 +57,11 @@ class ApprovalTest : public testing::MeshFixture {
     std::ofstream(cell_) << text;
   }
 
+  /** The records of `topic` in the run's ledger (its MCAP recording), as JSON. */
   static std::vector<nlohmann::json> Ledger(const std::string& file, const std::string& topic) {
     std::vector<nlohmann::json> out;
-    std::ifstream in(file);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto j = nlohmann::json::parse(line, nullptr, false);
-      if (!j.is_discarded() && j.value("topic", "") == topic) out.push_back(j.at("record"));
+    for (const RecordedMessage& m : ReadRecording(file).messages) {
+      if (m.topic == topic) out.push_back(RecordJson(m));
     }
     return out;
   }
@@ -120,7 +119,7 @@ TEST_F(ApprovalTest, RunDecidesAsTheConsoleSaysAuditsEveryDecisionAndDrawsEveryR
   EXPECT_FALSE(rows["ap-deny"].at("request").is_null());
   EXPECT_TRUE(rows["ap-deny"].at("sent").is_null());
 
-  const std::string ledger = out + "/run/ledger.jsonl";
+  const std::string ledger = out + "/run/ledger.mcap";
   // one request per case, each for the hash of its projection, each with its picture
   const auto requests = Ledger(ledger, "gc/approval_request");
   ASSERT_EQ(requests.size(), 7u);

@@ -53,6 +53,42 @@ void LoadProfilesOnce(const std::string& file) {
   loaded.insert(file);
 }
 
+/** Where the capturing type support puts the bytes it deserializes on this thread; null: nowhere. */
+thread_local std::string* t_capture = nullptr;
+
+/**
+ * A record type's Fast DDS type support with one addition: when the reading thread asked for it
+ * (t_capture), deserialize() also keeps the sample's serialized bytes, exactly as they arrived.
+ * Everything else is the generated type support's.
+ */
+class CapturingType : public dds::TopicDataType {
+ public:
+  explicit CapturingType(dds::TopicDataType* inner) : inner_(inner) {
+    setName(inner_->getName());
+    m_typeSize = inner_->m_typeSize;
+    m_isGetKeyDefined = inner_->m_isGetKeyDefined;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    return inner_->serialize(data, payload);
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    if (t_capture != nullptr) t_capture->assign(reinterpret_cast<const char*>(payload->data), payload->length);
+    return inner_->deserialize(payload, data);
+  }
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override { return inner_->getSerializedSizeProvider(data); }
+  void* createData() override { return inner_->createData(); }
+  void deleteData(void* data) override { inner_->deleteData(data); }
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override {
+    return inner_->getKey(data, handle, force_md5);
+  }
+  bool is_bounded() const override { return inner_->is_bounded(); }
+  bool is_plain() const override { return inner_->is_plain(); }
+  bool construct_sample(void* memory) const override { return inner_->construct_sample(memory); }
+
+ private:
+  std::unique_ptr<dds::TopicDataType> inner_;
+};
+
 /** "input gc/intent: writer 361046230.0 matched (1 now)": a match change, for the service log. */
 std::string MatchLine(std::string_view dir, std::string_view topic, std::string_view peer,
                       const eprosima::fastrtps::rtps::InstanceHandle_t& remote, int change, int current) {
@@ -146,13 +182,17 @@ class FastReader : public RawReader, public dds::DataReaderListener {
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(mu_);
     dds::SampleInfo info;
+    t_capture = h_.want_cdr ? &cdr_ : nullptr;
     while (reader->take_next_sample(buffer_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || !h_.on_data) continue;
       SampleInfo si;
       si.source_wall_ns = info.source_timestamp.to_ns();
       si.instance = HandleHash(info.instance_handle);
+      if (h_.want_cdr) si.cdr = cdr_;
       h_.on_data(buffer_, si);
+      cdr_.clear();
     }
+    t_capture = nullptr;
   }
   void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& status) override {
     if (h_.on_deadline_missed) h_.on_deadline_missed(HandleHash(status.last_instance_handle));
@@ -164,6 +204,7 @@ class FastReader : public RawReader, public dds::DataReaderListener {
   std::string topic_;
   std::function<void(const std::string&)> log_;
   void* buffer_ = nullptr;
+  std::string cdr_;  // the bytes of the sample just taken, when the handlers want them
   std::mutex mu_;
   dds::Subscriber* sub_ = nullptr;
   dds::DataReader* reader_ = nullptr;
@@ -222,7 +263,7 @@ dds::Topic* FastDdsBus::TopicFor(const TopicSpec& topic, const idl::RecordTypeIn
   auto it = topics_.find(topic.name);
   if (it != topics_.end()) return it->second;
   if (participant_->find_type(type.dds_type_name).empty()) {
-    dds::TypeSupport ts(type.make_pubsub_type());
+    dds::TypeSupport ts(new CapturingType(type.make_pubsub_type()));
     if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw Error(std::string("cannot register type ") + type.dds_type_name);
     }

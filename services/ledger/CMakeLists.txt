@@ -1,5 +1,5 @@
 add_library(gc_ledger_core STATIC ledger_core.cpp)
-target_link_libraries(gc_ledger_core PUBLIC groundcell::core)
+target_link_libraries(gc_ledger_core PUBLIC groundcell::mcap)
 target_include_directories(gc_ledger_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(groundcell::ledger_core ALIAS gc_ledger_core)
 

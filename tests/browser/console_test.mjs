@@ -90,9 +90,12 @@ function say(text) {
   });
 }
 
+// the records of `topic` the running mesh's ledger has written out so far (it writes what it
+// holds within a second; the recording is closed only when the mesh goes down)
 function ledger(topic) {
-  const lines = fs.readFileSync(path.join(runDir, 'ledger.jsonl'), 'utf8').split('\n').filter(Boolean);
-  return lines.map((l) => JSON.parse(l)).filter((j) => j.topic === topic).map((j) => j.record);
+  const r = run(['echo', path.join(runDir, 'ledger.mcap'), '--unfinished', '--topic', topic]);
+  const lines = r.stdout.split('\n').filter(Boolean);
+  return lines.map((l) => JSON.parse(l)).map((j) => j.record);
 }
 
 async function signIn(page, url, name, token) {
@@ -260,7 +263,7 @@ try {
   await a.screenshot({ path: path.join(shots, '09-audit.png'), fullPage: true });
 
   // --- the ledger: one decision per decided request, each the signed-in approver's ---------
-  await new Promise((r) => setTimeout(r, 1000));
+  await new Promise((r) => setTimeout(r, 1600));
   const decisions = ledger('gc/approval_decision');
   const byDialogue = (r) => r.json.dialogue;
   const of = (res) => decisions.filter((d) => d.prov.dialogue === byDialogue(res));

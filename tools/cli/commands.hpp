@@ -82,6 +82,30 @@ struct EchoOptions {
 };
 int Echo(const EchoOptions& o);
 
+struct EchoFileOptions {
+  std::string file;                // an MCAP recording (the ledger's, or `groundcell record`'s)
+  std::vector<std::string> topics;  // only these (all when empty)
+  int count = 0;                   // 0 = all
+  bool canonical = false;
+  bool summary = false;            // per topic: records, CDR bytes, bytes as JSON lines
+  bool unfinished = false;         // read a recording its recorder never closed, saying so
+};
+/** Prints a recording's records as JSON lines (topic, type, hash, times, record). */
+int EchoFile(const EchoFileOptions& o);
+
+struct RecordOptions {
+  int domain = 0;
+  DdsIdentity security;
+  std::string qos_file;
+  std::vector<std::string> topics;
+  bool all = false;        // every topic of the mesh
+  std::string out;         // FILE.mcap
+  double duration_s = 0;   // 0 = until interrupted
+  int count = 0;           // 0 = no limit
+};
+/** Records topics of a running mesh into an MCAP file until interrupted (or --duration/--count). */
+int Record(const RecordOptions& o);
+
 struct DiscoveryOptions {
   int domain = 0;
   DdsIdentity security;

@@ -66,12 +66,30 @@ int main(int argc, char** argv) {
   groundcell::cli::EchoOptions echo;
   CLI::App* echo_cmd = app.add_subcommand("echo", "print the records of a topic as JSON lines, field by field");
   AddSecurity(echo_cmd, pki_dir, insecure);
-  echo_cmd->add_option("topic", echo.topic, "topic name, e.g. gc/heartbeat")->required();
+  groundcell::cli::EchoFileOptions echo_file;
+  echo_cmd->add_option("topic", echo.topic, "a topic of the running mesh (e.g. gc/heartbeat), or an MCAP recording (FILE.mcap)")
+      ->required();
+  echo_cmd->add_option("--topic", echo_file.topics, "of a recording, only this topic (repeatable)");
+  echo_cmd->add_flag("--summary", echo_file.summary, "of a recording: records and bytes per topic, against JSON lines");
+  echo_cmd->add_flag("--unfinished", echo_file.unfinished,
+                     "of a recording its recorder never closed (killed): its whole records, saying so");
   echo_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
   echo_cmd->add_option("--count", echo.count, "stop after N records")->check(CLI::Range(1, 100000000));
   echo_cmd->add_option("--timeout", echo.timeout_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
   echo_cmd->add_flag("--canonical", echo.canonical, "leave wall-clock fields out (as hashed)");
   echo_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
+  groundcell::cli::RecordOptions record;
+  CLI::App* record_cmd = app.add_subcommand("record", "record topics of the running mesh into an MCAP file");
+  AddSecurity(record_cmd, pki_dir, insecure);
+  record_cmd->add_option("topics", record.topics, "topic names, e.g. gc/intent gc/verdict");
+  record_cmd->add_flag("--all", record.all, "every topic of the mesh");
+  record_cmd->add_option("-o,--out", record.out, "the recording, FILE.mcap (written beside as FILE.mcap.partial until closed)")
+      ->required();
+  record_cmd->add_option("--domain", domain, "DDS domain ID")->check(CLI::Range(0, 232));
+  record_cmd->add_option("--duration", record.duration_s, "stop after S seconds")->check(CLI::Range(0.01, 86400.0));
+  record_cmd->add_option("--count", record.count, "stop after N records")->check(CLI::Range(1, 100000000));
+  record_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
   groundcell::cli::DiscoveryOptions discovery;
   CLI::App* discovery_cmd =
@@ -230,6 +248,22 @@ int main(int argc, char** argv) {
   if (*status_cmd) {
     status.where = where;
     return groundcell::cli::Status(status);
+  }
+  if (*echo_cmd && (echo.topic.size() > 5 && echo.topic.substr(echo.topic.size() - 5) == ".mcap")) {
+    echo_file.file = echo.topic;
+    echo_file.count = echo.count;
+    echo_file.canonical = echo.canonical;
+    return groundcell::cli::EchoFile(echo_file);
+  }
+  if (*echo_cmd && (!echo_file.topics.empty() || echo_file.summary || echo_file.unfinished)) {
+    std::fprintf(stderr, "groundcell echo: --topic, --summary and --unfinished are for a recording (FILE.mcap)\n");
+    return 2;
+  }
+  if (*record_cmd) {
+    record.domain = where.domain;
+    record.qos_file = qos;
+    record.security = groundcell::cli::ClientIdentity(where, "cli");
+    return groundcell::cli::Record(record);
   }
   if (*echo_cmd) {
     echo.domain = where.domain;

@@ -21,6 +21,12 @@ namespace groundcell {
 struct SampleInfo {
   int64_t source_wall_ns = 0;  // writer's timestamp
   uint64_t instance = 0;       // opaque instance identity (same value in deadline reports)
+  /**
+   * The sample's CDR bytes exactly as they arrived (encapsulation header first), when the reader
+   * asked for them (RawHandlers::want_cdr) and the bus carries bytes; empty otherwise (in memory).
+   * Valid only during the callback.
+   */
+  std::string_view cdr;
 };
 
 /** Callbacks of a reader; any may be empty. They run on a bus thread. */
@@ -33,6 +39,8 @@ struct RawHandlers {
    * grant a partition to one identity alone (the heartbeats: docs/security.md).
    */
   std::string partition;
+  /** Hand on_data each sample's received bytes too (SampleInfo::cdr): the ledger's recording. */
+  bool want_cdr = false;
 };
 
 class RawWriter {

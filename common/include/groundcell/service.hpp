@@ -169,12 +169,16 @@ class ServiceContext {
     }
     return bus_.Subscribe(topic, std::move(guarded), std::move(guarded_deadline), partition);
   }
-  /** Type-erased subscription (tools and the ledger, which handle every record type). */
+  /**
+   * Type-erased subscription (tools and the ledger, which handle every record type); with
+   * `want_cdr`, each sample's received bytes too (SampleInfo::cdr).
+   */
   Subscription SubscribeRaw(const TopicSpec& topic, const idl::RecordTypeInfo& type,
                             std::function<void(const void*, const SampleInfo&)> on_data,
-                            const std::string& partition = "") {
+                            const std::string& partition = "", bool want_cdr = false) {
     RawHandlers h;
     h.partition = partition;
+    h.want_cdr = want_cdr;
     h.on_data = [this, f = std::move(on_data)](const void* s, const SampleInfo& i) {
       std::lock_guard<std::recursive_mutex> lock(mu_);
       if (stopping_) return;

@@ -1,0 +1,14 @@
+// Each record type's contract as IDL text: the typedefs, enums and structs it uses, in dependency
+// order, inside `module groundcell` (generated from idl/*.idl by tools/codegen/idl_schemas.py).
+// An MCAP recording stores it as the schema of the type's channel (encoding "omgidl"), so that a
+// reader decodes the CDR messages from the file alone.
+#pragma once
+
+#include <string_view>
+
+namespace groundcell::idl {
+
+/** The IDL text of a top-level record type ("groundcell::Intent..."); empty if there is none. */
+std::string_view SchemaText(std::string_view dds_type_name);
+
+}  // namespace groundcell::idl
