@@ -112,3 +112,10 @@ target_link_libraries(rogue_test PRIVATE gc_pki groundcell::bus gc_test_support 
 target_compile_definitions(rogue_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rogue_test groundcell gc-rogue cyclone_peer gc-watchdog gc-ledger)
 gtest_discover_tests(rogue_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 240 RUN_SERIAL TRUE)
+
+# The grounding_receipt and `groundcell verify`, its restore test, on a copy of the tree's inputs
+add_executable(receipt_test receipt_test.cc)
+target_link_libraries(receipt_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(receipt_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(receipt_test groundcell)
+gtest_discover_tests(receipt_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)

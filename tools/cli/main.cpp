@@ -7,6 +7,7 @@
 #include "groundcell/error.hpp"
 #include "groundcell/qos.hpp"
 #include "groundcell/run_paths.hpp"
+#include "receipt.hpp"
 
 namespace {
 
@@ -147,6 +148,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::VerifyOptions verify;
+  CLI::App* verify_cmd = app.add_subcommand(
+      "verify", "the restore test of a run's grounding_receipt.json: the version tuple, then a rerun and its hashes");
+  verify_cmd->add_option("receipt", verify.receipt, "OUT/grounding_receipt.json")->required();
+  verify_cmd->add_option("--out", verify.out_dir, "where the rerun writes (default: OUT/verify)");
+  verify_cmd->add_option("--domain", domain, "DDS domain ID of the rerun")->check(CLI::Range(0, 232));
+  verify_cmd->add_flag("--tuple-only", verify.tuple_only, "compare the version tuple, do not rerun");
+
   groundcell::cli::RenderOptions render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "render a synthetic scene's frames and frames.yaml from its truth");
@@ -258,6 +267,10 @@ int main(int argc, char** argv) {
   if (*echo_cmd && (!echo_file.topics.empty() || echo_file.summary || echo_file.unfinished)) {
     std::fprintf(stderr, "groundcell echo: --topic, --summary and --unfinished are for a recording (FILE.mcap)\n");
     return 2;
+  }
+  if (*verify_cmd) {
+    verify.domain = domain;
+    return groundcell::cli::Verify(verify);
   }
   if (*record_cmd) {
     record.domain = where.domain;

@@ -23,6 +23,7 @@
 #include "manifest.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
+#include "receipt.hpp"
 #include "run_report.hpp"
 #include "scripted_console.hpp"
 #include "suite.hpp"
@@ -378,6 +379,32 @@ int Run(const RunOptions& o) {
   }
 
   const RunTotals totals = WriteRunReport(suite, results, services, deployed, out_dir);
+  {
+    RunInputs inputs;
+    inputs.suite = o.suite;
+    inputs.cell = mesh_cell;
+    inputs.manifest = o.manifest;
+    inputs.qos_file = o.qos_file;
+    for (const auto& [dir, scene] : scenes) {
+      inputs.scene_dirs.push_back(dir);
+      inputs.frame_files.push_back(scene.frames.file);
+      for (const ManifestFrame& f : scene.frames.frames) {
+        for (const std::string* p : {&f.rgb, &f.depth, &f.cloud, &f.truth}) {
+          if (!p->empty()) inputs.frame_files.push_back(*p);
+        }
+      }
+    }
+    inputs.services = o.services;
+    inputs.insecure = o.where.insecure;
+    inputs.approver = o.approver;
+    inputs.case_timeout_s = o.case_timeout_s;
+    try {
+      WriteReceipt(inputs, suite, results, totals.replay_hash, deployed, out_dir);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "groundcell run: the grounding receipt: %s\n", e.what());
+      return 1;
+    }
+  }
   std::printf("%s: %zu cases, %d pass, %d fail, %d incomplete; replay hash %s\nreport: %s/report.md\n",
               suite.name.c_str(), results.size(), totals.pass, totals.fail, totals.incomplete,
               totals.replay_hash.substr(0, 16).c_str(), out_dir.c_str());

@@ -704,7 +704,7 @@ RunTotals WriteRunReport(const Suite& suite, const std::vector<CaseResult>& resu
     }
   }
   WriteFileAtomic(out_dir + "/report.md", md.str());
-  return {total_pass, total_fail, total_incomplete, run_hash.Hex()};
+  return {total_pass, total_fail, total_incomplete, run_hash.Hex(), report};
 }
 
 }  // namespace groundcell::cli

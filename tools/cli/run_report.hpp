@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "run_case.hpp"
 
 namespace groundcell::cli {
@@ -12,6 +14,7 @@ namespace groundcell::cli {
 struct RunTotals {
   int pass = 0, fail = 0, incomplete = 0;
   std::string replay_hash;  // over every case's replay hash
+  nlohmann::ordered_json report;  // report.json as written
 };
 
 /** Writes report.json and report.md for `results` into `out_dir`; returns the totals. */
