@@ -19,6 +19,8 @@ import { McapIndexedReader, McapStreamReader } from '@mcap/core';
 import { loadDecompressHandlers } from '@mcap/support';
 import { parseIDL } from '@foxglove/omgidl-parser';
 import { MessageReader } from '@foxglove/omgidl-serialization';
+import Ajv2020 from 'ajv/dist/2020.js';
+import crypto from 'node:crypto';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const source = path.resolve(here, '../..');
@@ -183,6 +185,47 @@ try {
     const b = recorded.filter((v) => v.topic === t).map((v) => v.hash).sort();
     assert.deepEqual(b, a, 'groundcell record and the ledger hold the same ' + t + ' records');
   }
+
+  // the evidence bundle beside the report: every artifact of the index there, with its hash; the
+  // typed contract's JSON Schema (generated from the IDL) accepts every contract the run recorded
+  const index = JSON.parse(fs.readFileSync(path.join(out, 'bundle_index.json'), 'utf8'));
+  const names = ['instruction_contract_schema', 'instruction_suite', 'entity_grounding_ledger', 'scene_graph_snapshot',
+    'affordance_hypotheses', 'grounded_task_contract', 'skill_selection_trace', 'ambiguity_rejection_report',
+    'proposal_execution_lineage', 'synchronized_trace', 'fault_injection', 'grounding_receipt'];
+  assert.deepEqual(index.artifacts.map((a) => a.artifact), names, 'the twelve artifacts, in order');
+  const artifact = {};
+  for (const a of index.artifacts) {
+    const text = fs.readFileSync(path.join(out, a.file));
+    assert.equal(crypto.createHash('sha256').update(text).digest('hex'), a.sha256, a.file + ': its hash in the index');
+    artifact[a.artifact] = a.file.endsWith('.jsonl')
+      ? text.toString('utf8').split('\n').filter(Boolean).map(parseExact)
+      : (a.artifact === 'instruction_contract_schema' ? JSON.parse(text.toString('utf8')) : parseExact(text.toString('utf8')));
+  }
+  const ajv = new Ajv2020({ strict: true, allErrors: true });
+  const validate = ajv.compile(artifact.instruction_contract_schema);
+  const intents = ledger.filter((v) => v.topic === 'gc/intent');
+  assert.ok(intents.length >= 3);
+  for (const v of intents) {
+    // the view's 64-bit integers were read as strings above; the schema's are integers
+    const record = JSON.parse(JSON.stringify(v.record), (k, x) => (typeof x === 'string' && /^-?\d{16,}$/.test(x) ? Number(x) : x));
+    assert.ok(validate(record), 'the contract schema accepts ' + v.record.prov.dialogue + ': ' + ajv.errorsText(validate.errors));
+  }
+  const broken = JSON.parse(JSON.stringify(intents[0].record), (k, x) => (typeof x === 'string' && /^-?\d{16,}$/.test(x) ? Number(x) : x));
+  broken.intent.goals[0].kind = 'teleported';
+  assert.ok(!validate(broken), 'the contract schema refuses an unknown goal kind');
+  // the time line holds every case's records in publication order, each one the ledger recorded
+  const trace = artifact.synchronized_trace;
+  const inLedger = new Set(ledger.map((v) => String(v.record.id)));
+  for (let i = 1; i < trace.length; ++i) assert.ok(BigInt(trace[i].event_wall_ns) >= BigInt(trace[i - 1].event_wall_ns));
+  for (const t of trace) assert.ok(inLedger.has(String(t.record_id)), t.topic + ' ' + t.record_id + ' is in the ledger');
+  assert.equal(artifact.grounding_receipt.format, 'groundcell.grounding_receipt/1');
+  assert.equal(artifact.instruction_suite.suite.cases.length, 4);
+  const executed = artifact.affordance_hypotheses.filter((a) => a.case === 'rec-execute');
+  assert.ok(executed.some((a) => a.candidates.some((c) => c.kind === 'grasp' && c.chosen && c.geometry.evaluated)),
+    'the executed case grasped a candidate the geometry gate evaluated');
+  assert.equal(artifact.scene_graph_snapshot.length, 4, 'one scene snapshot per case');
+  assert.ok(artifact.ambiguity_rejection_report.some((r) => r.outcome === 'clarify' && r.reason === 'unit_missing'));
+  log('bundle: ' + index.artifacts.length + ' artifacts, hashes as indexed; ' + intents.length + ' contracts valid against the schema');
 
   // a cut copy and one with a message changed inside a chunk are refused by @mcap/core and by
   // groundcell; a byte changed anywhere else (a message index, a channel) is caught by groundcell's

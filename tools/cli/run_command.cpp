@@ -23,6 +23,7 @@
 #include "manifest.hpp"
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
+#include "bundle.hpp"
 #include "receipt.hpp"
 #include "run_report.hpp"
 #include "scripted_console.hpp"
@@ -402,6 +403,12 @@ int Run(const RunOptions& o) {
       WriteReceipt(inputs, suite, results, totals.replay_hash, deployed, out_dir);
     } catch (const Error& e) {
       std::fprintf(stderr, "groundcell run: the grounding receipt: %s\n", e.what());
+      return 1;
+    }
+    try {
+      WriteBundle(suite, results, totals.report, LoadAssetLibrary(DefaultAssetDir()), out_dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "groundcell run: the evidence bundle: %s\n", e.what());
       return 1;
     }
   }
