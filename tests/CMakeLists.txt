@@ -97,6 +97,11 @@ add_test(NAME mcap_reader_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/br
 set_tests_properties(mcap_reader_test PROPERTIES LABELS node TIMEOUT 300 RUN_SERIAL TRUE
                      ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_MCAP_DOMAIN=84")
 
+# report.html in Debian's headless chromium: self-contained, no console error, every section and link
+add_test(NAME browser_report_test COMMAND ${GC_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/report_test.mjs)
+set_tests_properties(browser_report_test PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
+                     ENVIRONMENT "GC_BIN=${CMAKE_BINARY_DIR}/bin;GC_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/report;GC_REPORT_DOMAIN=86")
+
 # DDS Security across the two vendors: the Cyclone evaluator and a Fast DDS participant with
 # identities from the cell's PKI; a participant without credentials sees nothing
 add_executable(security_test security_test.cc)

@@ -13,26 +13,15 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+import { launch } from './chromium.mjs';
+
 const here = path.dirname(fileURLToPath(import.meta.url));
 const source = path.resolve(here, '../..');
 const bin = process.env.GC_BIN || path.join(source, 'build/bin');
 const groundcell = path.join(bin, 'groundcell');
 const domain = process.env.GC_BROWSER_DOMAIN || '78';
 const shots = process.env.GC_TEST_OUTPUT || path.join(source, 'build/test-output/browser');
-const chromiumPath = process.env.GC_CHROMIUM || '/usr/bin/chromium';
 const timeoutS = 8;  // the test cell's approval timeout
-
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  console.error('console_test: playwright-core is not installed in tests/browser (run tools/setup): ' + e.message);
-  process.exit(1);
-}
-if (!fs.existsSync(chromiumPath)) {
-  console.error('console_test: no chromium at ' + chromiumPath + ' (run tools/setup)');
-  process.exit(1);
-}
 
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'gc-browser-'));
 const runDir = path.join(work, 'run');
@@ -141,11 +130,7 @@ try {
   const two = await startConsole('web-two');
   log('consoles at ' + one.url + ' and ' + two.url);
 
-  browser = await chromium.launch({
-    executablePath: chromiumPath,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  browser = await launch('console_test');
   const ctxA = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
   const ctxB = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
   const a = await ctxA.newPage();

@@ -24,6 +24,7 @@
 #include "mesh_state.hpp"
 #include "pipeline_client.hpp"
 #include "bundle.hpp"
+#include "html_report.hpp"
 #include "receipt.hpp"
 #include "run_report.hpp"
 #include "scripted_console.hpp"
@@ -409,6 +410,12 @@ int Run(const RunOptions& o) {
       WriteBundle(suite, results, totals.report, LoadAssetLibrary(DefaultAssetDir()), out_dir);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "groundcell run: the evidence bundle: %s\n", e.what());
+      return 1;
+    }
+    try {
+      WriteHtmlReport(suite, results, totals.report, out_dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "groundcell run: report.html: %s\n", e.what());
       return 1;
     }
   }
