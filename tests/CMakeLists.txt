@@ -124,3 +124,10 @@ target_link_libraries(receipt_test PRIVATE gc_test_support GTest::gtest_main nlo
 target_compile_definitions(receipt_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(receipt_test groundcell)
 gtest_discover_tests(receipt_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)
+
+# `groundcell replay`: a run's recording into a fresh mesh, the hashes again, a changed version named
+add_executable(replay_test replay_test.cc)
+target_link_libraries(replay_test PRIVATE gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(replay_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(replay_test groundcell)
+gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 300 RUN_SERIAL TRUE)

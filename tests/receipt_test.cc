@@ -15,52 +15,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/process.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/tree_copy.hpp"
 
 namespace groundcell {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char* kDomain = "85";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class ReceiptTest : public ::testing::Test {
+class ReceiptTest : public testing::TreeCopyTest {
  protected:
-  void SetUp() override {
-    // the inputs a run reads through the source root, copied
-    for (const char* d : {"cells", "assets", "skills", "qos", "deploy", "scenes/one-blue-bracket"}) {
-      fs::create_directories(home_ + "/" + d);
-      fs::copy(std::string(GC_SOURCE_DIR) + "/" + d, home_ + "/" + d, fs::copy_options::recursive);
-    }
-    fs::create_directories(home_ + "/services/lexicon");
-    fs::copy_file(std::string(GC_SOURCE_DIR) + "/services/lexicon/en_tabletop.yaml", home_ + "/services/lexicon/en_tabletop.yaml");
-    fs::create_directories(home_ + "/tests/data");
-    fs::copy_file(std::string(GC_SOURCE_DIR) + "/tests/data/recording_suite.yaml", home_ + "/tests/data/recording_suite.yaml");
-  }
-  testing::CommandResult Cli(std::vector<std::string> args) {
-    args.insert(args.begin(), testing::Bin("groundcell"));
-    return testing::Run(args, {{"GROUNDCELL_HOME", home_}, {"GROUNDCELL_DOMAIN", kDomain}, {"GROUNDCELL_RUN_DIR", dir_ + "/run"}},
-                        std::chrono::seconds(240));
-  }
-  void Replace(const std::string& file, const std::string& from, const std::string& to) {
-    std::string text = Slurp(file);
-    const size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from << " in " << file;
-    text.replace(at, from.size(), to);
-    std::ofstream(file) << text;
-  }
-
-  testing::ScratchDir scratch_{"gc_receipt_test_"};
-  const std::string dir_ = scratch_.path();
-  const std::string home_ = dir_ + "/home";
-  const std::string out_ = dir_ + "/out";
+  ReceiptTest() : TreeCopyTest("85", "gc_receipt_test_") {}
 };
 
 TEST_F(ReceiptTest, VerifyRestoresTheRunAndNamesEveryChangedInput) {

@@ -93,6 +93,22 @@ struct EchoFileOptions {
 /** Prints a recording's records as JSON lines (topic, type, hash, times, record). */
 int EchoFile(const EchoFileOptions& o);
 
+struct ReplayOptions {
+  std::string file;          // a run's recording (OUT/run/ledger.mcap)
+  MeshLocation where;        // the fresh mesh: its domain and run directory
+  std::string manifest;
+  std::string cell;
+  std::string qos_file;
+  std::string approver = "suite_runner";  // who the scripted console decides as again
+  double case_timeout_s = 10.0;
+};
+/**
+ * Plays a recording's instructions, answers and playback requests into a fresh mesh (its approval
+ * decisions made again by the scripted console) and compares every dialogue's replay hash with the
+ * recorded one, naming the first record that differs and why. 0: all the same; 1: some differ.
+ */
+int Replay(const ReplayOptions& o);
+
 struct RecordOptions {
   int domain = 0;
   DdsIdentity security;

@@ -1,6 +1,8 @@
 // groundcell: the command line of the mesh (up, down, status, echo, topics).
 #include <CLI/CLI.hpp>
 
+#include <stdlib.h>
+
 #include <cstdio>
 
 #include "commands.hpp"
@@ -148,6 +150,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
 
+  groundcell::cli::ReplayOptions replay;
+  replay.manifest = up.manifest;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "play a run's recording into a fresh mesh and compare every dialogue's replay hash with the recorded one");
+  AddSecurity(replay_cmd, pki_dir, insecure, true);
+  replay_cmd->add_option("file", replay.file, "the run's recording, OUT/run/ledger.mcap")->required()->check(CLI::ExistingFile);
+  AddLocation(replay_cmd, replay.where, domain, run_dir);
+  replay_cmd->add_option("--manifest", replay.manifest, "deployment manifest")->capture_default_str();
+  replay_cmd->add_option("--cell", replay.cell, "cell file");
+  replay_cmd->add_option("--approver", replay.approver, "who the scripted console decides as")->capture_default_str();
+  replay_cmd->add_option("--case-timeout", replay.case_timeout_s, "seconds to wait for each outcome")->check(CLI::Range(0.1, 600.0));
+  replay_cmd->add_option("--qos", qos, "Fast DDS QoS profile file");
+
   groundcell::cli::VerifyOptions verify;
   CLI::App* verify_cmd = app.add_subcommand(
       "verify", "the restore test of a run's grounding_receipt.json: the version tuple, then a rerun and its hashes");
@@ -267,6 +282,16 @@ int main(int argc, char** argv) {
   if (*echo_cmd && (!echo_file.topics.empty() || echo_file.summary || echo_file.unfinished)) {
     std::fprintf(stderr, "groundcell echo: --topic, --summary and --unfinished are for a recording (FILE.mcap)\n");
     return 2;
+  }
+  if (*replay_cmd) {
+    replay.where = where;
+    if (run_dir.empty()) {  // a fresh mesh of its own, never a running mesh's directory
+      char tmpl[] = "/tmp/gc-replay-XXXXXX";
+      if (::mkdtemp(tmpl) == nullptr) throw groundcell::Error("cannot make a run directory in /tmp");
+      replay.where.run_dir = std::string(tmpl) + "/run";
+    }
+    replay.qos_file = qos;
+    return groundcell::cli::Replay(replay);
   }
   if (*verify_cmd) {
     verify.domain = domain;

@@ -143,6 +143,43 @@ std::string PipelineClient::Unsigned(const std::string& topic, const void* sampl
   return "";
 }
 
+Observed ObserveRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample,
+                       int64_t received_wall_ns) {
+  Observed o;
+  o.topic = topic;
+  o.record = type.to_json(sample, false);
+  o.hash = CanonicalRecordHash(type, sample);
+  o.received_wall_ns = received_wall_ns;
+  o.id = o.record.value("id", uint64_t{0});
+  o.parent_id = o.record.value("parent_id", uint64_t{0});
+  o.published_wall_ns = o.record.at("prov").at("published_wall_ns").get<int64_t>();
+  o.stage = stage;
+  if (stage == STAGE_NONE) {
+    Stage s{};
+    idl::FromString(o.record.at("stage").get<std::string>(), s);
+    o.stage = s;
+  }
+  return o;
+}
+
+std::optional<Stage> WatchedStage(std::string_view topic) {
+  for (const Watched& w : WatchedTopics()) {
+    if (w.topic->name == topic) return w.stage;
+  }
+  return std::nullopt;
+}
+
+std::string CaseReplayHash(const std::vector<Observed>& records, Stage terminal) {
+  std::vector<std::pair<std::string, std::string>> hashed;
+  for (const Observed& rec : records) {
+    if (rec.stage <= terminal || rec.stage == STAGE_WATCHDOG) hashed.emplace_back(rec.topic, rec.hash);
+  }
+  std::sort(hashed.begin(), hashed.end());
+  ReplayHasher h;
+  for (const auto& [topic, hash] : hashed) h.Add(topic, hash);
+  return h.Hex();
+}
+
 void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type,
                               const void* sample) {
   if (const std::string bad = Unsigned(topic, sample); !bad.empty()) {
@@ -150,22 +187,8 @@ void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::
     ++dropped_;
     return;
   }
-  Observed o;
-  o.topic = topic;
-  o.record = type.to_json(sample, false);
-  o.hash = CanonicalRecordHash(type, sample);
-  o.received_wall_ns = WallNowNs();
-  o.id = o.record.value("id", uint64_t{0});
-  o.parent_id = o.record.value("parent_id", uint64_t{0});
-  const auto& prov = o.record.at("prov");
-  o.published_wall_ns = prov.at("published_wall_ns").get<int64_t>();
-  o.stage = stage;
-  if (stage == STAGE_NONE) {
-    Stage s{};
-    idl::FromString(o.record.at("stage").get<std::string>(), s);
-    o.stage = s;
-  }
-  const uint64_t root = prov.at("root_id").get<uint64_t>();
+  Observed o = ObserveRecord(topic, stage, type, sample, WallNowNs());
+  const uint64_t root = o.record.at("prov").at("root_id").get<uint64_t>();
   std::lock_guard<std::mutex> lock(mu_);
   auto& list = by_root_[root];
   for (const Observed& e : list) {

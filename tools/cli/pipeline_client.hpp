@@ -32,6 +32,21 @@ struct Observed {
   std::string hash;  // canonical record hash
 };
 
+/**
+ * One record as the client keeps it: its JSON view, canonical hash, IDs and the stage that
+ * published it (`stage`, or for a verdict the one it names when `stage` is STAGE_NONE).
+ */
+Observed ObserveRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type, const void* sample,
+                       int64_t received_wall_ns);
+/** The stage of a topic the client watches (STAGE_NONE: the verdict's own); nullopt for the others. */
+std::optional<Stage> WatchedStage(std::string_view topic);
+/**
+ * A case's replay hash: over the canonical hashes of its records of the stages it was judged on
+ * (up to `terminal`, and the watchdog's), in a fixed order (by topic, then hash), since records of
+ * different topics arrive in either order.
+ */
+std::string CaseReplayHash(const std::vector<Observed>& records, Stage terminal);
+
 /** The outcome of one turn: the verdict, or the record of the furthest deployed stage. */
 struct TurnResult {
   bool complete = false;        // a terminal record arrived

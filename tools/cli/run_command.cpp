@@ -295,12 +295,7 @@ int Run(const RunOptions& o) {
       if (whole) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    std::vector<std::pair<std::string, std::string>> hashed;
-    for (const Observed& rec : kept) hashed.emplace_back(rec.topic, rec.hash);
-    std::sort(hashed.begin(), hashed.end());
-    ReplayHasher h;
-    for (const auto& [topic, hash] : hashed) h.Add(topic, hash);
-    cr.replay = h.Hex();
+    cr.replay = CaseReplayHash(kept, terminal);
     for (const TurnResult& t : cr.turns) {
       cr.furthest = std::max(cr.furthest, t.furthest);
       for (const Observed& rec : t.records) {
