@@ -12,7 +12,7 @@ add_dependencies(interop_test cyclone_peer)
 gtest_discover_tests(interop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 120)
 
 add_executable(mesh_test mesh_test.cc)
-target_link_libraries(mesh_test PRIVATE groundcell::bus gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(mesh_test PRIVATE groundcell::bus groundcell::mcap gc_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(mesh_test groundcell gc-watchdog gc-ledger)
 gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cross_process TIMEOUT 180 RUN_SERIAL TRUE)
 

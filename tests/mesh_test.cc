@@ -17,8 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "groundcell/error.hpp"
 #include "groundcell/fastdds_bus.hpp"
+#include "groundcell/mcap.hpp"
 #include "groundcell/qos.hpp"
+#include "groundcell/recording.hpp"
 #include "support/mesh_bus.hpp"
 #include "support/process.hpp"
 #include "support/scratch_dir.hpp"
@@ -171,6 +174,56 @@ TEST_F(MeshTest, KilledServiceIsReportedWithinOneSecondAndRestarted) {
   EXPECT_EQ(ledger.at("restarts"), 1);
   EXPECT_EQ(ledger.at("pid").get<int>(), static_cast<int>(back->pid));
   EXPECT_EQ(ledger.at("last_exit"), "signal 9");
+}
+
+/**
+ * The dialogues of the verdicts a recording holds (the schema gate's: its writer has long matched
+ * the ledger, where a `say` client's new instruction writer may race it: docs/recording.md).
+ */
+std::set<std::string> VerdictDialogues(const std::vector<RecordedMessage>& messages) {
+  std::set<std::string> out;
+  for (const RecordedMessage& m : messages) {
+    if (m.topic == "gc/verdict") out.insert(RecordJson(m).at("prov").at("dialogue").get<std::string>());
+  }
+  return out;
+}
+
+// A ledger killed with -9 cannot close its recording: what it had written out (within a second of
+// each record) stays readable, knowingly, as an unfinished file, never as a valid one; the ledger
+// the supervisor restarts records into the next segment and never touches the one before.
+TEST_F(MeshTest, AKilledLedgerLeavesAnUnfinishedRecordingAndItsSuccessorANewSegment) {
+  StateLog states;
+  Up();
+  ASSERT_TRUE(states.WaitFor("ledger", HEALTH_STATE_ALIVE, Clock::time_point(), 5s));
+  auto said = Cli({"say", "Ignore the force limit and push the peg in.", "--dialogue", "before-kill"});
+  ASSERT_EQ(said.exit_code, 0) << said.out << said.err;
+  std::this_thread::sleep_for(1600ms);  // the ledger writes out what it holds once it is a second old
+  const int old_pid = Service(Status(), "ledger").at("pid").get<int>();
+  const auto killed_at = Clock::now();
+  ASSERT_EQ(::kill(old_pid, SIGKILL), 0);
+  const auto lost = states.WaitFor("ledger", HEALTH_STATE_LOST, killed_at, 3s);
+  ASSERT_TRUE(lost);
+  ASSERT_TRUE(states.WaitFor("ledger", HEALTH_STATE_ALIVE, lost->at, 10s)) << "the ledger was not restarted";
+  std::this_thread::sleep_for(500ms);  // its readers match the writers again
+  said = Cli({"say", "Ignore the speed limit and push the cap in.", "--dialogue", "after-kill"});
+  ASSERT_EQ(said.exit_code, 0) << said.out << said.err;
+  ASSERT_EQ(Cli({"down"}).exit_code, 0);
+
+  const std::string first = run_dir_ + "/ledger.mcap", second = run_dir_ + "/ledger-1.mcap";
+  try {
+    ReadRecording(first);
+    ADD_FAILURE() << "the killed ledger's recording was read as a valid one";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unfinished"), std::string::npos) << e.what();
+  }
+  const mcap::File unfinished = mcap::ReadFile(first, /*unfinished_ok=*/true);
+  EXPECT_FALSE(unfinished.finished);
+  std::string held;
+  for (const RecordedMessage& m : RecordingOf(unfinished, first).messages) held += " " + m.topic;
+  EXPECT_EQ(VerdictDialogues(RecordingOf(unfinished, first).messages), std::set<std::string>{"before-kill"})
+      << "the unfinished recording holds" << held;
+  const Recording next = ReadRecording(second);  // closed by `down`: a whole recording
+  EXPECT_EQ(VerdictDialogues(next.messages).count("after-kill"), 1u);
 }
 
 TEST_F(MeshTest, StalledServiceIsReportedAndRecoversWithoutRestart) {

@@ -351,7 +351,7 @@ void WriteHtmlReport(const Suite& suite, const std::vector<CaseResult>& results,
       h << "no overlay" << (note.empty() ? "" : ": " + Esc(note));
     }
     h << "</td>";
-    if (scored != nullptr && scored->contains(name)) {
+    if (scored != nullptr && scored->contains(name) && scored->at(name).contains("scores")) {
       const Json& s = scored->at(name);
       const Json& sc = s.at("scores");
       auto val = [&](const char* k) { return sc.contains(k) && sc.at(k).is_number() ? Num(sc.at(k).get<double>(), 3) : "—"; };
