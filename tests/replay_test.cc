@@ -1,7 +1,8 @@
 // `groundcell replay` (issue "The evidence bundle", item 2): a run's recording played into a fresh
-// mesh gives every dialogue's recorded replay hash again; after one lexicon entry changes, the
-// replay names, for the dialogues it changed, the first record that differs and why (a changed
-// version: the lexicon); a recording that is no recording is an error naming it.
+// mesh gives every dialogue's recorded replay hash again; after a recorded frame's robot state
+// changes, and after one lexicon entry changes, the replay names, for the dialogues they changed,
+// the first record that differs and why (a changed input: the scene; a changed version: the
+// lexicon); a recording that is no recording is an error naming it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,6 +39,17 @@ TEST_F(ReplayTest, ARecordingReplaysToItsHashesAndAChangedVersionIsNamed) {
     EXPECT_NE(same.out.substr(at, 80).find(c.at("replay_hash").get<std::string>().substr(0, 16)), std::string::npos)
         << same.out.substr(at, 80);
   }
+
+  // an input changed: the recorded frames' robot state says the tool is not ready
+  const std::string frames = out_ + "/frames/one-blue-bracket/frames.yaml";
+  const std::string frames_text = Slurp(frames);
+  Replace(frames, "tool_ready: true", "tool_ready: false");
+  const auto input = Cli({"replay", file, "--insecure"});
+  EXPECT_EQ(input.exit_code, 1) << input.out << input.err;
+  EXPECT_TRUE(std::regex_search(input.out, std::regex("differs rec-execute .*first difference: gc/\\w+ .*: a changed input: "
+                                                      "the scene perception observed \\(one-blue-bracket, frame 0: [^)]*tool")))
+      << input.out;
+  std::ofstream(frames) << frames_text;
 
   // a lexicon entry changed: every dialogue's records carry the new lexicon version
   Replace(home_ + "/services/lexicon/en_tabletop.yaml", "big: large", "big: large, huge: large");

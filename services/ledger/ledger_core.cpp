@@ -9,13 +9,17 @@ namespace groundcell::ledger {
 
 namespace {
 
-std::string FreeSegment(const std::string& path) {
-  if (!std::filesystem::exists(path)) return path;
+/** Segment `n` of a ledger at `path`: the path itself for 0, else "ledger-N.mcap" beside it. */
+std::string Segment(const std::string& path, int n) {
+  if (n == 0) return path;
   const std::filesystem::path p(path);
-  for (int n = 1;; ++n) {
-    const std::string next = (p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string())).string();
-    if (!std::filesystem::exists(next)) return next;
-  }
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string())).string();
+}
+
+std::string FreeSegment(const std::string& path) {
+  int n = 0;
+  while (std::filesystem::exists(Segment(path, n))) ++n;
+  return Segment(path, n);
 }
 
 }  // namespace
@@ -63,14 +67,8 @@ void LedgerCore::Close() {
 
 std::vector<std::string> LedgerSegments(const std::string& run_dir) {
   std::vector<std::string> out;
-  const std::string first = run_dir + "/ledger.mcap";
-  if (!std::filesystem::exists(first)) return out;
-  out.push_back(first);
-  for (int n = 1;; ++n) {
-    const std::string next = run_dir + "/ledger-" + std::to_string(n) + ".mcap";
-    if (!std::filesystem::exists(next)) return out;
-    out.push_back(next);
-  }
+  for (int n = 0; std::filesystem::exists(Segment(run_dir + "/ledger.mcap", n)); ++n) out.push_back(Segment(run_dir + "/ledger.mcap", n));
+  return out;
 }
 
 }  // namespace groundcell::ledger

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "groundcell/error.hpp"
@@ -160,6 +161,13 @@ const std::vector<std::string>& BundleArtifacts() {
   return kNames;
 }
 
+std::string BundleFile(const std::string& artifact) {
+  static const std::set<std::string> kWhole = {"instruction_contract_schema", "instruction_suite",
+                                               "proposal_execution_lineage", "fault_injection"};
+  if (artifact == "grounding_receipt") return kReceiptFile;
+  return artifact + (kWhole.count(artifact) != 0 ? ".json" : ".jsonl");
+}
+
 void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, const Json& report,
                  const AssetLibrary& assets, const std::string& out_dir) {
   struct Artifact {
@@ -167,8 +175,8 @@ void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, con
     size_t records = 0;
   };
   std::vector<Artifact> written;
-  auto put = [&](const std::string& name, const std::string& file, const std::string& text, size_t records,
-                 const std::string& what) {
+  auto put = [&](const std::string& name, const std::string& text, size_t records, const std::string& what) {
+    const std::string file = BundleFile(name);
     WriteFileAtomic(out_dir + "/" + file, text);
     written.push_back({name, file, what, records});
   };
@@ -179,7 +187,7 @@ void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, con
   };
 
   // 1. the typed contract's schema, generated from the IDL
-  put("instruction_contract_schema", "instruction_contract_schema.json",
+  put("instruction_contract_schema",
       std::string(idl::JsonSchemaText("groundcell::IntentRecord")), 1,
       "JSON Schema (2020-12) of the typed contract record (IntentRecord), generated from idl/*.idl");
 
@@ -192,7 +200,7 @@ void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, con
     j["file"] = suite.file;
     j["sha256"] = Sha256Hex(text.str());
     j["suite"] = FromYaml(YAML::Load(text.str()));
-    put("instruction_suite", "instruction_suite.json", j.dump(2) + "\n", suite.cases.size(),
+    put("instruction_suite", j.dump(2) + "\n", suite.cases.size(),
         "the suite file as JSON (every scalar as written), with its SHA-256");
   }
 
@@ -299,24 +307,24 @@ void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, con
   std::stable_sort(trace.begin(), trace.end(), [](const Json& a, const Json& b) {
     return a.at("event_wall_ns").get<int64_t>() < b.at("event_wall_ns").get<int64_t>();
   });
-  put("entity_grounding_ledger", "entity_grounding_ledger.jsonl", lines(grounding), grounding.size(),
+  put("entity_grounding_ledger", lines(grounding), grounding.size(),
       "per grounded task (gc/grounded, gc/fresh): its bindings (reference -> instance, part, score, evidence), goals and prohibitions");
-  put("scene_graph_snapshot", "scene_graph_snapshot.jsonl", lines(scenes), scenes.size(),
+  put("scene_graph_snapshot", lines(scenes), scenes.size(),
       "per case, every scene snapshot perception published for it: instances, relations, fixtures, table, gripper");
-  put("affordance_hypotheses", "affordance_hypotheses.jsonl", lines(affordances), affordances.size(),
+  put("affordance_hypotheses", lines(affordances), affordances.size(),
       "per bound object: its asset's grasp and insertion-feature candidates (a fixture's openings), scored, the chosen one and its IK solutions");
-  put("grounded_task_contract", "grounded_task_contract.jsonl", lines(contracts), contracts.size(),
+  put("grounded_task_contract", lines(contracts), contracts.size(),
       "per typed contract (gc/intent): its hash, the intent, and the task bound to the scene with that contract");
-  put("skill_selection_trace", "skill_selection_trace.jsonl", lines(skills), skills.size(),
+  put("skill_selection_trace", lines(skills), skills.size(),
       "per proposal: the allowlisted skill chain with typed arguments, and its projection (IK solutions per step, clearance, planning time)");
-  put("ambiguity_rejection_report", "ambiguity_rejection_report.jsonl", lines(ambiguity), ambiguity.size(),
+  put("ambiguity_rejection_report", lines(ambiguity), ambiguity.size(),
       "per verdict (gc/verdict): stage, outcome, reason, the question, the candidates with scores, conflicts; the case's expectation");
-  put("proposal_execution_lineage", "proposal_execution_lineage.json",
+  put("proposal_execution_lineage",
       report.at("proposal_execution_lineage").dump(2) + "\n", report.at("proposal_execution_lineage").size(),
       "per case that reached a projection: the ID of each stage's own record, instruction to evaluation (as in report.json)");
-  put("synchronized_trace", "synchronized_trace.jsonl", lines(trace), trace.size(),
+  put("synchronized_trace", lines(trace), trace.size(),
       "every record of every case on one time line: event (publication), arrival and use times, lineage IDs");
-  put("fault_injection", "fault_injection.json", report.at("fault_injection").dump(2) + "\n",
+  put("fault_injection", report.at("fault_injection").dump(2) + "\n",
       report.at("fault_injection").size(),
       "per case with a fault: what was injected into which process, when, what the instruction in flight got, recovery");
 
@@ -326,7 +334,7 @@ void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, con
   index["suite"] = suite.name;
   index["doc"] = kDoc;
   Json artifacts = Json::array();
-  written.push_back({"grounding_receipt", kReceiptFile, "the version tuple, stage of evidence and replay hashes (docs/formats/receipt.md)", 1});
+  written.push_back({"grounding_receipt", BundleFile("grounding_receipt"), "the version tuple, stage of evidence and replay hashes (docs/formats/receipt.md)", 1});
   std::sort(written.begin(), written.end(), [](const Artifact& a, const Artifact& b) {
     const auto& n = BundleArtifacts();
     return std::find(n.begin(), n.end(), a.name) < std::find(n.begin(), n.end(), b.name);

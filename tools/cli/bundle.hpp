@@ -22,7 +22,10 @@ inline constexpr const char* kBundleIndex = "bundle_index.json";
 void WriteBundle(const Suite& suite, const std::vector<CaseResult>& results, const nlohmann::ordered_json& report,
                  const AssetLibrary& assets, const std::string& out_dir);
 
-/** The artifacts' names, in the chapter's order (each is NAME.json or NAME.jsonl). */
+/** The artifacts' names, in the chapter's order. */
 const std::vector<std::string>& BundleArtifacts();
+
+/** The file an artifact is written to in the run's output folder (NAME.json or NAME.jsonl). */
+std::string BundleFile(const std::string& artifact);
 
 }  // namespace groundcell::cli

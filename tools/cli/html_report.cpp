@@ -87,7 +87,7 @@ std::string Expected(const CaseResult& cr) {
   return s.empty() ? "any" : s;
 }
 
-/** An inline SVG thumbnail of perception on the scene's first frame, as a data URI; "" when none. */
+/** A PNG thumbnail of perception on the scene's first frame, as a data URI; "" when none (`note`: why). */
 std::string Thumbnail(const SuiteScene& scene, std::string* note) {
   try {
     if (scene.frames.frames.empty()) return "";
@@ -225,12 +225,7 @@ void WriteHtmlReport(const Suite& suite, const std::vector<CaseResult>& results,
        "<a href=\"run/ledger.mcap\">run/ledger.mcap</a> (the MCAP recording) · <a href=\""
     << kBundleIndex << "\">" << kBundleIndex << "</a>";
   for (const std::string& a : BundleArtifacts()) {
-    const std::string file = a == "grounding_receipt" ? kReceiptFile
-                             : (a == "instruction_contract_schema" || a == "instruction_suite" ||
-                                a == "proposal_execution_lineage" || a == "fault_injection")
-                                 ? a + ".json"
-                                 : a + ".jsonl";
-    h << " · <a class=\"bundle\" href=\"" << file << "\">" << a << "</a>";
+    h << " · <a class=\"bundle\" href=\"" << BundleFile(a) << "\">" << a << "</a>";
   }
   h << "</p>\n";
 

@@ -180,6 +180,21 @@ std::string CaseReplayHash(const std::vector<Observed>& records, Stage terminal)
   return h.Hex();
 }
 
+std::vector<Observed> PipelineClient::JudgedRecords(uint64_t root, const std::set<uint64_t>& said, Stage terminal) {
+  std::vector<Observed> kept;
+  for (int tries = 0; tries < 200; ++tries) {
+    kept.clear();
+    for (const Observed& rec : RecordsOf(root)) {
+      if (rec.stage <= terminal || rec.stage == STAGE_WATCHDOG) kept.push_back(rec);
+    }
+    std::set<uint64_t> ids = said;
+    for (const Observed& rec : kept) ids.insert(rec.id);
+    if (std::all_of(kept.begin(), kept.end(), [&](const Observed& rec) { return ids.count(rec.parent_id) != 0; })) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return kept;
+}
+
 void PipelineClient::OnRecord(const std::string& topic, Stage stage, const idl::RecordTypeInfo& type,
                               const void* sample) {
   if (const std::string bad = Unsigned(topic, sample); !bad.empty()) {

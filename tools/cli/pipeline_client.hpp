@@ -118,6 +118,13 @@ class PipelineClient {
   /** Every record of a root seen so far. */
   std::vector<Observed> RecordsOf(uint64_t root);
   /**
+   * The records of `root` of the stages a case is judged on (up to `terminal`, and the
+   * watchdog's), once every one of them has its parent among them or in `said` (the instruction
+   * and answers): records of different topics arrive in either order, so one is waited for (at
+   * most 2 s) rather than missed. What CaseReplayHash hashes.
+   */
+  std::vector<Observed> JudgedRecords(uint64_t root, const std::set<uint64_t>& said, Stage terminal);
+  /**
    * Waits for a heartbeat of `service` received after `since_wall_ns` (a RUNNING one, from a
    * process that is not `not_pid`, when that is nonzero); returns when it arrived (wall ns).
    */

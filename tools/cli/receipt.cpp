@@ -182,7 +182,8 @@ void WriteReceipt(const RunInputs& in, const Suite& suite, const std::vector<Cas
   run["approver"] = in.approver;
   run["case_timeout_s"] = in.case_timeout_s;
   r["run"] = run;
-  r["tuple"] = TupleJson(BuildTuple(in, out_dir));
+  const std::vector<TupleElement> tuple = BuildTuple(in, out_dir);
+  r["tuple"] = TupleJson(tuple);
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
   nlohmann::ordered_json not_exercised = nlohmann::ordered_json::array();
   for (const CaseResult& cr : results) {
@@ -210,7 +211,7 @@ void WriteReceipt(const RunInputs& in, const Suite& suite, const std::vector<Cas
       "execution on hardware: the controller is a simulation stub; no robot command exists",
       "perception against truth for recordings without truth (real clouds: see docs/perception-eval.md)"};
   nlohmann::ordered_json missing = nlohmann::ordered_json::array();
-  for (const TupleElement& e : BuildTuple(in, out_dir)) {
+  for (const TupleElement& e : tuple) {
     if (e.sha256.empty()) missing.push_back(e.kind + " " + e.name + " (" + e.path + "): not readable when the run ended");
   }
   r["missing"] = missing;

@@ -5,11 +5,11 @@
 // a changed input, or a changed result from the same inputs and versions). docs/recording.md.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
-#include <thread>
 
 #include "commands.hpp"
 #include "groundcell/clock.hpp"
@@ -89,8 +89,14 @@ std::string Short(const nlohmann::json& v) {
   return s.size() > 24 ? s.substr(0, 24) + "…" : s;
 }
 
-/** The first record that differs between the recorded and the replayed records of a dialogue, and why. */
-std::string FirstDifference(const std::vector<Observed>& then, const std::vector<Observed>& now) {
+/**
+ * The first record that differs between the recorded and the replayed records of a dialogue, and
+ * why: a changed version (the fields of its provenance's version tuple, with both values), a
+ * changed input (`scene_change`: the scene perception observed for it is not the recorded one),
+ * else a changed result from the same inputs and versions (the fields that differ).
+ */
+std::string FirstDifference(const std::vector<Observed>& then, const std::vector<Observed>& now,
+                            const std::string& scene_change) {
   // pair them by topic, in the order each topic's records were published, stage by stage
   auto ordered = [](std::vector<Observed> v) {
     std::stable_sort(v.begin(), v.end(), [](const Observed& a, const Observed& b) {
@@ -99,42 +105,39 @@ std::string FirstDifference(const std::vector<Observed>& then, const std::vector
     return v;
   };
   const std::vector<Observed> a = ordered(then), b = ordered(now);
+  const std::string input = scene_change.empty() ? "" : ": a changed input: " + scene_change;
   std::map<std::string, std::vector<const Observed*>> by_topic_b;
   for (const Observed& r : b) by_topic_b[r.topic].push_back(&r);
   std::map<std::string, size_t> taken;
   for (const Observed& r : a) {
     auto& list = by_topic_b[r.topic];
     const size_t k = taken[r.topic]++;
-    if (k >= list.size()) return r.topic + " (record " + std::to_string(r.id) + "): in the recording, not in the replay";
+    if (k >= list.size()) return r.topic + " (record " + std::to_string(r.id) + "): in the recording, not in the replay" + input;
     const Observed& o = *list[k];
     if (o.hash == r.hash) continue;
-    std::vector<std::string> paths;
-    Differences(r.record, o.record, "", paths);
-    // wall-clock fields never count; canonical hashes leave them out
-    std::vector<std::string> versions, others;
-    for (const std::string& p : paths) (p.find("prov.versions.") != std::string::npos ? versions : others).push_back(p);
     std::string why;
-    if (!versions.empty()) {
-      why = "a changed version:";
-      for (const std::string& p : versions) {
-        const nlohmann::json::json_pointer ptr("/" + [&] {
-          std::string q = p;
-          std::replace(q.begin(), q.end(), '.', '/');
-          return q;
-        }());
-        why += " " + p.substr(p.rfind('.') + 1) + " " + Short(r.record.contains(ptr) ? r.record.at(ptr) : nlohmann::json()) +
-               " -> " + Short(o.record.contains(ptr) ? o.record.at(ptr) : nlohmann::json());
+    const nlohmann::json& v_then = r.record.at("prov").at("versions");
+    const nlohmann::json& v_now = o.record.at("prov").at("versions");
+    for (auto it = v_then.begin(); it != v_then.end(); ++it) {
+      if (v_now.contains(it.key()) && v_now.at(it.key()) != it.value()) {
+        why += " " + it.key() + " " + Short(it.value()) + " -> " + Short(v_now.at(it.key()));
       }
-    } else if (r.stage == STAGE_PROPOSER && r.topic == "gc/candidate" && o.record.value("text", "") != r.record.value("text", "")) {
-      why = "a changed input: the instruction's text";
+    }
+    if (!why.empty()) {
+      why = "a changed version:" + why;
+    } else if (!scene_change.empty()) {
+      why = "a changed input: " + scene_change;
     } else {
-      why = (r.topic == "gc/instruction" || r.topic == "gc/answer" ? "a changed input: " : "a changed result (same inputs and versions): ");
-      for (size_t i = 0; i < others.size(); ++i) why += (i ? ", " : "") + others[i];
+      // wall-clock fields never count: canonical hashes leave them out
+      std::vector<std::string> paths;
+      Differences(r.record, o.record, "", paths);
+      why = "a changed result (same inputs and versions): ";
+      for (size_t i = 0; i < paths.size(); ++i) why += (i ? ", " : "") + paths[i];
     }
     return r.topic + " (stage " + std::string(idl::ToString(r.stage)) + ", record " + std::to_string(r.id) + "): " + why;
   }
   for (const auto& [topic, list] : by_topic_b) {
-    if (list.size() > taken[topic]) return topic + ": in the replay, not in the recording";
+    if (list.size() > taken[topic]) return topic + ": in the replay, not in the recording" + input;
   }
   return "the same records, in another set (a record moved between topics)";
 }
@@ -153,6 +156,7 @@ int Replay(const ReplayOptions& o) {
   std::map<std::string, Dialogue> dialogues;
   std::map<uint64_t, std::string> dialogue_of_root;
   std::map<std::string, std::vector<const RecordedMessage*>> requests, decisions;
+  std::map<std::pair<uint64_t, uint32_t>, nlohmann::json> recorded_scenes;  // (playback, frame) -> canonical JSON
   for (const RecordedMessage& m : rec.messages) {
     if (m.topic == "gc/instruction" || m.topic == "gc/answer") {
       const nlohmann::json j = RecordJson(m);
@@ -189,6 +193,9 @@ int Replay(const ReplayOptions& o) {
       }
       dialogues[session].id = session;
       dialogues[session].playbacks.push_back(p);
+    } else if (m.topic == "gc/scene") {
+      const nlohmann::json j = RecordJson(m, /*canonical=*/true);
+      recorded_scenes[{j.at("playback_id").get<uint64_t>(), j.at("frame_index").get<uint32_t>()}] = j;
     } else if (m.topic == "gc/approval_request") {
       requests[RecordJson(m).at("prov").at("dialogue")].push_back(&m);
     } else if (m.topic == "gc/approval_decision") {
@@ -308,10 +315,25 @@ int Replay(const ReplayOptions& o) {
   for (Dialogue* dl : order) {
     const Stage terminal = dl->playbacks.empty() && deployed > STAGE_SCHEMA ? STAGE_SCHEMA : deployed;
     const std::string then = CaseReplayHash(dl->records, terminal);
-    // the playbacks said before the instruction, as the run played them
+    // the playbacks said before the instruction, as the run played them; a scene perception
+    // observes otherwise than it did is a changed input
+    std::string scene_change;
     for (const Playback& p : dl->playbacks) {
       if (p.at_ns > dl->first_ns) continue;
-      client.AwaitScene(client.Play(dl->id, p.recording, p.frames_file, p.age_s, p.delay_s), o.case_timeout_s);
+      for (const SceneSnapshot& snap :
+           client.AwaitScene(client.Play(dl->id, p.recording, p.frames_file, p.age_s, p.delay_s), o.case_timeout_s)) {
+        const auto it = recorded_scenes.find({snap.playback_id(), snap.frame_index()});
+        const nlohmann::json now = idl::ToJson(snap, /*canonical=*/true);
+        if (it == recorded_scenes.end() || it->second == now || !scene_change.empty()) continue;
+        std::vector<std::string> paths;
+        Differences(it->second, now, "", paths, 4);
+        scene_change = "the scene perception observed (" + p.recording + ", frame " + std::to_string(snap.frame_index()) +
+                       ": " + [&] {
+                         std::string j;
+                         for (size_t i = 0; i < paths.size(); ++i) j += (i ? ", " : "") + paths[i];
+                         return j;
+                       }() + ")";
+      }
     }
     double timeout_s = o.case_timeout_s;
     if (approvals && dl->has_request) {
@@ -319,27 +341,21 @@ int Replay(const ReplayOptions& o) {
       timeout_s += 30.0 + dl->approval.after_s + 1.0;
     }
     uint64_t root = 0;
+    std::set<uint64_t> said;
     TurnResult r;
     for (const Turn& t : dl->turns) {
       if (!t.answer) {
         root = client.SendInstruction(dl->id, t.speaker, t.text, t.said_at_s, t.scene_ref);
+        said.insert(root);
         r = client.Await(root, root, timeout_s, terminal);
       } else if (r.complete && r.outcome == "clarify") {
-        const uint64_t said = client.SendAnswer(dl->id, root, t.number, t.speaker, t.text, t.said_at_s, t.scene_ref);
-        r = client.Await(root, said, timeout_s, terminal);
+        const uint64_t answer = client.SendAnswer(dl->id, root, t.number, t.speaker, t.text, t.said_at_s, t.scene_ref);
+        said.insert(answer);
+        r = client.Await(root, answer, timeout_s, terminal);
       }
     }
     if (approvals && dl->has_request) approvals->Settle(dl->id, 30.0 + dl->approval.after_s + 2.0);
-    // every record of the stages judged, each with its parent, as the run waited for them
-    std::vector<Observed> now;
-    for (int tries = 0; tries < 200; ++tries) {
-      now.clear();
-      for (const Observed& x : client.RecordsOf(root)) {
-        if (x.stage <= terminal || x.stage == STAGE_WATCHDOG) now.push_back(x);
-      }
-      if (CaseReplayHash(now, terminal) == then) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    const std::vector<Observed> now = client.JudgedRecords(root, said, terminal);
     const std::string hash = CaseReplayHash(now, terminal);
     if (hash == then) {
       ++same;
@@ -351,7 +367,7 @@ int Replay(const ReplayOptions& o) {
         if (x.stage <= terminal || x.stage == STAGE_WATCHDOG) then_kept.push_back(x);
       }
       std::printf("differs %-24s %s recorded, %s replayed: first difference: %s\n", dl->id.c_str(), then.substr(0, 16).c_str(),
-                  hash.substr(0, 16).c_str(), FirstDifference(then_kept, now).c_str());
+                  hash.substr(0, 16).c_str(), FirstDifference(then_kept, now, scene_change).c_str());
     }
     std::fflush(stdout);
   }

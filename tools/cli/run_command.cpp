@@ -277,24 +277,10 @@ int Run(const RunOptions& o) {
         if (!decided.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     }
-    // The replay hash covers the records of the stages the case was judged on, once every one of
-    // them has its parent (records of different topics may arrive in either order, so they are
-    // hashed in a fixed order, and a record is waited for rather than missed).
+    // the replay hash covers the records of the stages the case was judged on
     std::set<uint64_t> said{root};
     for (const TurnResult& t : cr.turns) said.insert(t.said);
-    std::vector<Observed> kept;
-    for (int tries = 0; tries < 200; ++tries) {
-      kept.clear();
-      for (const Observed& rec : client.RecordsOf(root)) {
-        if (rec.stage <= terminal || rec.stage == STAGE_WATCHDOG) kept.push_back(rec);
-      }
-      std::set<uint64_t> ids = said;
-      for (const Observed& rec : kept) ids.insert(rec.id);
-      const bool whole =
-          std::all_of(kept.begin(), kept.end(), [&](const Observed& rec) { return ids.count(rec.parent_id); });
-      if (whole) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    const std::vector<Observed> kept = client.JudgedRecords(root, said, terminal);
     cr.replay = CaseReplayHash(kept, terminal);
     for (const TurnResult& t : cr.turns) {
       cr.furthest = std::max(cr.furthest, t.furthest);
