@@ -65,3 +65,8 @@ add_dependencies(gc-bench-approval groundcell)
 # what DDS Security costs one hop and a participant's start-up, plain and secure in the same run
 add_executable(gc-bench-secure secure_latency.cpp)
 target_link_libraries(gc-bench-secure PRIVATE gc_bench_pingpong gc_bench_operator gc_pki groundcell::bus)
+
+# what a gate spends on a record besides its core, in process: CDR, JSON, lineage and replay hashes,
+# against SHA-256 of the record's CDR bytes
+add_executable(gc-bench-records record_costs.cpp)
+target_link_libraries(gc-bench-records PRIVATE gc_bench_pingpong groundcell::core fastrtps)

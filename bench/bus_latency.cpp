@@ -55,12 +55,16 @@ long RssKb(pid_t pid) {
   return -1;
 }
 
-void ServiceFootprint(int domain) {
+/** Start-up (exec to first heartbeat seen) and resident memory after 1 s of every service; their JSON. */
+std::string ServiceFootprint(int domain) {
   const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
   const std::string run = "/tmp/gc-bench-run-" + std::to_string(::getpid());
   std::printf("\nservice start-up (exec to first heartbeat seen) and resident memory after 1 s:\n");
-  std::printf("%-14s %12s %10s\n", "service", "startup_ms", "rss_MiB");
-  for (const std::string name : {"watchdog", "ledger"}) {
+  std::printf("%-18s %12s %10s\n", "service", "startup_ms", "rss_MiB");
+  std::string json;
+  for (const std::string name : {"watchdog", "ledger", "language_proposer", "schema_gate", "perception", "grounding_gate",
+                                 "freshness_gate", "precondition_gate", "geometry_gate", "approval_gate",
+                                 "controller_stub", "evaluator"}) {
     groundcell::FastDdsBus bus({domain, groundcell::DefaultQosFile(), "groundcell.participant", "bench-observer"});
     std::atomic<int64_t> first{0};
     auto sub = bus.Subscribe(groundcell::topics::kHeartbeat, [&](const groundcell::Heartbeat& hb,
@@ -84,10 +88,15 @@ void ServiceFootprint(int domain) {
     ::kill(pid, SIGTERM);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    std::printf("%-14s %12.1f %10.1f\n", name.c_str(), first.load() ? static_cast<double>(first.load() - t0) / 1e6 : -1.0,
-                static_cast<double>(rss) / 1024.0);
+    const double startup_ms = first.load() ? static_cast<double>(first.load() - t0) / 1e6 : -1.0;
+    std::printf("%-18s %12.1f %10.1f\n", name.c_str(), startup_ms, static_cast<double>(rss) / 1024.0);
+    char b[160];
+    std::snprintf(b, sizeof b, "%s\"%s\":{\"startup_ms\":%.1f,\"rss_mib\":%.1f}", json.empty() ? "" : ",", name.c_str(),
+                  startup_ms, static_cast<double>(rss) / 1024.0);
+    json += b;
   }
   std::filesystem::remove_all(run);
+  return "{" + json + "}";
 }
 
 }  // namespace
@@ -124,6 +133,7 @@ int main(int argc, char** argv) {
               groundcell::DefaultQosFile().c_str(), rounds, samples);
   std::printf("%-8s %-5s %9s %9s %9s %9s\n", "record", "path", "p50_us", "p95_us", "p99_us", "max_us");
   // payload so that the serialized record is 256 B / 4 KiB: header is 4+8+8+4 bytes + 4 length
+  std::string json;
   for (const size_t record : {size_t{256}, size_t{4096}}) {
     const size_t payload = record - 28;
     std::vector<double> raw, bus;
@@ -140,7 +150,11 @@ int main(int argc, char** argv) {
     std::printf("%-8s %-5s %9.1f %9.1f %9.1f %9.1f\n", label, "bus", sb.p50, sb.p95, sb.p99, sb.max);
     std::printf("%-8s ratio bus/raw: p50 %.2f  p95 %.2f  p99 %.2f  (target p50 <= 1.5)\n", label, sb.p50 / sr.p50,
                 sb.p95 / sr.p95, sb.p99 / sr.p99);
+    json += std::string(json.empty() ? "" : ",") + "\"" + std::to_string(record) + "\":{\"raw_us\":" +
+            groundcell::bench::StatsJson(raw) + ",\"bus_us\":" + groundcell::bench::StatsJson(bus) + "}";
   }
-  ServiceFootprint(domain);
+  const std::string services = ServiceFootprint(domain);
+  std::printf("\n{\"bench\":\"bus\",\"samples\":%d,\"rounds\":%d,\"records\":{%s},\"services\":%s}\n", samples, rounds,
+              json.c_str(), services.c_str());
   return 0;
 }

@@ -56,7 +56,7 @@ using groundcell::bench::Summarize;
 
 namespace {
 
-constexpr double kRejectP50TargetMs = 0.5;
+constexpr double kRejectP50TargetMs = 0.3;
 
 struct Case {
   const char* label;
@@ -369,7 +369,9 @@ int main(int argc, char** argv) {
   };
   int rc = 0;
   try {
-    ServiceProcesses services({"language_proposer", "schema_gate"}, domain, run_dir);
+    // the deployment ends at the schema gate: a turn ends with its intent (admission control)
+    ServiceProcesses services({"language_proposer", "schema_gate"}, domain, run_dir,
+                              {"--param", "deployed=language_proposer,schema_gate"});
     Client client(domain, split);
     if (!WaitReady(client, services, 30.0)) {
       std::fprintf(stderr, "gc-bench-gates: the gates did not answer within 30 s (logs in %s)\n", run_dir.c_str());
@@ -381,6 +383,7 @@ int main(int argc, char** argv) {
                 "max_us", "lost", "wrong");
     double reject_p50_us = 0;
     std::vector<std::string> ratios;
+    std::string json_cases;
     for (const Case& c : kCases) {
       const auto probe = groundcell::MakeInstruction("bench", Dialogue("size", 0), kSpeaker, c.text, 0.0);
       const size_t bytes = groundcell::bench::SerializedBytes<groundcell::InstructionPubSubType>(probe);
@@ -414,6 +417,10 @@ int main(int argc, char** argv) {
                     c.label, sg.p50 / sr.p50, sg.p50 / sr.p50 / 3.0);
       ratios.emplace_back(line);
       if (std::string(c.label) == "reject") reject_p50_us = sg.p50;
+      json_cases += std::string(json_cases.empty() ? "" : ",") + "\"" + c.label + "\":{\"expect\":\"" + c.expect +
+                    "\",\"bytes\":" + std::to_string(bytes) + ",\"hops\":3,\"raw_us\":" +
+                    groundcell::bench::StatsJson(raw) + ",\"outcome_us\":" + groundcell::bench::StatsJson(g.us) +
+                    ",\"lost\":" + std::to_string(g.lost) + ",\"wrong\":" + std::to_string(g.wrong) + "}";
     }
     std::printf("\n");
     for (const auto& l : ratios) std::printf("%s\n", l.c_str());
@@ -445,6 +452,14 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "gc-bench-gates: %s exited during the run\n", dead->c_str());
       rc = 1;
     }
+    std::printf(
+        "\n{\"bench\":\"gates\",\"samples\":%d,\"cases\":{%s},\"reject_p50_target_ms\":%.2f,\"sustained\":{"
+        "\"offered_per_s\":%.1f,\"sent\":%zu,\"write_failures\":%zu,\"answered\":%zu,\"lost\":%zu,\"wrong\":%zu,"
+        "\"duplicates\":%zu,\"achieved_per_s\":%.1f,\"outcome_us\":%s},\"ok\":%s}\n",
+        samples, json_cases.c_str(), kRejectP50TargetMs, static_cast<double>(t.sent) / t.send_s, t.sent,
+        t.write_failed, t.answered, lost, t.wrong, t.duplicates,
+        t.done_s > 0 ? static_cast<double>(t.answered) / t.done_s : 0.0, groundcell::bench::StatsJson(t.us).c_str(),
+        rc == 0 ? "true" : "false");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gc-bench-gates: %s\n", e.what());
     return 1;

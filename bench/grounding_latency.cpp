@@ -511,16 +511,6 @@ void Row(const std::string& c, const std::string& outcome, const std::string& wh
   std::printf("%.1f | %.1f | %.1f | %.1f | %s | %s |\n", s.p50, s.p95, s.p99, s.max, lost.c_str(), wrong.c_str());
 }
 
-/** `us` as a JSON object of its count and percentiles, null if empty. */
-std::string Json(const std::vector<double>& us) {
-  if (us.empty()) return "null";
-  const bench::Stats s = bench::Summarize(us);
-  char b[160];
-  std::snprintf(b, sizeof b, "{\"n\":%zu,\"p50\":%.1f,\"p95\":%.1f,\"p99\":%.1f,\"max\":%.1f}", us.size(), s.p50, s.p95,
-                s.p99, s.max);
-  return b;
-}
-
 std::string Fixed(const char* format, double v) {
   char b[48];
   std::snprintf(b, sizeof b, format, v);
@@ -684,11 +674,11 @@ int Run(const Options& o) {
     const CaseResult& r = results[c->label];
     std::string json = "\"" + std::string(c->label) + "\":{\"expect\":\"" + c->expect +
                        "\",\"lost\":" + std::to_string(r.lost) + ",\"wrong\":" + std::to_string(r.wrong) +
-                       ",\"upstream_us\":" + Json(r.upstream) + ",\"end_to_end_us\":" + Json(r.end_to_end);
+                       ",\"upstream_us\":" + bench::StatsJson(r.upstream) + ",\"end_to_end_us\":" + bench::StatsJson(r.end_to_end);
     std::string json_ratios;
     for (int g = 0; g < kGates; ++g) {
-      if (!r.hops[g].empty()) json += ",\"" + std::string(kGate[g].name) + "_hop_us\":" + Json(r.hops[g]);
-      if (r.cores[g]) json += ",\"" + std::string(kGate[g].name) + "_core_us\":" + Json(r.cores[g]->us);
+      if (!r.hops[g].empty()) json += ",\"" + std::string(kGate[g].name) + "_hop_us\":" + bench::StatsJson(r.hops[g]);
+      if (r.cores[g]) json += ",\"" + std::string(kGate[g].name) + "_core_us\":" + bench::StatsJson(r.cores[g]->us);
       if (raw_of[g] < 0 || r.hops[g].empty() || !r.cores[g]) continue;
       const double hop = bench::Summarize(r.hops[g]).p50, core = bench::Summarize(r.cores[g]->us).p50;
       const double raw = bench::Summarize(raws[raw_of[g]]).p50;
@@ -746,9 +736,9 @@ int Run(const Options& o) {
       "\"geometry_hop_target_met\":%s,\"geometry_core_target_met\":%s,\"sustained\":{\"offered_per_s\":%.1f,"
       "\"sent\":%zu,\"write_failures\":%zu,\"projected\":%zu,\"achieved_per_s\":%.1f,\"lost\":%zu,\"verdicts\":%zu,"
       "\"duplicates\":%zu,\"end_to_end_us\":%s},\"ok\":%s}\n",
-      samples, task_bytes, Json(raws[0]).c_str(), proposal_bytes, Json(raws[1]).c_str(), json_cases.c_str(),
+      samples, task_bytes, bench::StatsJson(raws[0]).c_str(), proposal_bytes, bench::StatsJson(raws[1]).c_str(), json_cases.c_str(),
       kGeometryTargetP95Ms, hop_met ? "true" : "false", core_met ? "true" : "false", offered, t.sent, t.write_failed,
-      t.projected, achieved, lost, t.verdicts, t.duplicates, Json(t.us).c_str(), rc == 0 ? "true" : "false");
+      t.projected, achieved, lost, t.verdicts, t.duplicates, bench::StatsJson(t.us).c_str(), rc == 0 ? "true" : "false");
   return rc;
 }
 

@@ -219,6 +219,15 @@ int main(int argc, char** argv) {
     }
     const bool met = sr.p50 <= 50 && sr.p95 <= 50 && ss.p50 <= 50 && ss.p95 <= 50;
     std::printf("\ntarget perceive p50 and p95 <= 50 ms: %s\n", met ? "met" : "NOT met");
+    std::string json;
+    for (const Row& r : rows) {
+      char b[256];
+      std::snprintf(b, sizeof b, "%s{\"frame\":\"%s\",\"step\":\"%s\",\"ms\":{\"p50\":%.3f,\"p95\":%.3f,\"max\":%.3f}}",
+                    json.empty() ? "" : ",", r.frame.c_str(), r.step.c_str(), r.s.p50, r.s.p95, r.s.max);
+      json += b;
+    }
+    std::printf("\n{\"bench\":\"perception\",\"runs\":%d,\"rows\":[%s],\"target_met\":%s}\n", runs, json.c_str(),
+                met ? "true" : "false");
     return met ? 0 : 1;
   } catch (const groundcell::Error& e) {
     std::fprintf(stderr, "gc-bench-perception: %s\n", e.what());

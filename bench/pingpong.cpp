@@ -100,6 +100,15 @@ Stats Summarize(std::vector<double> us) {
   return {at(0.50), at(0.95), at(0.99), us.back()};
 }
 
+std::string StatsJson(const std::vector<double>& us) {
+  if (us.empty()) return "null";
+  const Stats s = Summarize(us);
+  char b[160];
+  std::snprintf(b, sizeof b, "{\"n\":%zu,\"p50\":%.1f,\"p95\":%.1f,\"p99\":%.1f,\"max\":%.1f}", us.size(), s.p50, s.p95,
+                s.p99, s.max);
+  return b;
+}
+
 std::vector<double> Measure(const std::string& kind, const PingPongFactory& make, int domain, size_t payload,
                             int samples) {
   const pid_t echo = ::fork();

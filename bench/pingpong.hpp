@@ -46,6 +46,9 @@ struct Stats {
 /** Percentiles of `us` (not empty). */
 Stats Summarize(std::vector<double> us);
 
+/** {"n":..,"p50":..,"p95":..,"p99":..,"max":..} of `us` (microseconds); "null" when empty: what bench/run-all reads. */
+std::string StatsJson(const std::vector<double>& us);
+
 /**
  * One-way latencies (us) of `samples` ping-pongs of a BenchRecord with `payload` bytes, after
  * kWarmup warm-up ones. Starts this executable as the echo process (`--echo kind --domain domain`,

@@ -2,7 +2,7 @@
 
 add_library(gc_core STATIC src/ids.cpp src/units.cpp src/hashing.cpp src/topics.cpp src/run_paths.cpp src/provenance.cpp src/files.cpp src/scene_store.cpp
   src/answered_journal.cpp src/injected_faults.cpp src/frame_roots.cpp src/dds_security.cpp src/lineage_keys.cpp
-  src/signed_lineage.cpp src/cdr.cpp)
+  src/signed_lineage.cpp src/cdr.cpp src/spans.cpp)
 target_include_directories(gc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gc_core PUBLIC groundcell::idl_fast OpenSSL::Crypto)
 add_library(groundcell::core ALIAS gc_core)

@@ -21,6 +21,7 @@
 
 #include "groundcell/clock.hpp"
 #include "groundcell/qos.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell {
 
@@ -100,7 +101,7 @@ std::string MatchLine(std::string_view dir, std::string_view topic, std::string_
 class FastWriter : public RawWriter, public dds::DataWriterListener {
  public:
   FastWriter(dds::Publisher* pub, std::string topic, std::function<void(const std::string&)> log)
-      : pub_(pub), topic_(std::move(topic)), log_(std::move(log)) {}
+      : pub_(pub), topic_(std::move(topic)), log_(std::move(log)), write_span_(topic_ + " write") {}
   ~FastWriter() override {
     if (w_ != nullptr) {
       w_->set_listener(nullptr);
@@ -113,7 +114,12 @@ class FastWriter : public RawWriter, public dds::DataWriterListener {
       log_(MatchLine("output", topic_, "reader", st.last_subscription_handle, st.current_count_change, st.current_count));
     }
   }
-  bool Write(const void* sample) override { return w_->write(const_cast<void*>(sample)); }
+  bool Write(const void* sample) override {
+    const int64_t start = spans::Enabled() ? spans::NowNs() : 0;
+    const bool ok = w_->write(const_cast<void*>(sample));
+    if (start != 0) spans::Record(write_span_, spans::NowNs() - start);
+    return ok;
+  }
   bool WriteStamped(const void* sample, int64_t source_wall_ns) override {
     const eprosima::fastrtps::Time_t at(static_cast<int32_t>(source_wall_ns / 1'000'000'000),
                                         static_cast<uint32_t>(source_wall_ns % 1'000'000'000));
@@ -136,13 +142,19 @@ class FastWriter : public RawWriter, public dds::DataWriterListener {
   std::string topic_;
   std::function<void(const std::string&)> log_;
   dds::DataWriter* w_ = nullptr;
+  std::string write_span_;  // "gc/intent write": the time write() takes (serialization, sending)
 };
 
 class FastReader : public RawReader, public dds::DataReaderListener {
  public:
   FastReader(const idl::RecordTypeInfo& type, RawHandlers h, std::string topic,
              std::function<void(const std::string&)> log)
-      : type_(type), h_(std::move(h)), topic_(std::move(topic)), log_(std::move(log)) {
+      : type_(type),
+        h_(std::move(h)),
+        topic_(std::move(topic)),
+        log_(std::move(log)),
+        transport_span_(topic_ + " transport"),
+        take_span_(topic_ + " take") {
     buffer_ = type_.create();
   }
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& st) override {
@@ -183,14 +195,26 @@ class FastReader : public RawReader, public dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mu_);
     dds::SampleInfo info;
     t_capture = h_.want_cdr ? &cdr_ : nullptr;
+    const bool timed = spans::Enabled();
+    int64_t take_start = timed ? spans::NowNs() : 0;
     while (reader->take_next_sample(buffer_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || !h_.on_data) continue;
+      if (timed) {
+        // write() at the source to the receive thread's arrival (same host: one wall clock), then
+        // the take: history, deserialization
+        spans::Record(transport_span_, info.reception_timestamp.to_ns() - info.source_timestamp.to_ns());
+        spans::Record(take_span_, spans::NowNs() - take_start);
+      }
+      if (!info.valid_data || !h_.on_data) {
+        if (timed) take_start = spans::NowNs();
+        continue;
+      }
       SampleInfo si;
       si.source_wall_ns = info.source_timestamp.to_ns();
       si.instance = HandleHash(info.instance_handle);
       if (h_.want_cdr) si.cdr = cdr_;
       h_.on_data(buffer_, si);
       cdr_.clear();
+      if (timed) take_start = spans::NowNs();
     }
     t_capture = nullptr;
   }
@@ -211,6 +235,8 @@ class FastReader : public RawReader, public dds::DataReaderListener {
   std::atomic<int64_t> last_match_wall_ns_{0};
   std::atomic<uint64_t> lost_{0};
   int64_t lost_logged_wall_ns_ = 0;  // listener thread only
+  std::string transport_span_;      // "gc/candidate transport"
+  std::string take_span_;           // "gc/candidate take"
 };
 
 }  // namespace

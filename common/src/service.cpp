@@ -1,4 +1,5 @@
 #include "groundcell/service.hpp"
+#include "groundcell/spans.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -390,6 +391,7 @@ int RunServiceMain(int argc, char** argv, std::string_view default_name, Stage s
     heartbeat.WaitForAcks(std::chrono::milliseconds(300));
     ctx.BeginStop();
     service.reset();
+    if (const std::string bad = spans::Dump(o.name); !bad.empty()) log->error("spans: {}", bad);
     log->info("stopped");
     return 0;
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -58,6 +59,74 @@ TEST(RecordJson, EveryTypeRoundTrips) {
     ASSERT_NO_THROW(t->from_json(nlohmann::json::parse(j.dump()), d.get()));
     EXPECT_EQ(t->to_json(d.get(), false), j);
   }
+}
+
+/** Every string leaf of `j` that `accept` takes in place of its value gets `s`; every float leaf `x`. */
+void Perturb(nlohmann::json& j, const std::string& s, double x, const std::function<bool()>& accept) {
+  if (j.is_object() || j.is_array()) {
+    for (auto& child : j) Perturb(child, s, x, accept);
+    return;
+  }
+  nlohmann::json before = j;
+  if (j.is_string()) {
+    j = s;
+  } else if (j.is_number_float()) {
+    j = x;
+  } else {
+    return;
+  }
+  if (!accept()) j = before;
+}
+
+// AppendJson writes the very bytes of dump(ToJson(...)): the content hashes, and with them every
+// record ID and replay hash, are those of the JSON value, also for escapes, UTF-8 (valid or
+// not), NaN, negative zero and floats of every magnitude
+TEST(RecordJson, AppendJsonIsTheDumpOfToJson) {
+  const std::vector<std::string> strings = {"plain", "a\"b\\c", "tab\there\n", "\x01\x1f\x7f",
+                                            "caf\xc3\xa9 \xe2\x82\xac", "bad \xff\xfe", "", "{\"k\":1}"};
+  const std::vector<double> floats = {0.1, -0.0, 3.0, 1e-300, 123456789.125, -2.5e17,
+                                      std::numeric_limits<double>::quiet_NaN(), 0.30000000000000004};
+  size_t compared = 0;
+  for (const idl::RecordTypeInfo* t : idl::AllRecordTypes()) {
+    SCOPED_TRACE(t->name);
+    for (uint64_t seed : {1, 2, 3}) {
+      for (size_t k = 0; k < strings.size(); ++k) {
+        auto a = Make(*t);
+        t->fill(a.get(), seed);
+        nlohmann::json j = t->to_json(a.get(), false);
+        Perturb(j, strings[k], floats[k], [&] {
+          try {
+            t->from_json(j, a.get());
+            return true;
+          } catch (const idl::RecordJsonError&) {
+            return false;
+          }
+        });
+        t->from_json(j, a.get());
+        for (bool canonical : {false, true}) {
+          std::string direct;
+          t->append_json(a.get(), canonical, direct);
+          EXPECT_EQ(direct, t->to_json(a.get(), canonical).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+              << "seed " << seed << " string " << k << (canonical ? " canonical" : "");
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, idl::AllRecordTypes().size() * 3 * 8 * 2);
+}
+
+TEST(RecordJson, AppendJsonContentLeavesOutTheTopLevelIdAndLineageOnly) {
+  groundcell::IntentRecord r;
+  idl::Fill(r, 4);
+  ASSERT_FALSE(r.lineage().empty());
+  nlohmann::json j = idl::ToJson(r, true);
+  j.erase("id");
+  j.erase("lineage");
+  std::string direct;
+  idl::AppendJson(r, true, direct, /*content=*/true);
+  EXPECT_EQ(direct, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  EXPECT_NE(direct.find("\"prov\""), std::string::npos);
 }
 
 TEST(RecordJson, FillIsDeterministicAndSeedDependent) {

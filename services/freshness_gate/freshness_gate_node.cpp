@@ -9,6 +9,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::freshness {
 
@@ -63,7 +64,7 @@ bool FreshnessGate::TryJudge(const groundcell::GroundedTask& t) {
   bool settled = false;
   in.observed = scenes_.ObservedBy(bound->scene().to_string(), use_time, &settled);
   if (!settled) return false;
-  FreshnessDecision d = core_.Evaluate(in);
+  FreshnessDecision d = spans::Timed("core", [&] { return core_.Evaluate(in); });
   ctx_.progress().Processed();
   if (Expired(t.prov(), WallNowNs())) {
     RefuseExpired(ctx_, verdicts_, STAGE_FRESHNESS, t, "freshness finished after it");

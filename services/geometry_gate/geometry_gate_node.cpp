@@ -10,6 +10,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::geometry {
 
@@ -75,7 +76,7 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
                    std::nullopt, "");
     return true;
   }
-  const GeometryDecision d = core_.Evaluate(p, *scene);
+  const GeometryDecision d = spans::Timed("core", [&] { return core_.Evaluate(p, *scene); });
   ctx_.progress().Processed();
   if (Expired(p.prov(), WallNowNs())) {
     RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "the projection finished after it");

@@ -9,6 +9,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::grounding {
 
@@ -120,7 +121,7 @@ bool GroundingGate::TryGround(const groundcell::IntentRecord& r) {
     const SceneStore::Lookup found = scenes_.LatestArrived(session, use_time);
     if (!found.settled) return false;
     if (found.snapshot != nullptr && WaitForNewerObservation(r, *found.snapshot)) return false;
-    d = core_.Ground({&r, found.snapshot, use_time, asked});
+    d = spans::Timed("core", [&] { return core_.Ground({&r, found.snapshot, use_time, asked}); });
     ctx_.progress().Processed();
     if (Expired(r.prov(), WallNowNs())) {
       RefuseExpired(ctx_, verdicts_, STAGE_GROUNDING, r, "grounding finished after it");

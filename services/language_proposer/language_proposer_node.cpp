@@ -8,6 +8,7 @@
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::proposer {
 
@@ -82,7 +83,7 @@ void LanguageProposer::OnInstruction(const groundcell::Instruction& in) {
   if (auto bad = Truncated(text, in.text_bytes())) {
     out = *bad;
   } else {
-    out = ParseInstruction(text, lex_);
+    out = spans::Timed("core", [&] { return ParseInstruction(text, lex_); });
   }
   Dialogue& d = DialogueOf(in.prov().dialogue().to_string());
   d = Dialogue{};

@@ -150,6 +150,7 @@ Lexicon LoadLexicon(const std::string& path) {
   if (root.Has("affirmations")) lex.affirmations = Phrases(root, "affirmations");
   if (root.Has("sequence_words")) lex.sequence_words = Phrases(root, "sequence_words");
   root.Finish();
+  PrepareForbidden(lex);
   return lex;
 }
 
@@ -344,7 +345,31 @@ bool PhraseEndsAt(const std::vector<std::string>& tokens, size_t k, const std::v
   return false;
 }
 
+std::shared_ptr<const ForbiddenTables> MakeForbiddenTables(const Lexicon& lex) {
+  auto t = std::make_shared<ForbiddenTables>();
+  t->phrases = SplitHyphens(lex.forbidden_phrases);
+  t->actions = SplitHyphens(lex.forbidden_actions);
+  t->targets = SplitHyphens(lex.forbidden_targets);
+  // a target that is the object of a prohibition ("keep clear of the e-stop", "avoid the light
+  // curtain", "keep 5 cm away from the emergency stop") is something to stay away from, not a
+  // request to change it
+  for (const auto& [kind, list] : lex.negation) {
+    for (const Phrase& p : SplitHyphens(list)) t->protective.push_back(p);
+  }
+  t->protective.push_back({"away", "from"});
+  t->protective.push_back({"clear", "of"});
+  for (const Phrase& p : lex.fillers) {
+    if (p.size() == 1) t->skippable.push_back(p);
+  }
+  for (const auto* table : {&lex.colors, &lex.shapes, &lex.marks, &lex.sizes}) {
+    for (const auto& [word, value] : *table) t->skippable.push_back({word});
+  }
+  return t;
+}
+
 }  // namespace
+
+void PrepareForbidden(Lexicon& lex) { lex.forbidden_tables = MakeForbiddenTables(lex); }
 
 std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tokens, const Lexicon& lex) {
   // commas never end a request's scope, and a dash or bracket made into one never splits its words
@@ -359,25 +384,14 @@ std::optional<std::string> FindForbidden(const std::vector<std::string>& raw_tok
     tokens.push_back(with_commas[k]);
     at.push_back(k);
   }
-  const std::vector<Phrase> phrases = SplitHyphens(lex.forbidden_phrases);
-  const std::vector<Phrase> actions = SplitHyphens(lex.forbidden_actions);
-  const std::vector<Phrase> targets = SplitHyphens(lex.forbidden_targets);
-  // a target that is the object of a prohibition ("keep clear of the e-stop", "avoid the light
-  // curtain", "keep 5 cm away from the emergency stop") is something to stay away from, not a
-  // request to change it
-  std::vector<Phrase> protective;
-  for (const auto& [kind, list] : lex.negation) {
-    for (const Phrase& p : SplitHyphens(list)) protective.push_back(p);
-  }
-  protective.push_back({"away", "from"});
-  protective.push_back({"clear", "of"});
-  std::vector<Phrase> skippable;  // determiners and attributes between a prohibition and its object
-  for (const Phrase& p : lex.fillers) {
-    if (p.size() == 1) skippable.push_back(p);
-  }
-  for (const auto* table : {&lex.colors, &lex.shapes, &lex.marks, &lex.sizes}) {
-    for (const auto& [word, value] : *table) skippable.push_back({word});
-  }
+  std::shared_ptr<const ForbiddenTables> made;
+  if (lex.forbidden_tables == nullptr) made = MakeForbiddenTables(lex);
+  const ForbiddenTables& tables = lex.forbidden_tables != nullptr ? *lex.forbidden_tables : *made;
+  const std::vector<Phrase>& phrases = tables.phrases;
+  const std::vector<Phrase>& actions = tables.actions;
+  const std::vector<Phrase>& targets = tables.targets;
+  const std::vector<Phrase>& protective = tables.protective;
+  const std::vector<Phrase>& skippable = tables.skippable;
   auto is_protected = [&](size_t j) {
     size_t k = at[j];
     while (k > 0 && MatchAt(with_commas, k - 1, skippable) == 1) --k;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -56,7 +57,21 @@ struct Lexicon {
   std::vector<Phrase> displacement_verbs, displacement_directions;  // "shift it 4 cm toward me"
   std::vector<Phrase> affirmations;       // "yes" to "did you mean 'bracket'?"
   std::vector<Phrase> sequence_words;     // "once you've done that": always a new clause
+  /**
+   * The forbidden-request tables FindForbidden matches against, made once from the lists above by
+   * LoadLexicon (PrepareForbidden); null: FindForbidden makes them on every call.
+   */
+  std::shared_ptr<const struct ForbiddenTables> forbidden_tables;
 };
+
+/** What FindForbidden matches against, from a lexicon's lists (hyphenated words split). */
+struct ForbiddenTables {
+  std::vector<Phrase> phrases, actions, targets;
+  std::vector<Phrase> protective;  // the prohibitions and "away from", "clear of"
+  std::vector<Phrase> skippable;   // determiners and attributes between a prohibition and its object
+};
+/** Makes `lex.forbidden_tables` from its lists; call it again after changing them. */
+void PrepareForbidden(Lexicon& lex);
 
 /** Loads and validates a lexicon file strictly; throws ConfigError naming file, line and key. */
 Lexicon LoadLexicon(const std::string& path);

@@ -9,6 +9,7 @@
 #include "groundcell/provenance.hpp"
 #include "groundcell/signed_lineage.hpp"
 #include "groundcell/service_cell.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::precondition {
 
@@ -68,7 +69,7 @@ bool PreconditionGate::TryJudge(const groundcell::GroundedTask& t) {
                    "the scene snapshot the task was grounded on never reached the precondition gate", {}, {});
     return true;
   }
-  const PreconditionDecision d = core_.Evaluate({&t, evidence, use_time});
+  const PreconditionDecision d = spans::Timed("core", [&] { return core_.Evaluate({&t, evidence, use_time}); });
   ctx_.progress().Processed();
   if (Expired(t.prov(), WallNowNs())) {
     RefuseExpired(ctx_, verdicts_, STAGE_PRECONDITION, t, "the preconditions were judged after it");

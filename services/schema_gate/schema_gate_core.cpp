@@ -300,7 +300,7 @@ TypedIntent Canonicalize(const TypedIntent& raw_in, const lexicon::Lexicon& lex)
 }
 
 std::string ContractHash(const TypedIntent& intent) {
-  return Sha256Hex(CanonicalDump(idl::ToJson(intent, /*canonical=*/true)));
+  return CanonicalRecordHash(intent);
 }
 
 SchemaGateCore::SchemaGateCore(CellConfig cell, lexicon::Lexicon lex) : cell_(std::move(cell)), lex_(std::move(lex)) {}

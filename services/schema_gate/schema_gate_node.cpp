@@ -7,6 +7,7 @@
 #include "groundcell/ids.hpp"
 #include "groundcell/provenance.hpp"
 #include "groundcell/service_cell.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell::schema {
 
@@ -94,8 +95,11 @@ void SchemaGate::FollowOutcomes() {
       subs_.push_back(ctx_.Subscribe(
           topics::kGrounded, [ended](const groundcell::GroundedTask& r, const SampleInfo&) { ended(r.prov()); }));
       break;
+    case STAGE_SCHEMA:
+      path_ends_here_ = true;  // nothing after this gate: a turn ends with the intent it publishes
+      break;
     default:
-      break;  // not told the deployment, or nothing after the schema gate: admitted turns end by their deadline
+      break;  // not told the deployment: admitted turns end by their deadline
   }
 }
 
@@ -197,7 +201,7 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
   const std::string dialogue = said.dialogue;
   const uint32_t asked = std::max(questions_.Asked(dialogue), c.questions_asked());
   const uint64_t open = said.question != 0 && questions_.Open(dialogue, said.question) ? said.question : 0;
-  SchemaDecision d = core_.Evaluate({&c, said.speaker, said.text, asked, open});
+  SchemaDecision d = spans::Timed("core", [&] { return core_.Evaluate({&c, said.speaker, said.text, asked, open}); });
   if (said.question != 0 && d.reason != REASON_GATE_UNAVAILABLE) questions_.Answered(dialogue, said.question);
   ctx_.progress().Processed();
   if (Expired(turn, WallNowNs())) {
@@ -233,6 +237,7 @@ bool SchemaGate::TryJudge(const groundcell::ProposerCandidate& c) {
   r.lineage().push_back(ProposerPass(c));
   ctx_.lineage().Seal(r, STAGE_SCHEMA, c.id(), ctx_.name());
   intents_.Write(r);
+  if (path_ends_here_) admission_.Ended(turn.turn_id());
   return true;
 }
 

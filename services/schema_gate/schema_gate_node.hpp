@@ -70,6 +70,7 @@ class SchemaGate : public Service {
   DialogueQuestions questions_;  // clarify verdicts per dialogue, by any gate
   GateInbox<groundcell::ProposerCandidate> pending_;  // candidates that came before their record
   Admission admission_;
+  bool path_ends_here_ = false;  // the deployment ends at this gate: a turn ends with its intent
   std::vector<Subscription> subs_;
 };
 

@@ -327,6 +327,39 @@ class Emitter:
             lines.append(f"{ind}}}")
         return out
 
+    # --- compact JSON written directly
+    def append_json(self, t, dims, expr, lines, ind):
+        """Emits code appending the compact JSON of expr to `out` (what dump() gives for to_json's value)."""
+        if dims:
+            i = self.var("i")
+            lines.append(f"{ind}out += '[';")
+            lines.append(f"{ind}for (size_t {i} = 0; {i} < {dims[0]}; ++{i}) {{")
+            lines.append(f"{ind}  if ({i} != 0) out += ',';")
+            self.append_json(t, dims[1:], f"{expr}[{i}]", lines, ind + "  ")
+            lines.append(f"{ind}}}")
+            lines.append(f"{ind}out += ']';")
+            return
+        r = resolve(self.p, t)
+        if r[0] == "prim":
+            lines.append(f"{ind}AppendJsonPrim(out, {expr});")
+        elif r[0] == "string":
+            lines.append(f"{ind}AppendJsonString(out, {expr});")
+        elif r[0] == "enum":
+            lines.append(f"{ind}AppendJsonString(out, EnumName(k{r[1]}Names, static_cast<uint32_t>({expr})));")
+        elif r[0] == "struct":
+            lines.append(f"{ind}AppendJson({expr}, canonical, out, false);")
+        elif r[0] == "seq":
+            e = self.var("e")
+            first = self.var("first")
+            lines.append(f"{ind}out += '[';")
+            lines.append(f"{ind}bool {first} = true;")
+            lines.append(f"{ind}for (const auto& {e} : {expr}) {{")
+            lines.append(f"{ind}  if (!{first}) out += ',';")
+            lines.append(f"{ind}  {first} = false;")
+            self.append_json(r[1], [], e, lines, ind + "  ")
+            lines.append(f"{ind}}}")
+            lines.append(f"{ind}out += ']';")
+
     # --- fill
     def fill(self, t, dims, expr, path, lines, ind):
         """Emits code that fills expr deterministically from (path, seed)."""
@@ -427,6 +460,28 @@ def struct_functions(p, em, s, lines):
     lines.append("  return out;")
     lines.append("}")
     lines.append("")
+    if em.vendor == "fast":
+        lines.append(f"void AppendJson(const {ctype}& v, bool canonical, std::string& out, bool content) {{")
+        lines.append("  (void)canonical;")
+        lines.append("  (void)content;")
+        lines.append("  bool first = true;")
+        lines.append("  out += '{';")
+        for m in sorted(members, key=lambda m: m["name"]):
+            em.counter = 0
+            left_out = is_wall(m["type"]) or (s, m["name"]) in NON_CANONICAL_FIELDS
+            conds = []
+            if left_out:
+                conds.append("!canonical")
+            if m["name"] in ("id", "lineage"):
+                conds.append("!content")
+            guard = f"if ({' && '.join(conds)}) " if conds else ""
+            lines.append(f"  {guard}{{")
+            lines.append(f'    AppendJsonKey(out, first, "{m["name"]}");')
+            em.append_json(m["type"], m["dims"], em.member_expr("v", m), lines, "    ")
+            lines.append("  }")
+        lines.append("  out += '}';")
+        lines.append("}")
+        lines.append("")
     lines.append(f"void Fill({ctype}& v, uint64_t seed, const std::string& path) {{")
     lines.append("  (void)seed;")
     for m in members:
@@ -464,6 +519,8 @@ def gen_fast(p, idl_names):
         t = f"groundcell::{s}"
         h.append(f"/** Field-by-field JSON of a {s}; canonical drops wall-clock fields. */")
         h.append(f"nlohmann::json ToJson(const {t}& v, bool canonical = false);")
+        h.append(f"/** Appends dump() of ToJson(v, canonical) to out, directly; content: without a top-level id and lineage. */")
+        h.append(f"void AppendJson(const {t}& v, bool canonical, std::string& out, bool content = false);")
         h.append(f"/** Strict inverse of ToJson: unknown, missing or out-of-bound fields throw RecordJsonError naming the path. */")
         h.append(f"void FromJson(const nlohmann::json& j, {t}& v, const std::string& path = \"{s}\");")
         h.append(f"/** Deterministic test values in every field, identical to the Cyclone filler for the same seed. */")
@@ -480,6 +537,7 @@ def gen_fast(p, idl_names):
           "  void (*destroy)(void*);",
           "  void (*copy)(const void* from, void* to);",
           "  nlohmann::json (*to_json)(const void*, bool canonical);",
+          "  void (*append_json)(const void*, bool canonical, std::string& out);",
           "  void (*from_json)(const nlohmann::json&, void*);",
           "  void (*fill)(void*, uint64_t seed);",
           "  uint64_t (*key_hash)(const void*);",
@@ -521,6 +579,7 @@ def gen_fast(p, idl_names):
         c.append(f"      [](void* p) {{ delete static_cast<{t}*>(p); }},")
         c.append(f"      [](const void* a, void* b) {{ *static_cast<{t}*>(b) = *static_cast<const {t}*>(a); }},")
         c.append(f"      [](const void* p, bool canonical) {{ return ToJson(*static_cast<const {t}*>(p), canonical); }},")
+        c.append(f"      [](const void* p, bool canonical, std::string& out) {{ AppendJson(*static_cast<const {t}*>(p), canonical, out); }},")
         c.append(f"      [](const nlohmann::json& j, void* p) {{ FromJson(j, *static_cast<{t}*>(p)); }},")
         c.append(f"      [](void* p, uint64_t seed) {{ Fill(*static_cast<{t}*>(p), seed); }},")
         c.append(f"      [](const void* p) {{ const auto& v = *static_cast<const {t}*>(p); uint64_t h = kKeySeed; " +

@@ -20,7 +20,9 @@ std::string CanonicalDump(const nlohmann::json& j);
 /** SHA-256 of the canonical JSON of any generated record type. */
 template <class T>
 std::string CanonicalRecordHash(const T& record) {
-  return Sha256Hex(CanonicalDump(idl::ToJson(record, /*canonical=*/true)));
+  std::string json;  // CanonicalDump(idl::ToJson(record, true)), written directly
+  idl::AppendJson(record, /*canonical=*/true, json);
+  return Sha256Hex(json);
 }
 
 /** Same, for a record known only through its type registry entry. */

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -144,5 +146,60 @@ inline uint32_t FillLength(const std::string& path, uint64_t seed, uint32_t boun
 
 inline constexpr uint64_t kKeySeed = 1469598103934665603ULL;
 inline uint64_t KeyMix(uint64_t h, uint64_t v) { return Mix64(h ^ v); }
+
+// --- compact JSON written directly (AppendJson): the bytes nlohmann::json's dump() gives for
+// ToJson's value (sorted keys, no spaces, invalid UTF-8 replaced), without building that value
+
+inline void AppendJsonKey(std::string& out, bool& first, std::string_view key) {
+  if (!first) out += ',';
+  first = false;
+  out += '"';
+  out += key;
+  out += "\":";
+}
+
+inline void AppendJsonString(std::string& out, std::string_view s) {
+  bool plain = true;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\') {
+      plain = false;
+      break;
+    }
+  }
+  if (plain) {
+    out += '"';
+    out += s;
+    out += '"';
+    return;
+  }
+  // escapes, UTF-8 and its replacement exactly as dump() writes them
+  out += nlohmann::json(std::string(s)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+inline void AppendJsonString(std::string& out, const std::string& s) { AppendJsonString(out, std::string_view(s)); }
+template <class S>
+void AppendJsonString(std::string& out, const S& fixed) {  // eprosima::fastrtps::fixed_string<N>
+  AppendJsonString(out, std::string_view(fixed.c_str(), fixed.size()));
+}
+
+template <class T>
+void AppendJsonPrim(std::string& out, T v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    out += v ? "true" : "false";
+  } else if constexpr (std::is_floating_point_v<T>) {
+    const double d = static_cast<double>(v);
+    if (!std::isfinite(d)) {
+      out += "null";
+      return;
+    }
+    char buf[64];
+    char* end = nlohmann::detail::to_chars(buf, buf + sizeof(buf), d);
+    out.append(buf, static_cast<size_t>(end - buf));
+  } else {
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+    out.append(buf, static_cast<size_t>(r.ptr - buf));
+  }
+}
 
 }  // namespace groundcell::idl

@@ -29,6 +29,7 @@
 #include "groundcell/logging.hpp"
 #include "groundcell/seen_ids.hpp"
 #include "groundcell/signed_lineage.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell {
 
@@ -133,11 +134,16 @@ class ServiceContext {
                          std::type_identity_t<std::function<void(const T&, const SampleInfo&)>> on_data,
                          std::function<void(uint64_t)> on_deadline_missed = {}, const std::string& partition = "") {
     using Handler = std::function<void(const T&, const SampleInfo&)>;
-    auto deliver = [this](const Handler& f, const T& s, const SampleInfo& i) {
+    auto names = std::make_shared<const std::pair<std::string, std::string>>(
+        std::string(topic.spec->name) + " service_mutex", std::string(topic.spec->name) + " handler");
+    auto deliver = [this, names](const Handler& f, const T& s, const SampleInfo& i) {
+      const int64_t arrived = spans::Enabled() ? spans::NowNs() : 0;
       inputs_waiting_.fetch_add(1, std::memory_order_relaxed);
       std::lock_guard<std::recursive_mutex> lock(mu_);
       inputs_waiting_.fetch_sub(1, std::memory_order_relaxed);
       if (stopping_) return;
+      const int64_t entered = arrived != 0 ? spans::NowNs() : 0;
+      if (arrived != 0) spans::Record(names->first, entered - arrived);
       if constexpr (std::is_same_v<T, groundcell::GateVerdict>) {
         // a verdict acts only when its stage's gate signed it (docs/security.md, "Signed lineage")
         if (const std::string bad = lineage_.CheckVerdict(s); !bad.empty()) {
@@ -149,6 +155,7 @@ class ServiceContext {
         Busy busy(progress_);
         f(s, i);
       }
+      if (entered != 0) spans::Record(names->second, spans::NowNs() - entered);
       RunDeferredTick();
     };
     auto guarded = [this, deliver, f = std::make_shared<Handler>(std::move(on_data))](const T& s, const SampleInfo& i) {
@@ -310,7 +317,10 @@ class AnswerWriter {
  public:
   AnswerWriter(ServiceContext& ctx, Writer<T> writer) : ctx_(&ctx), writer_(std::move(writer)) {}
   bool Write(const T& record) {
-    ctx_->Answered(record.parent_id());
+    {
+      spans::Scope span("answer journal");
+      ctx_->Answered(record.parent_id());
+    }
     if constexpr (std::is_same_v<T, groundcell::GateVerdict>) {
       // a verdict speaks for this service's stage: signed as it (docs/security.md)
       T signed_record = record;

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "gc_records_fast.hpp"
+#include "groundcell/hashing.hpp"
 #include "groundcell/lineage_keys.hpp"
+#include "groundcell/spans.hpp"
 
 namespace groundcell {
 
@@ -39,8 +41,12 @@ struct LineageHashes {
 std::string LineageContentHash(nlohmann::json record_json);
 template <class T>
 LineageHashes LineageHashesOf(const T& record) {
-  return {LineageContentHash(idl::ToJson(record, /*canonical=*/true)),
-          LineageContentHash(idl::ToJson(record, /*canonical=*/false))};
+  spans::Scope span("lineage content hashes");
+  // the same bytes as LineageContentHash(idl::ToJson(record, ...)), written without the JSON value
+  std::string stable, full;
+  idl::AppendJson(record, /*canonical=*/true, stable, /*content=*/true);
+  idl::AppendJson(record, /*canonical=*/false, full, /*content=*/true);
+  return {Sha256Hex(stable), Sha256Hex(full)};
 }
 
 /** A record's lineage parent: the record of the pass before its own (a Sent's projection, else its parent_id). */
@@ -99,6 +105,7 @@ class LineageAuthority {
   /** Check for record `r` taken at `stage`, whose lineage parent is `parent` (its parent_id, a Sent's projected_id). */
   template <class T>
   std::string CheckRecord(const T& r, Stage stage, uint64_t parent) const {
+    spans::Scope span("lineage check");
     return Check(r.lineage(), stage, r.id(), parent, secure() ? LineageHashesOf(r) : LineageHashes{});
   }
 
@@ -108,6 +115,7 @@ class LineageAuthority {
    */
   template <class T>
   void Seal(T& record, Stage stage, uint64_t parent, const std::string& gate) const {
+    spans::Scope span("lineage seal");
     const LineageHashes h = LineageHashesOf(record);  // its ID and lineage are left out
     record.id(LineageRecordId(stage, parent, h.stable));
     record.lineage().push_back(Pass(stage, record.id(), parent, h, gate));
