@@ -369,9 +369,7 @@ int main(int argc, char** argv) {
   };
   int rc = 0;
   try {
-    // the deployment ends at the schema gate: a turn ends with its intent (admission control)
-    ServiceProcesses services({"language_proposer", "schema_gate"}, domain, run_dir,
-                              {"--param", "deployed=language_proposer,schema_gate"});
+    ServiceProcesses services({"language_proposer", "schema_gate"}, domain, run_dir);
     Client client(domain, split);
     if (!WaitReady(client, services, 30.0)) {
       std::fprintf(stderr, "gc-bench-gates: the gates did not answer within 30 s (logs in %s)\n", run_dir.c_str());

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -30,10 +31,15 @@ ServiceProcesses::ServiceProcesses(const std::vector<std::string>& names, int do
     if (!fs::exists(exe)) throw std::runtime_error(exe + " not found (build gc-" + name + ")");
   }
   fs::create_directories(run_dir);
+  // the deployment is what runs here, as `groundcell up` tells its services: the schema gate
+  // ends a turn at the furthest stage deployed (admission control), not at its deadline
+  std::string deployed;
+  for (const std::string& name : names) deployed += (deployed.empty() ? "" : ",") + name;
   for (const std::string& name : names) {
     const std::string exe = (bin / ("gc-" + name)).string();
     const std::string out = run_dir + "/" + name + ".out";
-    std::vector<std::string> args = {exe, "--domain", std::to_string(domain), "--run-dir", run_dir};
+    std::vector<std::string> args = {exe, "--domain", std::to_string(domain), "--run-dir", run_dir,
+                                     "--param", "deployed=" + deployed};
     args.insert(args.end(), extra_args.begin(), extra_args.end());
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -64,7 +70,9 @@ ServiceProcesses::~ServiceProcesses() {
     if (pid > 0) ::waitpid(pid, &status, 0);
   }
   std::error_code ec;
-  fs::remove_all(run_dir_, ec);
+  // GROUNDCELL_BENCH_KEEP=1 keeps the services' logs and state for a look afterwards
+  const char* keep = std::getenv("GROUNDCELL_BENCH_KEEP");
+  if (keep == nullptr || std::string(keep) != "1") fs::remove_all(run_dir_, ec);
 }
 
 std::optional<std::string> ServiceProcesses::Dead() {
@@ -105,7 +113,11 @@ PacedRun SendPaced(int rate, int seconds, const std::function<groundcell::Instru
   run.start_ns = groundcell::MonotonicNowNs();
   for (long i = 0; i < total; ++i) {
     std::this_thread::sleep_until(start + std::chrono::nanoseconds(period * i));
-    send(i, run.instructions[static_cast<size_t>(i)]);
+    // published when sent, as `say` stamps it: made ahead, the later ones would start their turn
+    // already past the end-to-end budget (the turn's deadline counts from the publication)
+    groundcell::Instruction& in = run.instructions[static_cast<size_t>(i)];
+    in.prov().published_wall_ns(groundcell::WallNowNs());
+    send(i, in);
   }
   run.end_ns = groundcell::MonotonicNowNs();
   return run;

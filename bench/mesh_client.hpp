@@ -25,7 +25,8 @@ inline constexpr const char* kSpeaker = "operator";
 
 /**
  * Services as child processes: gc-NAME for each name, found beside this executable, each run as
- * `gc-NAME --domain D --run-dir RUN_DIR EXTRA...` with its output in RUN_DIR/NAME.out. Throws if
+ * `gc-NAME --domain D --run-dir RUN_DIR --param deployed=NAME,... EXTRA...` with its output in
+ * RUN_DIR/NAME.out (GROUNDCELL_BENCH_KEEP=1 keeps RUN_DIR afterwards). Throws if
  * one is not built. Destroying this stops them (SIGTERM), waits for them and removes RUN_DIR.
  */
 class ServiceProcesses {
@@ -57,7 +58,7 @@ struct PacedRun {
 /**
  * `rate` * `seconds` instructions, make(i) each, all made before the first is sent; then send(i,
  * instruction) for each, call i due i / rate s after the first (a late call is not made up for by
- * waiting less later: the ones due follow at once).
+ * waiting less later: the ones due follow at once), its prov.published_wall_ns stamped just before.
  */
 PacedRun SendPaced(int rate, int seconds, const std::function<groundcell::Instruction(long)>& make,
                    const std::function<void(long, const groundcell::Instruction&)>& send);

@@ -10,7 +10,7 @@ target_link_libraries(geometry_test PRIVATE gc_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # the gate: core + node + main (below)
-add_library(gc_geometry_gate_core STATIC geometry_gate_core.cpp)
+add_library(gc_geometry_gate_core STATIC geometry_gate_core.cpp projection_cache.cpp)
 target_link_libraries(gc_geometry_gate_core PUBLIC gc_geometry groundcell::skills)
 add_library(groundcell::geometry_gate_core ALIAS gc_geometry_gate_core)
 

@@ -1,5 +1,7 @@
 #include "geometry_gate_node.hpp"
 
+#include <charconv>
+
 #include "gc_records_fast.hpp"
 #include "groundcell/clock.hpp"
 #include "groundcell/deadlines.hpp"
@@ -19,6 +21,16 @@ namespace {
 /** Projected.path's bound (idl/pipeline.idl). */
 constexpr size_t kMaxPathWaypoints = 128;
 
+/** --param projection_cache=N: how many decisions are kept, 0..100000; anything else is an error naming it. */
+size_t CacheCapacity(const std::string& text) {
+  size_t n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || end != text.data() + text.size() || n > 100000) {
+    throw Error("--param projection_cache=" + text + ": not a count of decisions to keep (0 to 100000)");
+  }
+  return n;
+}
+
 }  // namespace
 
 GeometryGate::GeometryGate(ServiceContext& ctx)
@@ -30,7 +42,8 @@ GeometryGate::GeometryGate(ServiceContext& ctx)
       security_(ctx.AdvertiseAnswers(topics::kSecurity)),
       pending_(
           ctx, [this](const groundcell::Proposal& p) { return TryProject(p); },
-          [this](const groundcell::Proposal& p) { RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_GEOMETRY)) {
+          [this](const groundcell::Proposal& p) { RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "waited for the scene snapshots up to its use time"); }, core_.cell().budgets.Of(STAGE_GEOMETRY)),
+      cache_(CacheCapacity(ctx.Param("projection_cache", "256"))) {
   subs_.push_back(ctx.Subscribe(topics::kScene, [this](const groundcell::SceneSnapshot& s, const SampleInfo&) {
     if (scenes_.Add(s)) pending_.Retry();
   }));
@@ -76,7 +89,20 @@ bool GeometryGate::TryProject(const groundcell::Proposal& p) {
                    std::nullopt, "");
     return true;
   }
-  const GeometryDecision d = spans::Timed("core", [&] { return core_.Evaluate(p, *scene); });
+  // the same request on the same observation was projected already: that projection, not a new plan
+  const int64_t looked_up = MonotonicNowNs();
+  const std::string key = cache_.capacity() > 0 ? spans::Timed("projection cache key", [&] {
+    return ProjectionCache::Key(p, *scene);
+  }) : std::string();
+  std::optional<GeometryDecision> kept = key.empty() ? std::nullopt : cache_.Find(key);
+  GeometryDecision d;
+  if (kept) {
+    d = std::move(*kept);
+    d.planning_time_s = static_cast<double>(MonotonicNowNs() - looked_up) / 1e9;
+  } else {
+    d = spans::Timed("core", [&] { return core_.Evaluate(p, *scene); });
+    if (!key.empty()) cache_.Keep(key, d);
+  }
   ctx_.progress().Processed();
   if (Expired(p.prov(), WallNowNs())) {
     RefuseExpired(ctx_, verdicts_, STAGE_GEOMETRY, p, "the projection finished after it");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "geometry_gate_core.hpp"
+#include "projection_cache.hpp"
 #include "groundcell/gate_inbox.hpp"
 #include "groundcell/scene_store.hpp"
 #include "groundcell/service.hpp"
@@ -33,6 +34,7 @@ class GeometryGate : public Service {
   AnswerWriter<groundcell::SecurityEvent> security_;
   SceneStore scenes_;
   GateInbox<groundcell::Proposal> pending_;
+  ProjectionCache cache_;  // --param projection_cache=N decisions kept (0: every proposal planned)
   std::vector<Subscription> subs_;
 };
 

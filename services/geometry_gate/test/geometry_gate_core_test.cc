@@ -2,6 +2,7 @@
 // default cell's UR5-class arm in hand-built snapshots; each rejection reason with its failing pose
 // or collision pair.
 #include "geometry_gate_core.hpp"
+#include "projection_cache.hpp"
 
 #include <gtest/gtest.h>
 
@@ -228,6 +229,57 @@ TEST(GeometryCore, ASkillOutsideTheLibraryIsNotProjected) {
   p.skills().push_back(Call(1, "grasp", "9.9", {EntityArg("object", kBracket)}));
   const GeometryDecision d = Core().Evaluate(p, Scene({}));
   EXPECT_EQ(d.reason, REASON_SKILL_NOT_ALLOWED);
+}
+
+// --- ProjectionCache: the same request on the same observation, whoever asked
+
+TEST(ProjectionCache, TheKeyIsTheContentNotTheRecordsIdentity) {
+  const auto snap = Scene({Inst(kBracket, "bracket_slotted", 0.40, 0.12, 30, kBracketSize)});
+  groundcell::Proposal a = InsertProposal(kBracket, kSocketA, "A");
+  groundcell::Proposal b = a;
+  b.id(12345);
+  b.parent_id(678);
+  b.prov().root_id(99);
+  b.prov().dialogue("another operator's dialogue");
+  b.prov().published_wall_ns(1);
+  b.lineage().resize(2);
+  b.evidence().resize(3);
+  b.evidence()[0].source(4242);
+  b.content_sha256("another turn's");
+  EXPECT_EQ(ProjectionCache::Key(a, snap), ProjectionCache::Key(b, snap));
+  // another request, or the same request against another observation, is another key
+  EXPECT_NE(ProjectionCache::Key(a, snap), ProjectionCache::Key(InsertProposal(kBracket, kSocketB, "B"), snap));
+  const auto moved = Scene({Inst(kBracket, "bracket_slotted", 0.41, 0.12, 30, kBracketSize)});
+  EXPECT_NE(ProjectionCache::Key(a, snap), ProjectionCache::Key(a, moved));
+  groundcell::Proposal avoiding = a;
+  avoiding.prohibitions().resize(1);
+  EXPECT_NE(ProjectionCache::Key(a, snap), ProjectionCache::Key(avoiding, snap));
+}
+
+TEST(ProjectionCache, AKeptDecisionIsTheOneTheCoreMadeAndTheOldestGoesFirst) {
+  const auto snap = Scene({Inst(kBracket, "bracket_slotted", 0.40, 0.12, 30, kBracketSize)});
+  const groundcell::Proposal p = InsertProposal(kBracket, kSocketA, "A");
+  const GeometryDecision made = Core().Evaluate(p, snap);
+  ASSERT_TRUE(made.pass) << made.detail;
+  ProjectionCache cache(2);
+  const std::string key = ProjectionCache::Key(p, snap);
+  EXPECT_FALSE(cache.Find(key).has_value());
+  cache.Keep(key, made);
+  const auto kept = cache.Find(key);
+  ASSERT_TRUE(kept.has_value());
+  ASSERT_EQ(kept->solutions.size(), made.solutions.size());
+  for (size_t i = 0; i < made.solutions.size(); ++i) EXPECT_EQ(kept->solutions[i].q, made.solutions[i].q);
+  EXPECT_EQ(kept->path.size(), made.path.size());
+  EXPECT_EQ(cache.hits(), 1u);
+  EXPECT_EQ(cache.misses(), 1u);
+  cache.Keep("second", made);
+  cache.Keep("third", made);
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_FALSE(cache.Find(key).has_value());  // the oldest went
+  EXPECT_TRUE(cache.Find("third").has_value());
+  ProjectionCache off(0);
+  off.Keep(key, made);
+  EXPECT_FALSE(off.Find(key).has_value());
 }
 
 }  // namespace
