@@ -67,10 +67,13 @@ std::string ServiceFootprint(int domain) {
                                  "controller_stub", "evaluator"}) {
     groundcell::FastDdsBus bus({domain, groundcell::DefaultQosFile(), "groundcell.participant", "bench-observer"});
     std::atomic<int64_t> first{0};
-    auto sub = bus.Subscribe(groundcell::topics::kHeartbeat, [&](const groundcell::Heartbeat& hb,
-                                                                  const groundcell::SampleInfo&) {
-      if (hb.service().to_string() == name && first.load() == 0) first = groundcell::MonotonicNowNs();
-    });
+    // a service beats in the DDS partition of its own name (docs/security.md)
+    auto sub = bus.Subscribe(
+        groundcell::topics::kHeartbeat,
+        [&](const groundcell::Heartbeat& hb, const groundcell::SampleInfo&) {
+          if (hb.service().to_string() == name && first.load() == 0) first = groundcell::MonotonicNowNs();
+        },
+        {}, name);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // observer discovered first
     const int64_t t0 = groundcell::MonotonicNowNs();
     const pid_t pid = ::fork();

@@ -35,7 +35,8 @@
 // Proposal); the geometry hop is set against its core and the target p95 <= 100 ms.
 //
 //   gc-bench-grounding [--samples N] [--core-calls N] [--rate R] [--seconds S] [--domain D] [--cell FILE]
-//                      [--pass-text TEXT]
+//                      [--pass-text TEXT] [--param K=V]...   (--param: handed to every service, e.g.
+//                      projection_cache=0 to plan every proposal)
 #include <unistd.h>
 
 #include <algorithm>
@@ -520,13 +521,14 @@ std::string Fixed(const char* format, double v) {
 int Usage() {
   std::fprintf(stderr,
                "usage: gc-bench-grounding [--samples N>=100] [--core-calls N>=100] [--rate 1..100000] [--seconds S>=1]"
-               " [--domain 0..232] [--cell FILE] [--pass-text TEXT]\n");
+               " [--domain 0..232] [--cell FILE] [--pass-text TEXT] [--param K=V (to every service)]...\n");
   return 2;
 }
 
 struct Options {
   int samples = 1000, core_calls = 2000, rate = 500, seconds = 5, domain = 88;
   std::string cell = groundcell::DefaultCellFile();
+  std::vector<std::string> service_args;  // every service's extra arguments: --cell, each --param
   std::string pass_text = kPass.text;
 };
 
@@ -561,7 +563,7 @@ int Run(const Options& o) {
   std::printf("\n");
   bench::ServiceProcesses services(
       {"language_proposer", "schema_gate", "grounding_gate", "freshness_gate", "precondition_gate", "geometry_gate"},
-      domain, run_dir, {"--cell", cell_file});
+      domain, run_dir, o.service_args);
   Client client(domain);
   std::string error;
   const auto probe = WaitReady(client, services, snap, error);
@@ -753,6 +755,7 @@ int main(int argc, char** argv) {
                                             {"--seconds", &o.seconds},
                                             {"--domain", &o.domain}};
   const std::map<std::string, std::string*> strings = {{"--cell", &o.cell}, {"--pass-text", &o.pass_text}};
+  std::vector<std::string> params;  // --param K=V: handed to every service
   if (argc % 2 == 0) return Usage();
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
@@ -760,7 +763,9 @@ int main(int argc, char** argv) {
       if (i + 3 < argc && std::string(argv[i + 2]) == "--domain") o.domain = std::atoi(argv[i + 3]);
       return bench::RunEcho(bench::MakeRawPingPong, o.domain);
     }
-    if (auto n = ints.find(k); n != ints.end()) {
+    if (k == "--param") {
+      params.push_back(argv[i + 1]);
+    } else if (auto n = ints.find(k); n != ints.end()) {
       *n->second = std::atoi(argv[i + 1]);
     } else if (auto t = strings.find(k); t != strings.end()) {
       *t->second = argv[i + 1];
@@ -773,6 +778,12 @@ int main(int argc, char** argv) {
     return Usage();
   }
   kPass.text = o.pass_text.c_str();
+  o.service_args = {"--cell", o.cell};
+  for (const std::string& p : params) {
+    if (p.find('=') == std::string::npos) return Usage();
+    o.service_args.push_back("--param");
+    o.service_args.push_back(p);
+  }
   try {
     return Run(o);
   } catch (const std::exception& e) {
