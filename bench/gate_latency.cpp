@@ -234,6 +234,10 @@ struct CaseResult {
   std::vector<double> us;            // in sample order
   std::vector<double> candidate_us;  // --split: write to the proposer's candidate (2 hops)
   size_t wrong = 0, lost = 0;
+  // writes the entry refused: one writer may hold 100 instructions no reader acknowledged yet, and
+  // acknowledgements follow the writer's heartbeat (100 ms), so back to back (about 2000/s) the
+  // client is told "overloaded" now and then, as `say` would be; not lost, never answered
+  size_t refused_at_entry = 0;
   std::string seen;  // an unexpected outcome, for the report
 };
 
@@ -246,8 +250,16 @@ CaseResult MeasureCase(Client& client, const Case& c, int samples) {
     const int64_t t0 = client.Send(in);
     const auto out = client.Await(in.id(), std::chrono::seconds(2));
     if (i < kWarmup) continue;
-    if (!out || t0 == 0) {
+    if (t0 == 0) {
+      ++r.refused_at_entry;
+      continue;
+    }
+    if (!out) {
       ++r.lost;
+      if (r.lost <= 3) {
+        std::fprintf(stderr, "gc-bench-gates: %s: no outcome for instruction %s in 2 s\n", c.label,
+                     groundcell::HexU64(in.id()).c_str());
+      }
       continue;
     }
     if (out->what != c.expect) {
@@ -403,6 +415,9 @@ int main(int argc, char** argv) {
       std::printf("%-8s %-28s %6zu %9.1f %9.1f %9.1f %9.1f %6zu %6zu\n", c.label, c.expect, bytes, sg.p50, sg.p95,
                   sg.p99, sg.max, g.lost, g.wrong);
       if (g.wrong != 0) std::printf("         (unexpected outcome seen: %s)\n", g.seen.c_str());
+      if (g.refused_at_entry != 0) {
+        std::printf("         (%zu refused at the entry: 100 instructions not yet acknowledged)\n", g.refused_at_entry);
+      }
       if (!g.candidate_us.empty()) {
         const Stats sc = Summarize(g.candidate_us);
         std::printf("%-8s %-28s %6s %9.1f %9.1f %9.1f %9.1f\n", "", "(to candidate, 2 hops)", "", sc.p50, sc.p95, sc.p99,
@@ -418,7 +433,8 @@ int main(int argc, char** argv) {
       json_cases += std::string(json_cases.empty() ? "" : ",") + "\"" + c.label + "\":{\"expect\":\"" + c.expect +
                     "\",\"bytes\":" + std::to_string(bytes) + ",\"hops\":3,\"raw_us\":" +
                     groundcell::bench::StatsJson(raw) + ",\"outcome_us\":" + groundcell::bench::StatsJson(g.us) +
-                    ",\"lost\":" + std::to_string(g.lost) + ",\"wrong\":" + std::to_string(g.wrong) + "}";
+                    ",\"lost\":" + std::to_string(g.lost) + ",\"wrong\":" + std::to_string(g.wrong) +
+                    ",\"refused_at_entry\":" + std::to_string(g.refused_at_entry) + "}";
     }
     std::printf("\n");
     for (const auto& l : ratios) std::printf("%s\n", l.c_str());

@@ -42,7 +42,7 @@ add_executable(common_test test/provenance_test.cc
   test/memory_bus_test.cc test/service_test.cc test/logging_test.cc test/record_json_test.cc
   test/cell_config_test.cc test/asset_library_test.cc test/scene_config_test.cc test/deadlines_test.cc
   test/answered_journal_test.cc test/injected_faults_test.cc test/seen_ids_test.cc test/frame_roots_test.cc test/lineage_keys_test.cc
-  test/signed_lineage_test.cc test/mcap_test.cc test/cdr_test.cc)
+  test/signed_lineage_test.cc test/mcap_test.cc test/cdr_test.cc test/spans_test.cc)
 target_link_libraries(common_test PRIVATE gc_service gc_config gc_mcap GTest::gtest_main)
 target_include_directories(common_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(common_test PRIVATE GC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
