@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
       for (int j = i + 2; j + 1 < argc; j += 2) {
         if (std::string(argv[j]) == "--domain") domain = std::atoi(argv[j + 1]);
       }
+      if (std::string(argv[i + 1]) == "listener") return groundcell::bench::RunListener(domain);
       return groundcell::bench::RunEcho(Factory(argv[i + 1]), domain);
     }
     if (k == "--samples") {
@@ -156,8 +157,27 @@ int main(int argc, char** argv) {
     json += std::string(json.empty() ? "" : ",") + "\"" + std::to_string(record) + "\":{\"raw_us\":" +
             groundcell::bench::StatsJson(raw) + ",\"bus_us\":" + groundcell::bench::StatsJson(bus) + "}";
   }
+  // the raw hop when each write goes to more readers than the one that answers: a gate's output
+  // goes to the next gate and to every other reader of its topic (one datagram each on loopback)
+  std::printf("\nraw Fast DDS hop of 256 B with more readers of each topic (processes that only read)\n");
+  std::printf("%-10s %9s %9s %9s %9s %12s\n", "readers", "p50_us", "p95_us", "p99_us", "max_us", "p50 / 1 rdr");
+  std::string fanout;
+  double one = 0;
+  for (const int listeners : {0, 2, 4}) {
+    std::vector<double> us;
+    for (int r = 0; r < rounds; ++r) {
+      auto a = groundcell::bench::Measure("raw", Factory("raw"), domain, 256 - 28, samples, listeners);
+      us.insert(us.end(), a.begin(), a.end());
+    }
+    const groundcell::bench::Stats st = groundcell::bench::Summarize(us);
+    if (listeners == 0) one = st.p50;
+    std::printf("%-10d %9.1f %9.1f %9.1f %9.1f %12.2f\n", 1 + listeners, st.p50, st.p95, st.p99, st.max, st.p50 / one);
+    fanout += std::string(fanout.empty() ? "" : ",") + "\"" + std::to_string(1 + listeners) +
+              "\":" + groundcell::bench::StatsJson(us);
+  }
   const std::string services = ServiceFootprint(domain);
-  std::printf("\n{\"bench\":\"bus\",\"samples\":%d,\"rounds\":%d,\"records\":{%s},\"services\":%s}\n", samples, rounds,
-              json.c_str(), services.c_str());
+  std::printf("\n{\"bench\":\"bus\",\"samples\":%d,\"rounds\":%d,\"records\":{%s},\"raw_readers_us\":{%s},"
+              "\"services\":%s}\n",
+              samples, rounds, json.c_str(), fanout.c_str(), services.c_str());
   return 0;
 }

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "gcidl_fast/opsPubSubTypes.h"
 #include "groundcell/clock.hpp"
@@ -33,18 +34,26 @@ namespace groundcell::bench {
 
 namespace {
 
+/** A participant of the product's profile on `domain` with BenchRecord registered as `type_name`. */
+fdds::DomainParticipant* BenchParticipant(int domain, std::string& type_name) {
+  auto* f = fdds::DomainParticipantFactory::get_instance();
+  f->load_XML_profiles_file(groundcell::DefaultQosFile());
+  fdds::DomainParticipantQos pq;
+  f->get_participant_qos_from_profile("groundcell.participant", pq);
+  fdds::DomainParticipant* p = f->create_participant(domain, pq);
+  fdds::TypeSupport ts(new groundcell::BenchRecordPubSubType());
+  ts.register_type(p);
+  type_name = ts.get_type_name();
+  return p;
+}
+
 class RawPingPong : public PingPong, public fdds::DataReaderListener {
  public:
   RawPingPong(int domain, bool echo) {
-    auto* f = fdds::DomainParticipantFactory::get_instance();
-    f->load_XML_profiles_file(groundcell::DefaultQosFile());
-    fdds::DomainParticipantQos pq;
-    f->get_participant_qos_from_profile("groundcell.participant", pq);
-    participant_ = f->create_participant(domain, pq);
-    fdds::TypeSupport ts(new groundcell::BenchRecordPubSubType());
-    ts.register_type(participant_);
-    fdds::Topic* ping = participant_->create_topic("gc/bench/ping", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    fdds::Topic* pong = participant_->create_topic("gc/bench/pong", ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    std::string type_name;
+    participant_ = BenchParticipant(domain, type_name);
+    fdds::Topic* ping = participant_->create_topic("gc/bench/ping", type_name, fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* pong = participant_->create_topic("gc/bench/pong", type_name, fdds::TOPIC_QOS_DEFAULT);
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     writer_ = publisher_->create_datawriter_with_profile(echo ? pong : ping, "bench");
@@ -77,7 +86,58 @@ class RawPingPong : public PingPong, public fdds::DataReaderListener {
   BenchRecord buffer_;
 };
 
+/** A participant that only reads gc/bench/ping and gc/bench/pong: one more matched reader for each writer. */
+class RawListener : public fdds::DataReaderListener {
+ public:
+  explicit RawListener(int domain) {
+    std::string type_name;
+    participant_ = BenchParticipant(domain, type_name);
+    fdds::Subscriber* sub = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    for (const char* name : {"gc/bench/ping", "gc/bench/pong"}) {
+      fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+      readers_.push_back(sub->create_datareader_with_profile(t, "bench", this));
+    }
+  }
+  ~RawListener() override {
+    for (auto* r : readers_) r->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&buffer_, &info) == ReturnCode_t::RETCODE_OK) {
+    }
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  std::vector<fdds::DataReader*> readers_;
+  BenchRecord buffer_;
+};
+
+pid_t StartSelf(const std::string& kind, int domain) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string d = std::to_string(domain);
+    ::execl(self.c_str(), self.c_str(), "--echo", kind.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
 }  // namespace
+
+int RunListener(int domain) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  RawListener listener(domain);
+  int sig = 0;
+  sigwait(&set, &sig);
+  return 0;
+}
 
 std::unique_ptr<PingPong> MakeRawPingPong(int domain, bool echo) { return std::make_unique<RawPingPong>(domain, echo); }
 
@@ -110,14 +170,10 @@ std::string StatsJson(const std::vector<double>& us) {
 }
 
 std::vector<double> Measure(const std::string& kind, const PingPongFactory& make, int domain, size_t payload,
-                            int samples) {
-  const pid_t echo = ::fork();
-  if (echo == 0) {
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::string d = std::to_string(domain);
-    ::execl(self.c_str(), self.c_str(), "--echo", kind.c_str(), "--domain", d.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+                            int samples, int listeners) {
+  const pid_t echo = StartSelf(kind, domain);
+  std::vector<pid_t> others;
+  for (int i = 0; i < listeners; ++i) others.push_back(StartSelf("listener", domain));
   auto pp = make(domain, false);
   std::mutex mu;
   std::condition_variable cv;
@@ -127,7 +183,7 @@ std::vector<double> Measure(const std::string& kind, const PingPongFactory& make
     got = r.seq();
     cv.notify_one();
   };
-  while (pp->Matched() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (pp->Matched() < 1 + listeners) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   BenchRecord rec;
   rec.channel(1);
   rec.payload().assign(payload, 0x5a);
@@ -146,9 +202,12 @@ std::vector<double> Measure(const std::string& kind, const PingPongFactory& make
     if (i > kWarmup) out.push_back(static_cast<double>(t1 - t0) / 2000.0);
   }
   pp.reset();
-  ::kill(echo, SIGTERM);
-  int status = 0;
-  ::waitpid(echo, &status, 0);
+  others.push_back(echo);
+  for (const pid_t pid : others) ::kill(pid, SIGTERM);
+  for (const pid_t pid : others) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+  }
   return out;
 }
 

@@ -52,9 +52,15 @@ std::string StatsJson(const std::vector<double>& us);
 /**
  * One-way latencies (us) of `samples` ping-pongs of a BenchRecord with `payload` bytes, after
  * kWarmup warm-up ones. Starts this executable as the echo process (`--echo kind --domain domain`,
- * which its main must hand to RunEcho) and stops it afterwards.
+ * which its main must hand to RunEcho) and stops it afterwards. With `listeners`, that many more
+ * processes (`--echo listener --domain domain`, for RunListener) read both topics, so each write
+ * goes to 1 + listeners readers, as a gate's output goes to the next gate and the others reading
+ * its topic.
  */
 std::vector<double> Measure(const std::string& kind, const PingPongFactory& make, int domain, size_t payload,
-                            int samples);
+                            int samples, int listeners = 0);
+
+/** A process that only reads gc/bench/ping and gc/bench/pong until SIGTERM (Measure's listeners). */
+int RunListener(int domain);
 
 }  // namespace groundcell::bench
