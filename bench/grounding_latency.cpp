@@ -418,7 +418,7 @@ struct CaseResult {
   std::vector<double> upstream, end_to_end;      // us, in sample order
   std::array<std::vector<double>, kGates> hops;  // us, of each gate that judged the sample
   std::array<std::optional<CoreResult>, kGates> cores;
-  size_t lost = 0, wrong = 0;
+  size_t lost = 0, wrong = 0, refused_at_entry = 0;
   std::string seen;   // an unexpected outcome, for the report
   uint64_t kept = 0;  // root whose records the client kept
 };
@@ -444,7 +444,11 @@ CaseResult MeasureCase(Client& client, const Case& c, int samples) {
     const int64_t t0 = client.Send(in);
     const Trace t = client.Await(in.id(), std::chrono::seconds(2));
     if (i < bench::kWarmup) continue;
-    if (t0 == 0 || !t.Complete()) {
+    if (t0 == 0) {
+      ++r.refused_at_entry;  // 100 instructions not yet acknowledged: "overloaded" at the entry, as `say` is told
+      continue;
+    }
+    if (!t.Complete()) {
       ++r.lost;
       continue;
     }
@@ -648,6 +652,7 @@ int Run(const Options& o) {
   for (const Case* c : kCases) {
     const CaseResult& r = results[c->label];
     if (r.wrong != 0) std::printf("\n%s: unexpected outcome seen: %s", c->label, r.seen.c_str());
+    if (r.refused_at_entry != 0) std::printf("\n%s: %zu refused at the entry (not lost)\n", c->label, r.refused_at_entry);
     if (r.lost != 0 || r.wrong != 0 || r.hops[kGrounding].empty()) rc = 1;
     // a gate before the case's last passes it; the last gives the case's outcome
     const int last = LastGate(*c);
@@ -676,6 +681,7 @@ int Run(const Options& o) {
     const CaseResult& r = results[c->label];
     std::string json = "\"" + std::string(c->label) + "\":{\"expect\":\"" + c->expect +
                        "\",\"lost\":" + std::to_string(r.lost) + ",\"wrong\":" + std::to_string(r.wrong) +
+                       ",\"refused_at_entry\":" + std::to_string(r.refused_at_entry) +
                        ",\"upstream_us\":" + bench::StatsJson(r.upstream) + ",\"end_to_end_us\":" + bench::StatsJson(r.end_to_end);
     std::string json_ratios;
     for (int g = 0; g < kGates; ++g) {

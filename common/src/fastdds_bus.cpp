@@ -198,15 +198,15 @@ class FastReader : public RawReader, public dds::DataReaderListener {
     const bool timed = spans::Enabled();
     int64_t take_start = timed ? spans::NowNs() : 0;
     while (reader->take_next_sample(buffer_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || !h_.on_data) {
+        if (timed) take_start = spans::NowNs();
+        continue;
+      }
       if (timed) {
         // write() at the source to the receive thread's arrival (same host: one wall clock), then
         // the take: history, deserialization
         spans::Record(transport_span_, info.reception_timestamp.to_ns() - info.source_timestamp.to_ns());
         spans::Record(take_span_, spans::NowNs() - take_start);
-      }
-      if (!info.valid_data || !h_.on_data) {
-        if (timed) take_start = spans::NowNs();
-        continue;
       }
       SampleInfo si;
       si.source_wall_ns = info.source_timestamp.to_ns();

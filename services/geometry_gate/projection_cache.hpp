@@ -3,8 +3,11 @@
 // judged against; never of a record's identity (ID, parent, lineage, provenance) or its evidence
 // links (which name the turn's own records; the node checks their ages on every proposal, cached
 // or not). So the same request on the same observation gets the same projection and is not
-// planned again (the planner is deterministic: PlanPath.IsDeterministicForASeed). A change of the
-// core that reads more of the proposal must key on it here too. Bounded: the oldest goes first.
+// planned again. Only projections are kept: the seeded planner finds the same path whatever the
+// load (PlanPath.IsDeterministicForASeed), but a refusal may be its time backstop cutting an
+// attempt short on a loaded machine, so a refused request is planned again. The key is over the
+// records' CDR bytes (exact; JSON would fold NaN and infinities together). A change of the core
+// that reads more of the proposal must key on it here too. Bounded: the oldest goes first.
 #pragma once
 
 #include <cstddef>
@@ -22,11 +25,12 @@ class ProjectionCache {
  public:
   explicit ProjectionCache(size_t capacity = 256) : capacity_(capacity) {}
 
-  /** What a decision on `proposal` against `scene` is keyed by: SHA-256 of their canonical content, identity left out. */
+  /** What a decision on `proposal` against `scene` is keyed by: SHA-256 of their CDR, identity and evidence left out. */
   static std::string Key(const groundcell::Proposal& proposal, const groundcell::SceneSnapshot& scene);
 
   /** The decision kept under `key`, if any (counted as a hit or a miss). */
   std::optional<GeometryDecision> Find(const std::string& key);
+  /** Keeps `d` under `key` when it is a projection (d.pass); a refusal is not kept. */
   void Keep(const std::string& key, const GeometryDecision& d);
 
   size_t hits() const { return hits_; }

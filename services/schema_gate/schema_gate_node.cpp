@@ -95,9 +95,24 @@ void SchemaGate::FollowOutcomes() {
       subs_.push_back(ctx_.Subscribe(
           topics::kGrounded, [ended](const groundcell::GroundedTask& r, const SampleInfo&) { ended(r.prov()); }));
       break;
-    case STAGE_SCHEMA:
-      path_ends_here_ = true;  // nothing after this gate: a turn ends with the intent it publishes
+    case STAGE_SCHEMA: {
+      // nothing after this gate: a turn ends with the intent it publishes; but only when the
+      // deployment names no service this gate does not know (a gate under another name would be
+      // after it, and its turns would be let go unbounded): else they end at their deadline
+      std::string unknown;
+      for (const std::string& name : ctx_.Deployed()) {
+        if (StageOfService(name) == STAGE_NONE && name != "watchdog" && name != "ledger" && name != "perception") {
+          unknown += (unknown.empty() ? "" : ", ") + name;
+        }
+      }
+      path_ends_here_ = unknown.empty();
+      if (!unknown.empty()) {
+        ctx_.log().warn("the deployment names {}, which this gate does not know as a stage: admitted turns end at "
+                        "their deadline, not at their intent",
+                        unknown);
+      }
       break;
+    }
     default:
       break;  // not told the deployment: admitted turns end by their deadline
   }

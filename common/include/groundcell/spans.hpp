@@ -58,7 +58,8 @@ auto Timed(const char* name, F&& f) {
 
 /**
  * Every name recorded so far as JSON: {"name": {"count", "mean_us", "p50_us", "p95_us", "p99_us",
- * "max_us"}, ...}, names sorted.
+ * "max_us"}, ...}, names sorted. Count and mean are over every sample; the percentiles and the
+ * maximum over the first kMaxSamples of each name (a process keeps at most 1.6 MB per name).
  */
 std::string SummaryJson();
 

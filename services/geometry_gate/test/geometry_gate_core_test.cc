@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 
 #include "gc_records_fast.hpp"
@@ -280,6 +282,23 @@ TEST(ProjectionCache, AKeptDecisionIsTheOneTheCoreMadeAndTheOldestGoesFirst) {
   ProjectionCache off(0);
   off.Keep(key, made);
   EXPECT_FALSE(off.Find(key).has_value());
+  // a refusal is never kept: it may be the planner's time backstop on a loaded machine
+  GeometryDecision refused = made;
+  refused.pass = false;
+  refused.reason = REASON_COLLISION;
+  ProjectionCache cache2(4);
+  cache2.Keep("refused", refused);
+  EXPECT_FALSE(cache2.Find("refused").has_value());
+}
+
+TEST(ProjectionCache, ValuesJsonWouldFoldTogetherAreDifferentKeys) {
+  const auto snap = Scene({Inst(kBracket, "bracket_slotted", 0.40, 0.12, 30, kBracketSize)});
+  groundcell::Proposal nan = InsertProposal(kBracket, kSocketA, "A");
+  groundcell::Proposal inf = nan;
+  ASSERT_GE(nan.skills()[1].args().size(), 3u);
+  nan.skills()[1].args()[2].amount().value(std::numeric_limits<double>::quiet_NaN());
+  inf.skills()[1].args()[2].amount().value(-std::numeric_limits<double>::infinity());
+  EXPECT_NE(ProjectionCache::Key(nan, snap), ProjectionCache::Key(inf, snap));
 }
 
 }  // namespace
