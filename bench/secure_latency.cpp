@@ -116,10 +116,8 @@ std::vector<double> EndToEnd(bool secure, int samples, int domain) {
   return ms;
 }
 
-/** The e2e figures of the last E2eRounds, as JSON ("" when it did not run). */
-std::string g_e2e_json;
-
-int E2eRounds(int rounds, int samples, int domain) {
+/** `rounds` of plain and secure end-to-end runs; `json` gets their figures (",\"e2e_ms\":{...}"). */
+int E2eRounds(int rounds, int samples, int domain, std::string& json) {
   std::printf("| e2e round | plain p50 ms | secure p50 ms | plain p99 ms | secure p99 ms | projected plain / secure | secure / plain (p50) |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   std::vector<double> all[2];
@@ -142,7 +140,7 @@ int E2eRounds(int rounds, int samples, int domain) {
               groundcell::bench::Percentile(all[0], 0.99), groundcell::bench::Percentile(all[1], 0.99), all[0].size(),
               all[1].size(), p0 > 0 ? p1 / p0 : 0.0);
   if (failed > 0) std::printf("\n%d of the rounds above did not project every instruction\n", failed);
-  g_e2e_json = ",\"e2e_ms\":{\"plain\":" + groundcell::bench::StatsJson(all[0]) +
+  json = ",\"e2e_ms\":{\"plain\":" + groundcell::bench::StatsJson(all[0]) +
                ",\"secure\":" + groundcell::bench::StatsJson(all[1]) + "}";
   return failed == 0 ? 0 : 1;
 }
@@ -229,16 +227,17 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove_all(dir);
   int rc = 0;
+  std::string e2e_json;  // empty without --e2e-rounds
   if (mesh_rounds > 0) {
     std::printf("\n");
     rc |= MeshRounds(mesh_rounds, domain);
   }
   if (e2e_rounds > 0) {
     std::printf("\n");
-    rc |= E2eRounds(e2e_rounds, std::max(e2e_samples, 1), domain);
+    rc |= E2eRounds(e2e_rounds, std::max(e2e_samples, 1), domain, e2e_json);
   }
   std::printf("\n{\"bench\":\"secure\",\"payload\":%zu,\"hop_us\":{\"plain\":%s,\"secure\":%s}%s}\n", payload,
               groundcell::bench::StatsJson(plain_all).c_str(), groundcell::bench::StatsJson(secure_all).c_str(),
-              g_e2e_json.c_str());
+              e2e_json.c_str());
   return rc;
 }
